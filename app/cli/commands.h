@@ -1,0 +1,18 @@
+#pragma once
+
+#include <atomic>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+
+namespace visnav::cli {
+
+int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
+int benchCommand(const std::vector<std::string>& args);
+int pluginsCommand(const std::vector<std::string>& args);
+/// Write JSON atomically (temporary file, then rename).
+void writeJson(const std::string& file, const nlohmann::json& j);
+
+}  // namespace visnav::cli

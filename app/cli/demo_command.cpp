@@ -1,0 +1,38 @@
+#include "commands.h"
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app_paths.h"
+#include "demo.h"
+
+namespace visnav::cli {
+
+int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
+  const CliArgs a(args, {"drive-script", "world", "seed", "json"}, {"realtime", "no-render"});
+  app::DemoOptions o;
+  if (auto v = a.value("drive-script")) o.driveScript = *v;
+  if (auto v = a.value("world")) o.session.world = *v;
+  o.session.seed = a.unsignedValue("seed", 1);
+  o.session.realtime = a.flag("realtime");
+  o.session.render = !a.flag("no-render");
+  o.interrupted = &interrupted;
+  const auto result = app::runDemo(o);
+  std::cout << app::demoSummary(result);
+  if (auto out = a.value("json")) writeJson(*out, result);
+  return result["stop_reason"].get<std::string>().empty() ? 0 : 3;
+}
+
+void writeJson(const std::string& file, const nlohmann::json& j) {
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(file + ": cannot be written");
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error(file + ": write failed");
+  }
+  std::filesystem::rename(tmp, file);  // never a half-written result
+}
+
+}  // namespace visnav::cli

@@ -1,0 +1,91 @@
+// visnav-cli: the headless front end (demo, bench, plugins). Thin: parse, wire, run.
+
+#include <opencv2/core/version.hpp>
+#include <sqlite3.h>
+#include <Eigen/Core>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "visnav/hardware/plugin_abi.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: visnav-cli <command> [options]
+
+commands:
+  --version, version        print versions and exit
+  demo [options]            drive the simulated robot through a drive script, print a summary
+      --drive-script FILE   timed twist commands (docs/drive-script.md; default: resources/scripts/default_drive.json)
+      --world FILE          world file (docs/world-format.md; default: resources/worlds/default.json)
+      --seed N              seed of every random number (default 1)
+      --json OUT            write the result as JSON (docs/cli.md)
+      --realtime            pace the engine by the wall clock instead of lock-step
+      --no-render           kinematics only, no cameras
+  bench engine [--json OUT] [--check] [--cycles N]
+                            render and engine-cycle benchmark; --check exits 4 below target
+  plugins                   list the hardware plugins found
+
+Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
+)";
+
+void printVersion() {
+  std::cout << "visnav-cli " << VISNAV_VERSION << "\n"
+            << "  OpenCV " << CV_VERSION << ", Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION
+            << "." << EIGEN_MINOR_VERSION << ", SQLite " << sqlite3_libversion() << ", plugin ABI "
+            << VISNAV_PLUGIN_ABI_VERSION << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  // SIGINT/SIGTERM are taken by a watcher thread (sigwait), not an async handler: every
+  // thread started after this inherits the blocked mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::atomic<bool> interrupted{false}, done{false};
+  std::thread watcher([&] {
+    const timespec timeout{0, 100'000'000};
+    while (!done.load()) {
+      if (sigtimedwait(&signals, nullptr, &timeout) > 0) {
+        std::cerr << "visnav-cli: signal received: emergency stop\n";
+        interrupted = true;
+      }
+    }
+  });
+  int rc = 0;
+  try {
+    const std::string cmd = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "--version" || cmd == "version") {
+      printVersion();
+    } else if (cmd == "demo") {
+      rc = visnav::cli::demoCommand(rest, interrupted);
+    } else if (cmd == "bench") {
+      rc = visnav::cli::benchCommand(rest);
+    } else if (cmd == "plugins") {
+      rc = visnav::cli::pluginsCommand(rest);
+    } else {
+      throw visnav::cli::UsageError("unknown command '" + cmd + "'");
+    }
+  } catch (const visnav::cli::UsageError& e) {
+    std::cerr << "visnav-cli: " << e.what() << "\n" << kUsage;
+    rc = 2;
+  } catch (const std::exception& e) {
+    std::cerr << "visnav-cli: " << e.what() << "\n";
+    rc = 1;
+  }
+  done = true;
+  watcher.join();
+  return rc;
+}

@@ -1,0 +1,37 @@
+#include "session.h"
+
+#include <nlohmann/json.hpp>
+
+#include "app_paths.h"
+#include "visnav/hardware/plugin_registry.h"
+#include "visnav/sim/render_backend.h"
+#include "visnav/sim/simulation.h"
+
+namespace visnav::app {
+
+SimSession openSimSession(const SimSessionOptions& options) {
+  nlohmann::json settings;
+  settings["world"] = (options.world.empty() ? defaultWorldFile() : options.world).string();
+  settings["seed"] = options.seed;
+  settings["render"] = options.render;
+  auto registry = hardware::PluginRegistry::withDefaultPath();
+  auto provider = registry.create("sim-osg", settings.dump());
+
+  SimSession session;
+  for (const auto& p : registry.discover())
+    if (p.name == "sim-osg") session.pluginFile = p.file.string();
+  auto devices = engine::DeviceSet::fromProvider(std::move(provider));
+  if (devices.simulation && devices.simulation->renderer()) {
+    session.renderer = devices.simulation->renderer();
+    session.renderPlatform = session.renderer->platform();
+  }
+  std::shared_ptr<hardware::Clock> clock;
+  if (options.realtime)
+    clock = std::make_shared<hardware::WallClock>();
+  else
+    clock = std::make_shared<hardware::SimulatedClock>();
+  session.engine = std::make_unique<engine::Engine>(options.engine, clock, std::move(devices));
+  return session;
+}
+
+}  // namespace visnav::app

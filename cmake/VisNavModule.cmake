@@ -1,0 +1,42 @@
+# visnav_core_module(NAME SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
+# A core module lives in core/<name>/{include/visnav/<name>,src}; its headers are visible
+# only to targets that link it, so the compiler enforces the layering of docs/architecture.md.
+function(visnav_core_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  set(target visnav_${name})
+  if(M_SOURCES)
+    add_library(${target} STATIC ${M_SOURCES})
+    target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} INTERFACE ${M_PUBLIC_DEPS})
+  endif()
+  add_library(visnav::${name} ALIAS ${target})
+endfunction()
+
+# visnav_qtest(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
+function(visnav_qtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    VISNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VISNAV_TEST_PLUGIN_DIR="${VISNAV_TEST_PLUGIN_OUTPUT_DIR}"
+    VISNAV_PLUGIN_DIR="${VISNAV_PLUGIN_OUTPUT_DIR}")
+  if(TARGET visnav_test_pch AND NOT name STREQUAL "visnav_test_pch")
+    target_precompile_headers(${name} REUSE_FROM visnav_test_pch)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENCV_FOR_THREADS_NUM=1;VISNAV_PLUGIN_PATH=")
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()

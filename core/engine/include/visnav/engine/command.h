@@ -1,0 +1,32 @@
+#pragma once
+// Commands that enter the engine through its queue (read at the start of every cycle).
+
+#include <string>
+#include <variant>
+
+#include "visnav/geometry/robot_pose.h"
+
+namespace visnav::engine {
+
+/// Teleoperation twist; dead-man: it lapses when no teleop command arrives for
+/// EngineConfig::deadManTimeout.
+struct TeleopTwist {
+  geometry::Twist2D twist;
+};
+
+/// Pan-tilt joint rates in rad/s; dead-man like TeleopTwist.
+struct PanTiltRates {
+  double pan = 0.0;
+  double tilt = 0.0;
+};
+
+/// Explicit operator action that clears a latched emergency stop or safe stop. Faulted
+/// devices stay faulted (the stop is re-latched) until the hardware is reconnected.
+struct Resume {};
+
+/// Ends the engine loop after the current cycle; actuators are commanded to zero first.
+struct Shutdown {};
+
+using Command = std::variant<TeleopTwist, PanTiltRates, Resume, Shutdown>;
+
+}  // namespace visnav::engine

@@ -1,0 +1,109 @@
+#pragma once
+// The engine: one thread that owns the hardware and runs a fixed-rate cycle paced by a Clock
+// (docs/architecture.md, "One control cycle"):
+//   commands -> read devices -> scheduled tasks -> safety stage -> actuators -> telemetry.
+// Every device call is guarded by a deadline; a fault latches a safe stop (all actuators
+// commanded to zero) until the operator resumes.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "visnav/engine/command_queue.h"
+#include "visnav/engine/device_set.h"
+#include "visnav/engine/telemetry.h"
+
+namespace visnav::engine {
+
+using namespace std::chrono_literals;
+
+struct EngineConfig {
+  hardware::Duration period = 33'333'333ns;    ///< 30 Hz
+  hardware::Duration deadManTimeout = 250ms;   ///< teleop lapses after this without a command
+  hardware::Duration deviceDeadline = 250ms;   ///< per device call
+  hardware::Duration cameraPeriod = 0ns;       ///< 0 = grab every cycle
+  std::optional<hardware::Duration> stopAfter; ///< end the loop at this clock time
+  /// On the wall clock, run the engine thread with SCHED_FIFO when the OS allows it.
+  bool realtimePriority = true;
+};
+
+/// What a scheduled task sees of the cycle: sensor data only, never ground truth.
+struct CycleContext {
+  hardware::Time now{0};
+  std::uint64_t cycle = 0;
+  const hardware::Odometry& odometry;
+  const hardware::PanTiltState& panTilt;
+  const std::vector<NamedFrame>& frames;
+};
+
+struct EngineReport {
+  std::uint64_t cycles = 0;
+  double meanCycleMs = 0, medianCycleMs = 0, p99CycleMs = 0, maxCycleMs = 0;  ///< work per cycle
+  double meanPeriodMs = 0, p99PeriodErrorMs = 0;           ///< |period - nominal|, wall clock
+  std::uint64_t framesRendered = 0;
+  std::string stopReason;  ///< empty when no stop was latched
+  bool realtimeScheduling = false;  ///< the wall-clock loop ran with SCHED_FIFO
+};
+
+class Engine {
+ public:
+  Engine(EngineConfig config, std::shared_ptr<hardware::Clock> clock, DeviceSet devices);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// Add work to the multi-rate schedule (before start()). Runs on the engine thread after the
+  /// devices are read; the commands it post()s are applied in the same cycle's actuation.
+  void addTask(std::string name, hardware::Duration period,
+               std::function<void(const CycleContext&)> task);
+
+  void start();
+  /// Ask the loop to end after the current cycle, and wait for it.
+  void stop();
+  /// Wait until the loop has ended by itself (stopAfter, Shutdown command).
+  void waitUntilStopped();
+  bool running() const { return running_.load(); }
+
+  /// Thread-safe; read at the start of the next cycle.
+  void post(Command c) { commands_.push(std::move(c)); }
+  /// Thread-safe, async-signal-safe: latch the emergency stop; honoured in the current cycle.
+  void emergencyStop() { estopRequest_.store(true); }
+
+  std::shared_ptr<const Telemetry> telemetry() const { return channel_.latest(); }
+  EngineReport report() const;
+  const hardware::Clock& clock() const { return *clock_; }
+  const EngineConfig& config() const { return config_; }
+
+ private:
+  struct Guards;
+  void loop();
+  void cycle(hardware::Time now);
+  void handleCommands(hardware::Time now);
+  void readDevices(hardware::Time now);
+  void grabCameras(hardware::Time now);
+  void actuate(hardware::Time now);
+  void publish(hardware::Time now, double cycleMs);
+  void latchFault(const std::string& message);
+  void zeroActuators(hardware::Time now);
+
+  EngineConfig config_;
+  std::shared_ptr<hardware::Clock> clock_;
+  DeviceSet devices_;
+  std::unique_ptr<Guards> guards_;
+  CommandQueue commands_;
+  TelemetryChannel channel_;
+  std::atomic<bool> estopRequest_{false}, stopRequest_{false}, running_{false};
+  bool realtimeScheduling_ = false;
+  std::thread thread_;
+
+  struct State;
+  std::unique_ptr<State> state_;  // engine-thread state
+  mutable std::mutex reportMutex_;
+  EngineReport report_;
+};
+
+}  // namespace visnav::engine

@@ -1,0 +1,27 @@
+#pragma once
+// The one stage every actuator command passes before it reaches hardware: non-finite values
+// are refused (the caller safe-stops), finite ones are saturated to the device limits.
+
+#include <optional>
+#include <string>
+
+#include "visnav/geometry/robot_pose.h"
+#include "visnav/hardware/devices.h"
+
+namespace visnav::engine {
+
+struct SafetyVerdict {
+  geometry::Twist2D twist;     ///< saturated, always finite
+  std::optional<std::string> fault;  ///< set when the input was not finite
+};
+
+SafetyVerdict limitTwist(const geometry::Twist2D& cmd, const hardware::BaseLimits& limits);
+
+struct PanTiltVerdict {
+  double pan = 0.0, tilt = 0.0;
+  std::optional<std::string> fault;
+};
+
+PanTiltVerdict limitPanTiltRates(double pan, double tilt, const hardware::PanTiltLimits& limits);
+
+}  // namespace visnav::engine

@@ -1,0 +1,339 @@
+#include "visnav/engine/engine.h"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <cmath>
+#include <deque>
+
+#include "visnav/engine/cycle_statistics.h"
+#include "visnav/engine/device_guard.h"
+#include "visnav/engine/rate_schedule.h"
+#include "visnav/engine/safety_stage.h"
+#include "visnav/sim/simulation.h"
+
+namespace visnav::engine {
+
+using hardware::Duration;
+using hardware::Time;
+using Ms = std::chrono::duration<double, std::milli>;
+
+struct Engine::Guards {
+  std::unique_ptr<DeviceGuard> base, panTilt;
+  std::vector<std::unique_ptr<DeviceGuard>> cameras;
+
+  bool anyStuck() const {
+    if (base && base->stuck()) return true;
+    if (panTilt && panTilt->stuck()) return true;
+    for (const auto& c : cameras)
+      if (c->stuck()) return true;
+    return false;
+  }
+  std::string firstFault() const {
+    if (base && base->faulted()) return base->faultMessage();
+    if (panTilt && panTilt->faulted()) return panTilt->faultMessage();
+    for (const auto& c : cameras)
+      if (c->faulted()) return c->faultMessage();
+    return {};
+  }
+};
+
+struct Engine::State {
+  std::uint64_t cycle = 0;
+  hardware::Odometry odometry;
+  hardware::PanTiltState panTilt;
+  std::vector<NamedFrame> frames;
+  std::uint64_t framesRendered = 0;
+  geometry::Twist2D teleop;
+  std::optional<Time> teleopTime;
+  PanTiltRates panTiltRates;
+  std::optional<Time> panTiltTime;
+  geometry::Twist2D commanded;
+  double commandedPan = 0, commandedTilt = 0;
+  bool estop = false, safeStop = false;
+  std::string stopReason;
+  bool shutdown = false;
+  RateSchedule sensors, tasks;
+  CycleStatistics cycleMs, periodErrorMs, periodMs;
+  std::optional<Time> lastStart;
+  std::deque<Time> recentStarts;
+};
+
+Engine::Engine(EngineConfig config, std::shared_ptr<hardware::Clock> clock, DeviceSet devices)
+    : config_(config),
+      clock_(std::move(clock)),
+      devices_(std::move(devices)),
+      guards_(std::make_unique<Guards>()),
+      state_(std::make_unique<State>()) {
+  if (devices_.base) guards_->base = std::make_unique<DeviceGuard>(devices_.base->name(), config_.deviceDeadline);
+  if (devices_.panTilt)
+    guards_->panTilt = std::make_unique<DeviceGuard>(devices_.panTilt->name(), config_.deviceDeadline);
+  for (const auto& cam : devices_.cameras) {
+    guards_->cameras.push_back(std::make_unique<DeviceGuard>(cam->name(), config_.deviceDeadline));
+    state_->frames.push_back({cam->name(), {}});
+  }
+  state_->sensors.add("cameras", config_.cameraPeriod, [this](Time now) { grabCameras(now); });
+}
+
+Engine::~Engine() {
+  stop();
+  if (guards_->anyStuck()) {
+    // A device call is still blocked inside the plugin; its thread is detached. Keep the
+    // plugin loaded for the rest of the process so that call can return into mapped code.
+    new DeviceSet(devices_);  // intentional leak
+  }
+}
+
+void Engine::addTask(std::string name, Duration period, std::function<void(const CycleContext&)> task) {
+  state_->tasks.add(std::move(name), period, [this, task = std::move(task)](Time now) {
+    const CycleContext ctx{now, state_->cycle, state_->odometry, state_->panTilt, state_->frames};
+    task(ctx);
+  });
+}
+
+void Engine::start() {
+  if (running_.exchange(true)) return;
+  stopRequest_ = false;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Engine::stop() {
+  stopRequest_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void Engine::waitUntilStopped() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void Engine::loop() {
+  if (!clock_->isSimulated() && config_.realtimePriority) {
+    // Real hardware: ask for a real-time scheduling class so the period holds while other
+    // programs load the CPU. Without the privilege the engine runs at normal priority.
+    sched_param param{};
+    param.sched_priority = 20;
+    realtimeScheduling_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
+  }
+  const Time t0 = clock_->now();
+  Time planned = t0;
+  while (!stopRequest_.load() && !state_->shutdown) {
+    // A cycle due within 1 ms of stopAfter is not run: 30 Hz is not a whole number of ns.
+    if (config_.stopAfter && planned + 1ms > *config_.stopAfter) break;
+    // Lock-step runs on the planned grid exactly; the wall clock uses the actual start time.
+    const Time now = clock_->isSimulated() ? planned : clock_->now();
+    const auto work0 = std::chrono::steady_clock::now();
+    cycle(now);
+    const double workMs = Ms(std::chrono::steady_clock::now() - work0).count();
+    state_->cycleMs.add(workMs);
+    publish(now, workMs);
+    planned += config_.period;
+    const Time late = clock_->now();
+    if (late > planned) planned += config_.period * ((late - planned) / config_.period);  // overrun
+    clock_->sleepUntil(planned);
+  }
+  zeroActuators(clock_->isSimulated() ? planned : clock_->now());
+  publish(clock_->isSimulated() ? planned : clock_->now(), 0.0);
+  {
+    std::lock_guard lock(reportMutex_);
+    report_.cycles = state_->cycle;
+    report_.meanCycleMs = state_->cycleMs.mean();
+    report_.medianCycleMs = state_->cycleMs.percentile(50);
+    report_.p99CycleMs = state_->cycleMs.percentile(99);
+    report_.maxCycleMs = state_->cycleMs.max();
+    report_.meanPeriodMs = state_->periodMs.mean();
+    report_.p99PeriodErrorMs = state_->periodErrorMs.percentile(99);
+    report_.framesRendered = state_->framesRendered;
+    report_.stopReason = state_->stopReason;
+    report_.realtimeScheduling = realtimeScheduling_;
+  }
+  running_ = false;
+}
+
+void Engine::cycle(Time now) {
+  auto& s = *state_;
+  if (s.lastStart) {
+    const double period = Ms(now - *s.lastStart).count();
+    s.periodMs.add(period);
+    s.periodErrorMs.add(std::abs(period - Ms(config_.period).count()));
+  }
+  s.lastStart = now;
+  s.recentStarts.push_back(now);
+  while (!s.recentStarts.empty() && now - s.recentStarts.front() > std::chrono::seconds(1))
+    s.recentStarts.pop_front();
+
+  handleCommands(now);
+  readDevices(now);
+  s.sensors.runDue(now);
+  s.tasks.runDue(now);
+  handleCommands(now);  // an e-stop raised by a task or another thread in this cycle
+  actuate(now);
+  ++s.cycle;
+}
+
+void Engine::handleCommands(Time now) {
+  auto& s = *state_;
+  if (estopRequest_.exchange(false) && !s.estop) {
+    s.estop = true;
+    if (s.stopReason.empty()) s.stopReason = "emergency stop";
+  }
+  for (auto& c : commands_.drain()) {
+    if (auto* t = std::get_if<TeleopTwist>(&c)) {
+      if (s.estop || s.safeStop) continue;  // resuming needs fresh input
+      s.teleop = t->twist;
+      s.teleopTime = now;
+    } else if (auto* p = std::get_if<PanTiltRates>(&c)) {
+      if (s.estop || s.safeStop) continue;
+      s.panTiltRates = *p;
+      s.panTiltTime = now;
+    } else if (std::holds_alternative<Resume>(c)) {
+      const std::string fault = guards_->firstFault();
+      s.estop = false;
+      s.teleopTime.reset();
+      s.panTiltTime.reset();
+      if (fault.empty()) {
+        s.safeStop = false;
+        s.stopReason.clear();
+      } else {
+        s.safeStop = true;
+        s.stopReason = "cannot resume: " + fault;
+      }
+    } else if (std::holds_alternative<Shutdown>(c)) {
+      s.shutdown = true;
+    }
+  }
+}
+
+void Engine::latchFault(const std::string& message) {
+  auto& s = *state_;
+  if (!s.safeStop) s.stopReason = "safe stop: " + message;
+  s.safeStop = true;
+}
+
+void Engine::readDevices(Time now) {
+  auto& s = *state_;
+  if (auto base = devices_.base; base && !guards_->base->faulted()) {
+    auto odo = guards_->base->call<hardware::Odometry>("readOdometry", [base, now] { return base->readOdometry(now); });
+    if (odo && !(std::isfinite(odo->pose.x) && std::isfinite(odo->pose.z) &&
+                 std::isfinite(odo->pose.theta) && std::isfinite(odo->twist.v) &&
+                 std::isfinite(odo->twist.omega))) {
+      guards_->base->fault("readOdometry returned a non-finite pose or twist");
+      odo.reset();
+    }
+    if (odo) s.odometry = *odo;
+  }
+  if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted()) {
+    auto st = guards_->panTilt->call<hardware::PanTiltState>("read", [pt, now] { return pt->read(now); });
+    if (st && !(std::isfinite(st->pan) && std::isfinite(st->tilt))) {
+      guards_->panTilt->fault("read returned a non-finite pan or tilt");
+      st.reset();
+    }
+    if (st) s.panTilt = *st;
+  }
+  const std::string fault = guards_->firstFault();
+  if (!fault.empty()) latchFault(fault);
+}
+
+void Engine::grabCameras(Time now) {
+  auto& s = *state_;
+  for (std::size_t i = 0; i < devices_.cameras.size(); ++i) {
+    auto& guard = *guards_->cameras[i];
+    if (guard.faulted()) continue;
+    auto cam = devices_.cameras[i];
+    auto frame = guard.call<hardware::Frame>("grab", [cam, now] { return cam->grab(now); });
+    if (frame && frame->image.empty()) {
+      guard.fault("grab returned an empty image");
+      frame.reset();
+    }
+    if (frame) {
+      s.frames[i].frame = std::move(*frame);
+      ++s.framesRendered;
+    }
+  }
+  const std::string fault = guards_->firstFault();
+  if (!fault.empty()) latchFault(fault);
+}
+
+void Engine::actuate(Time now) {
+  auto& s = *state_;
+  const bool stopped = s.estop || s.safeStop;
+  geometry::Twist2D twist;
+  if (!stopped && s.teleopTime && now - *s.teleopTime <= config_.deadManTimeout) twist = s.teleop;
+  PanTiltRates rates;
+  if (!stopped && s.panTiltTime && now - *s.panTiltTime <= config_.deadManTimeout) rates = s.panTiltRates;
+
+  if (auto base = devices_.base; base && !guards_->base->faulted()) {
+    const auto verdict = limitTwist(twist, base->limits());
+    if (verdict.fault) latchFault("base: " + *verdict.fault);
+    s.commanded = (s.estop || s.safeStop) ? geometry::Twist2D{} : verdict.twist;
+    const auto cmd = s.commanded;
+    guards_->base->run("setTwist", [base, cmd, now] { base->setTwist(cmd, now); });
+  } else {
+    s.commanded = {};
+  }
+  if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted()) {
+    const auto verdict = limitPanTiltRates(rates.pan, rates.tilt, pt->limits());
+    if (verdict.fault) latchFault("pantilt: " + *verdict.fault);
+    const bool zero = s.estop || s.safeStop;
+    s.commandedPan = zero ? 0.0 : verdict.pan;
+    s.commandedTilt = zero ? 0.0 : verdict.tilt;
+    const double p = s.commandedPan, t = s.commandedTilt;
+    guards_->panTilt->run("setRates", [pt, p, t, now] { pt->setRates(p, t, now); });
+  }
+  const std::string fault = guards_->firstFault();
+  if (!fault.empty()) latchFault(fault);
+}
+
+void Engine::zeroActuators(Time now) {
+  auto& s = *state_;
+  s.commanded = {};
+  s.commandedPan = s.commandedTilt = 0.0;
+  if (auto base = devices_.base; base && !guards_->base->faulted())
+    guards_->base->run("setTwist", [base, now] { base->setTwist({}, now); });
+  if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted())
+    guards_->panTilt->run("setRates", [pt, now] { pt->setRates(0.0, 0.0, now); });
+}
+
+void Engine::publish(Time now, double cycleMs) {
+  const auto& s = *state_;
+  auto t = std::make_shared<Telemetry>();
+  t->cycle = s.cycle;
+  t->time = now;
+  t->odometry = s.odometry;
+  t->panTilt = s.panTilt;
+  t->commandedTwist = s.commanded;
+  t->commandedPanRate = s.commandedPan;
+  t->commandedTiltRate = s.commandedTilt;
+  t->emergencyStop = s.estop;
+  t->safeStop = s.safeStop;
+  t->stopReason = s.stopReason;
+  t->teleopActive = s.teleopTime && now - *s.teleopTime <= config_.deadManTimeout;
+  auto status = [](const DeviceGuard& g) {
+    DeviceStatus d;
+    d.name = g.device();
+    d.state = g.faulted() ? DeviceState::Fault : DeviceState::Ok;
+    d.message = g.faultMessage();
+    d.lastCallMs = g.lastCallMs();
+    d.calls = g.calls();
+    return d;
+  };
+  if (guards_->base) t->devices.push_back(status(*guards_->base));
+  if (guards_->panTilt) t->devices.push_back(status(*guards_->panTilt));
+  for (const auto& g : guards_->cameras) t->devices.push_back(status(*g));
+  t->frames = s.frames;
+  t->framesRendered = s.framesRendered;
+  t->cycleMs = cycleMs;
+  t->meanCycleMs = s.cycleMs.mean();
+  t->rateHz = s.recentStarts.size() > 1
+                  ? static_cast<double>(s.recentStarts.size() - 1) /
+                        hardware::toSeconds(s.recentStarts.back() - s.recentStarts.front())
+                  : 0.0;
+  if (devices_.simulation) t->groundTruth = devices_.simulation->oracle().groundTruth();
+  channel_.publish(std::move(t));
+}
+
+EngineReport Engine::report() const {
+  std::lock_guard lock(reportMutex_);
+  return report_;
+}
+
+}  // namespace visnav::engine

@@ -1,0 +1,31 @@
+#include "visnav/engine/safety_stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace visnav::engine {
+
+SafetyVerdict limitTwist(const geometry::Twist2D& cmd, const hardware::BaseLimits& limits) {
+  SafetyVerdict out;
+  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.omega)) {
+    out.fault = "non-finite twist command (v " + std::to_string(cmd.v) + ", omega " +
+                std::to_string(cmd.omega) + ")";
+    return out;  // zero twist
+  }
+  out.twist.v = std::clamp(cmd.v, -limits.maxV, limits.maxV);
+  out.twist.omega = std::clamp(cmd.omega, -limits.maxOmega, limits.maxOmega);
+  return out;
+}
+
+PanTiltVerdict limitPanTiltRates(double pan, double tilt, const hardware::PanTiltLimits& limits) {
+  PanTiltVerdict out;
+  if (!std::isfinite(pan) || !std::isfinite(tilt)) {
+    out.fault = "non-finite pan-tilt rate command";
+    return out;
+  }
+  out.pan = std::clamp(pan, -limits.maxPanRate, limits.maxPanRate);
+  out.tilt = std::clamp(tilt, -limits.maxTiltRate, limits.maxTiltRate);
+  return out;
+}
+
+}  // namespace visnav::engine

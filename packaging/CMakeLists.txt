@@ -1,0 +1,1 @@
+# Packaging (CPack DEB) arrives with the hardware/installer issue.

@@ -1,0 +1,1 @@
+visnav_qtest(test_engine SOURCES test_engine.cpp LIBS visnav::engine LABELS engine)

@@ -1,0 +1,251 @@
+// The engine loop: e-stop within one cycle, dead-man, explicit resume, the safety stage, the
+// multi-rate schedule in clock time, wall-clock pacing under load, clean shutdown.
+
+#include <QtTest>
+#include <cmath>
+#include <mutex>
+
+#include "visnav/engine/engine.h"
+
+using namespace visnav;
+using namespace std::chrono_literals;
+using hardware::Time;
+
+namespace {
+
+/// A base that records every command it receives with its time.
+class RecordingBase final : public hardware::MobileBase {
+ public:
+  struct Entry {
+    Time t;
+    geometry::Twist2D cmd;
+  };
+  std::string name() const override { return "recording-base"; }
+  void setTwist(const geometry::Twist2D& cmd, Time t) override {
+    std::lock_guard lock(mutex);
+    log.push_back({t, cmd});
+  }
+  hardware::Odometry readOdometry(Time t) override { return {t, {}, {}, false}; }
+  hardware::BaseLimits limits() const override { return {}; }
+  std::vector<Entry> entries() {
+    std::lock_guard lock(mutex);
+    return log;
+  }
+
+ private:
+  std::mutex mutex;
+  std::vector<Entry> log;
+};
+
+struct Rig {
+  std::shared_ptr<RecordingBase> base = std::make_shared<RecordingBase>();
+  std::unique_ptr<engine::Engine> engine;
+
+  explicit Rig(engine::EngineConfig cfg, std::shared_ptr<hardware::Clock> clock =
+                                             std::make_shared<hardware::SimulatedClock>()) {
+    engine::DeviceSet d;
+    d.base = base;
+    engine = std::make_unique<engine::Engine>(cfg, std::move(clock), std::move(d));
+  }
+};
+
+engine::EngineConfig lockStep(double seconds) {
+  engine::EngineConfig cfg;
+  cfg.stopAfter = hardware::fromSeconds(seconds);
+  return cfg;
+}
+
+}  // namespace
+
+class TestEngine : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void emergencyStopZeroesWithinOneCycle() {
+    Rig rig(lockStep(2.0));
+    auto& eng = *rig.engine;
+    std::optional<Time> stopAt;
+    eng.addTask("teleop", 0ns, [&](const engine::CycleContext& c) {
+      eng.post(engine::TeleopTwist{{0.3, 0.2}});
+      if (c.cycle == 10) {
+        stopAt = c.now;
+        eng.emergencyStop();
+      }
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QVERIFY(stopAt);
+    int moving = 0;
+    for (const auto& e : rig.base->entries()) {
+      if (e.t < *stopAt) {
+        if (e.t > 0ns) {
+          QCOMPARE(e.cmd.v, 0.3);
+          ++moving;
+        }
+      } else {
+        QCOMPARE(e.cmd.v, 0.0);  // the very cycle the stop was raised in, and every later one
+        QCOMPARE(e.cmd.omega, 0.0);
+      }
+    }
+    QVERIFY(moving >= 8);
+    const auto t = eng.telemetry();
+    QVERIFY(t->emergencyStop);
+    QCOMPARE(QString::fromStdString(t->stopReason), QString("emergency stop"));
+  }
+
+  void resumeNeedsExplicitActionAndFreshInput() {
+    Rig rig(lockStep(3.0));
+    auto& eng = *rig.engine;
+    eng.addTask("operator", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle == 5) eng.emergencyStop();
+      if (c.cycle < 40) eng.post(engine::TeleopTwist{{0.2, 0.0}});  // keys still held
+      if (c.cycle == 45) eng.post(engine::Resume{});
+      if (c.cycle >= 60) eng.post(engine::TeleopTwist{{0.1, 0.0}});
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    const auto log = rig.base->entries();
+    const double period = hardware::toSeconds(eng.config().period);
+    for (const auto& e : log) {
+      const int cycle = static_cast<int>(std::lround(hardware::toSeconds(e.t) / period));
+      if (cycle >= 5 && cycle < 60) QCOMPARE(e.cmd.v, 0.0);  // held keys do not restart it
+      if (cycle >= 60 && cycle < 90) QCOMPARE(e.cmd.v, 0.1);
+    }
+    QVERIFY(!eng.telemetry()->emergencyStop);
+  }
+
+  void deadManZeroesTwistAfter250ms() {
+    Rig rig(lockStep(2.0));
+    auto& eng = *rig.engine;
+    std::optional<Time> last;
+    eng.addTask("teleop", 0ns, [&](const engine::CycleContext& c) {
+      if (c.now < 500ms) {
+        eng.post(engine::TeleopTwist{{0.4, 0.0}});
+        last = c.now;
+      }
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QVERIFY(last);
+    const Time received = *last;  // a task's commands act in its own cycle
+    for (const auto& e : rig.base->entries()) {
+      if (e.t >= received && e.t <= received + 250ms) QCOMPARE(e.cmd.v, 0.4);
+      if (e.t > received + 250ms) QCOMPARE(e.cmd.v, 0.0);
+    }
+    QVERIFY(!eng.telemetry()->teleopActive);
+  }
+
+  void safetyStageSaturatesAndRefusesNonFinite() {
+    Rig rig(lockStep(1.0));
+    auto& eng = *rig.engine;
+    eng.addTask("controller", 0ns, [&](const engine::CycleContext& c) {
+      const double v = c.cycle < 10 ? 1e9 : std::nan("");
+      eng.post(engine::TeleopTwist{{v, -1e300}});
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    const hardware::BaseLimits lim;
+    for (const auto& e : rig.base->entries()) {
+      QVERIFY(std::isfinite(e.cmd.v) && std::isfinite(e.cmd.omega));
+      QVERIFY(std::abs(e.cmd.v) <= lim.maxV && std::abs(e.cmd.omega) <= lim.maxOmega);
+    }
+    const auto t = eng.telemetry();
+    QVERIFY(t->safeStop);
+    QVERIFY2(QString::fromStdString(t->stopReason).contains("non-finite twist"),
+             qPrintable(QString::fromStdString(t->stopReason)));
+  }
+
+  void multiRateScheduleRunsInClockTime() {
+    Rig rig(lockStep(3.0));
+    auto& eng = *rig.engine;
+    int every = 0, tenHz = 0, twoHz = 0;
+    std::vector<Time> tenHzTimes;
+    eng.addTask("every", 0ns, [&](const engine::CycleContext&) { ++every; });
+    eng.addTask("10Hz", 100ms, [&](const engine::CycleContext& c) {
+      ++tenHz;
+      tenHzTimes.push_back(c.now);
+    });
+    eng.addTask("2Hz", 500ms, [&](const engine::CycleContext&) { ++twoHz; });
+    eng.start();
+    eng.waitUntilStopped();
+    QCOMPARE(every, 90);  // 3 s at 30 Hz
+    QCOMPARE(twoHz, 6);
+    QCOMPARE(tenHz, 30);
+    for (std::size_t i = 1; i < tenHzTimes.size(); ++i) {
+      const auto gap = tenHzTimes[i] - tenHzTimes[i - 1];
+      QVERIFY(gap >= 66ms && gap <= 134ms);  // on the 33.3 ms grid, never bunched
+    }
+  }
+
+  void wallClockPeriodUnderLoad() {
+    // 20 ms of synthetic work in every 33.3 ms cycle; the period's p99 error stays <= 5 ms.
+    engine::EngineConfig cfg;
+    cfg.stopAfter = 3s;
+    Rig rig(cfg, std::make_shared<hardware::WallClock>());
+    auto& eng = *rig.engine;
+    eng.addTask("load", 0ns, [](const engine::CycleContext&) {
+      const auto until = std::chrono::steady_clock::now() + 20ms;
+      volatile double x = 0;
+      while (std::chrono::steady_clock::now() < until) x = x + 1.0;
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    const auto r = eng.report();
+    qInfo("wall clock: %llu cycles, mean period %.3f ms, p99 period error %.3f ms, mean cycle %.2f ms, "
+          "SCHED_FIFO %s", static_cast<unsigned long long>(r.cycles), r.meanPeriodMs,
+          r.p99PeriodErrorMs, r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
+    QVERIFY(r.cycles >= 85 && r.cycles <= 91);
+    QVERIFY(r.meanCycleMs >= 19.5);
+    QVERIFY2(r.p99PeriodErrorMs <= 5.0, qPrintable(QString::number(r.p99PeriodErrorMs)));
+    QVERIFY(std::abs(r.meanPeriodMs - 33.333) < 1.0);
+  }
+
+  void cleanShutdown() {
+    engine::EngineConfig cfg;  // no stopAfter: runs until told
+    Rig rig(cfg, std::make_shared<hardware::WallClock>());
+    auto& eng = *rig.engine;
+    eng.addTask("teleop", 0ns, [&](const engine::CycleContext&) { eng.post(engine::TeleopTwist{{0.2, 0.0}}); });
+    eng.start();
+    QTRY_VERIFY_WITH_TIMEOUT(eng.telemetry()->cycle > 5, 2000);
+    QVERIFY(eng.running());
+    const auto t0 = std::chrono::steady_clock::now();
+    eng.stop();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    QVERIFY2(ms < 100.0, qPrintable(QString::number(ms)));
+    QVERIFY(!eng.running());
+    const auto log = rig.base->entries();
+    QVERIFY(!log.empty());
+    QCOMPARE(log.back().cmd.v, 0.0);  // actuators zeroed on the way out
+    QCOMPARE(eng.telemetry()->commandedTwist.v, 0.0);
+  }
+
+  void shutdownCommandEndsLoop() {
+    engine::EngineConfig cfg;
+    Rig rig(cfg);
+    auto& eng = *rig.engine;
+    eng.addTask("quit", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle == 20) eng.post(engine::Shutdown{});
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QCOMPARE(eng.report().cycles, std::uint64_t(21));  // cycle 20 completes, then the loop ends
+  }
+
+  void telemetrySnapshotsAreImmutable() {
+    Rig rig(lockStep(0.5));
+    auto& eng = *rig.engine;
+    eng.start();
+    QTRY_VERIFY_WITH_TIMEOUT(!eng.running(), 5000);
+    eng.waitUntilStopped();
+    const auto held = eng.telemetry();
+    const auto cycle = held->cycle;
+    Rig rig2(lockStep(0.5));
+    rig2.engine->start();
+    rig2.engine->waitUntilStopped();
+    QCOMPARE(held->cycle, cycle);
+    QCOMPARE(eng.telemetry().get(), held.get());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestEngine)
+#include "test_engine.moc"

@@ -1,0 +1,1 @@
+visnav_qtest(test_kinematics SOURCES test_kinematics.cpp LIBS visnav::sim)
