@@ -64,9 +64,12 @@ nlohmann::json runEngineBench(const EngineBenchOptions& options) {
 std::vector<std::string> checkEngineBench(nlohmann::json& out) {
   std::vector<std::string> failed;
   const double sum = out["perspective_ms"].get<double>() + out["omni_ms"].get<double>();
-  const bool sumOk = sum <= 25.0 && out["frames"].get<int>() > 0;
+  const bool sumOk = sum <= 25.0 && out["frames"].get<int>() > 0 &&
+                     out["stop_reason"].get<std::string>().empty();
   const bool rateOk = out["both_cameras_hz"].get<double>() >= 30.0;
   out["checks"] = {{"perspective_plus_omni_ms_le_25", sumOk}, {"each_camera_ge_30hz_while_both", rateOk}};
+  if (!out["stop_reason"].get<std::string>().empty())
+    failed.push_back("the run stopped: " + out["stop_reason"].get<std::string>());
   if (!sumOk) failed.push_back("perspective_ms + omni_ms = " + std::to_string(sum) + " > 25");
   if (!rateOk) failed.push_back("both cameras at " + std::to_string(out["both_cameras_hz"].get<double>()) + " Hz < 30");
   return failed;

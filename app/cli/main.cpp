@@ -22,6 +22,7 @@ commands:
       --world FILE          world file (docs/world-format.md; default: resources/worlds/default.json)
       --seed N              seed of every random number (default 1)
       --json OUT            write the result as JSON (docs/cli.md)
+      --database FILE       operator database (default: $XDG_DATA_HOME/VisNav/visnav/visnav.db)
       --realtime            pace the engine by the wall clock instead of lock-step
       --no-render           kinematics only, no cameras
   bench engine [--json OUT] [--check] [--cycles N]

@@ -10,6 +10,7 @@
 #include "app_paths.h"
 #include "frame_digest.h"
 #include "visnav/engine/drive_script.h"
+#include "visnav/store/database.h"
 
 namespace visnav::app {
 
@@ -25,6 +26,10 @@ nlohmann::json runDemo(const DemoOptions& options) {
   const auto scriptFile = options.driveScript.empty() ? defaultDriveScript() : options.driveScript;
   const auto script = engine::DriveScript::load(scriptFile);
   const double end = script.duration() + options.settleSeconds;
+
+  // The operator's database is created on first start (docs/frames.md has no say here:
+  // store/default_path.h), and every run leaves an event in it.
+  auto db = store::Database::open(options.database.empty() ? store::defaultDatabasePath() : options.database);
 
   SimSessionOptions so = options.session;
   so.engine.stopAfter = hardware::fromSeconds(end);
@@ -74,11 +79,19 @@ nlohmann::json runDemo(const DemoOptions& options) {
   }
   out["last_frame_digest"] = digests;
   out["stop_reason"] = report.stopReason;
-  out["timing"] = {{"mean_cycle_ms", report.meanCycleMs},
-                   {"p99_cycle_ms", report.p99CycleMs},
-                   {"max_cycle_ms", report.maxCycleMs},
-                   {"wall_time_s", wallSeconds},
-                   {"render_platform", session.renderPlatform}};
+  out["mean_cycle_ms"] = report.meanCycleMs;
+  out["p99_cycle_ms"] = report.p99CycleMs;
+  out["max_cycle_ms"] = report.maxCycleMs;
+  out["wall_time_s"] = wallSeconds;
+  out["render_platform"] = session.renderPlatform;
+  out["database"] = db.path().string();
+
+  std::ostringstream note;
+  note << "demo " << out["drive_script"].get<std::string>() << ": " << report.cycles << " cycles, "
+       << out.value("distance_driven_m", 0.0) << " m driven"
+       << (report.stopReason.empty() ? "" : ", stopped: " + report.stopReason);
+  db.appendEvent(t->time.count(), report.stopReason.empty() ? store::EventLevel::Info : store::EventLevel::Warning,
+                 "demo", note.str());
   return out;
 }
 
@@ -104,11 +117,11 @@ std::string demoSummary(const nlohmann::json& r) {
       << r["odometry_error_m"].get<double>() << " m, collisions " << r["collisions"] << "\n";
   }
   s << "  frames rendered  " << r["frames_rendered"] << "\n";
-  const auto& tm = r["timing"];
-  s << "  engine cycle     mean " << tm["mean_cycle_ms"].get<double>() << " ms, p99 "
-    << tm["p99_cycle_ms"].get<double>() << " ms; wall time " << tm["wall_time_s"].get<double>() << " s\n";
-  if (!tm["render_platform"].get<std::string>().empty())
-    s << "  renderer         " << tm["render_platform"].get<std::string>() << "\n";
+  s << "  engine cycle     mean " << r["mean_cycle_ms"].get<double>() << " ms, p99 "
+    << r["p99_cycle_ms"].get<double>() << " ms; wall time " << r["wall_time_s"].get<double>() << " s\n";
+  if (!r["render_platform"].get<std::string>().empty())
+    s << "  renderer         " << r["render_platform"].get<std::string>() << "\n";
+  s << "  database         " << r["database"].get<std::string>() << "\n";
   if (!r["stop_reason"].get<std::string>().empty())
     s << "  STOPPED          " << r["stop_reason"].get<std::string>() << "\n";
   return s.str();

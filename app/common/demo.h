@@ -1,7 +1,7 @@
 #pragma once
 // The headless demo: drive the simulated robot through a drive script in the default (or a
-// given) world and report where it ended up. Everything outside "timing" is deterministic in
-// lock-step: two runs with the same inputs give identical JSON.
+// given) world and report where it ended up. In lock-step everything but the keys listed in
+// kDemoRunDependentKeys is deterministic: two runs with the same inputs give identical JSON.
 
 #include <atomic>
 #include <filesystem>
@@ -11,9 +11,14 @@
 
 namespace visnav::app {
 
+/// Keys of runDemo's JSON that depend on the machine and the run (timing, paths).
+inline constexpr const char* kDemoRunDependentKeys[] = {
+    "mean_cycle_ms", "p99_cycle_ms", "max_cycle_ms", "wall_time_s", "render_platform", "database"};
+
 struct DemoOptions {
   SimSessionOptions session;
   std::filesystem::path driveScript;  ///< empty = resources/scripts/default_drive.json
+  std::filesystem::path database;     ///< empty = store::defaultDatabasePath()
   double settleSeconds = 0.5;         ///< keep running after the script (dead-man stops it)
   /// Set from another thread (SIGINT): emergency stop and end the run within one cycle.
   const std::atomic<bool>* interrupted = nullptr;

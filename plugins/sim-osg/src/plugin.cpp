@@ -24,6 +24,10 @@ class SimProvider final : public hardware::DeviceProvider {
       sim_->setRenderer(renderer);
       cameras_.push_back(std::make_shared<SimCamera>(sim_, renderer, hardware::CameraKind::Perspective));
       cameras_.push_back(std::make_shared<SimCamera>(sim_, renderer, hardware::CameraKind::Omnidirectional));
+      // The first frame of each camera compiles the scene and uploads textures (hundreds of
+      // ms); do it here so no engine cycle waits for it past a device deadline.
+      renderer->renderPerspective(sim_->perspectiveCameraPose(hardware::Time(0)), world.robot.perspective);
+      renderer->renderOmni(sim_->omniViewpointPose(hardware::Time(0)), world.robot.omni);
     }
   }
   std::shared_ptr<hardware::MobileBase> mobileBase() override { return base_; }

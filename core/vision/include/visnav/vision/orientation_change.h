@@ -1,0 +1,31 @@
+#pragma once
+// Orientation change between matched augmented features and circular statistics over it.
+// Replaces the plain mean of eq. 5.1, which wraps at +-180 deg (docs/thesis-errata.md).
+
+#include <optional>
+#include <vector>
+
+#include "visnav/vision/augmented_feature.h"
+#include "visnav/vision/matcher.h"
+
+namespace visnav::vision {
+
+/// An angle in degrees wrapped to (-180, 180].
+double wrapDegrees(double deg);
+
+/// Per-match orientation change phi_query - phi_train in degrees, wrapped to (-180, 180]
+/// (eq. 5.1 fixed: per-match differences). With OpenCV's clockwise-positive phi, a camera
+/// rotation of +gamma about its optical axis (x towards y) changes every phi by -gamma... see
+/// docs/perception.md for the sign used by servoing.
+std::vector<double> orientationChanges(const FeatureSet& query, const FeatureSet& train,
+                                       const std::vector<FeatureMatch>& matches);
+
+/// Circular mean of angles in degrees, wrapped to (-180, 180]; nullopt for an empty input or
+/// when the angles cancel (resultant length below 1e-9): never NaN.
+std::optional<double> circularMeanDegrees(const std::vector<double>& deg);
+
+/// Circular median in degrees: the sample angle minimising the summed absolute wrapped
+/// deviation (robust to outliers); nullopt for an empty input.
+std::optional<double> circularMedianDegrees(const std::vector<double>& deg);
+
+}  // namespace visnav::vision

@@ -1,0 +1,49 @@
+#pragma once
+// Builds triangle meshes with normals and texture coordinates in the world frame W (y up).
+// Texture coordinates are in tiles: with tile_m > 0 a face of width w gets s in [0, w / tile_m]
+// (the texture repeats every tile_m metres); with tile_m == 0 the texture is stretched once.
+// Private to src/render.
+
+#include <osg/Array>
+#include <osg/Geometry>
+#include <osg/ref_ptr>
+
+#include <Eigen/Geometry>
+
+namespace visnav::simosg {
+
+class MeshBuilder {
+ public:
+  MeshBuilder();
+
+  /// A rectangle centred at `centre` spanned by the unit vectors s (texture s, to the right as
+  /// seen from the front) and t (texture t, up); its front (normal) is s x t.
+  void addRectangle(const Eigen::Vector3d& centre, const Eigen::Vector3d& s,
+                    const Eigen::Vector3d& t, double halfS, double halfT, double tile_m);
+
+  /// A closed box: centre, orientation (columns = box axes in W) and half extents along them.
+  /// The texture is upright and not mirrored on every side face as seen from outside.
+  void addBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
+              const Eigen::Vector3d& halfExtents, double tile_m);
+
+  /// An upright cylinder standing on `base` (side and top cap).
+  void addCylinder(const Eigen::Vector3d& base, double radius, double height, double tile_m,
+                   int segments = 32);
+
+  /// A flat disc facing `normal`.
+  void addDisc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double radius,
+               int segments = 24);
+
+  bool empty() const { return vertices_->empty(); }
+  /// The finished geometry (the builder must not be used afterwards).
+  osg::ref_ptr<osg::Geometry> build();
+
+ private:
+  void addVertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double s, double t);
+
+  osg::ref_ptr<osg::Vec3Array> vertices_;
+  osg::ref_ptr<osg::Vec3Array> normals_;
+  osg::ref_ptr<osg::Vec2Array> texCoords_;
+};
+
+}  // namespace visnav::simosg
