@@ -10,11 +10,12 @@
 namespace visnav::cli {
 
 int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
-  const CliArgs a(args, {"drive-script", "world", "seed", "json", "database"}, {"realtime", "no-render"});
+  const CliArgs a(args, {"drive-script", "world", "seed", "json", "database", "snapshot"}, {"realtime", "no-render"});
   app::DemoOptions o;
   if (auto v = a.value("drive-script")) o.driveScript = *v;
   if (auto v = a.value("world")) o.session.world = *v;
   if (auto v = a.value("database")) o.database = *v;
+  if (auto v = a.value("snapshot")) o.snapshotDir = *v;
   o.session.seed = a.unsignedValue("seed", 1);
   o.session.realtime = a.flag("realtime");
   o.session.render = !a.flag("no-render");

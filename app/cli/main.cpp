@@ -23,6 +23,7 @@ commands:
       --seed N              seed of every random number (default 1)
       --json OUT            write the result as JSON (docs/cli.md)
       --database FILE       operator database (default: $XDG_DATA_HOME/VisNav/visnav/visnav.db)
+      --snapshot DIR        save the last image of each camera as DIR/<camera>.png
       --realtime            pace the engine by the wall clock instead of lock-step
       --no-render           kinematics only, no cameras
   bench engine [--json OUT] [--check] [--cycles N]

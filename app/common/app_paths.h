@@ -7,7 +7,6 @@
 
 namespace visnav::app {
 
-std::filesystem::path executableDir();
 std::filesystem::path resourceDir();
 std::filesystem::path defaultWorldFile();
 std::filesystem::path defaultDriveScript();

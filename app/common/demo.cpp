@@ -7,6 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "app_paths.h"
 #include "frame_digest.h"
 #include "visnav/engine/drive_script.h"
@@ -78,6 +80,14 @@ nlohmann::json runDemo(const DemoOptions& options) {
     if (!f.frame.image.empty()) digests[f.camera] = frameDigest(f.frame.image);
   }
   out["last_frame_digest"] = digests;
+  if (!options.snapshotDir.empty()) {
+    std::filesystem::create_directories(options.snapshotDir);
+    for (const auto& f : t->frames) {
+      const auto file = options.snapshotDir / (f.camera + ".png");
+      if (!f.frame.image.empty() && !cv::imwrite(file.string(), f.frame.image))
+        throw std::runtime_error(file.string() + ": cannot be written");
+    }
+  }
   out["stop_reason"] = report.stopReason;
   out["mean_cycle_ms"] = report.meanCycleMs;
   out["p99_cycle_ms"] = report.p99CycleMs;

@@ -19,6 +19,7 @@ struct DemoOptions {
   SimSessionOptions session;
   std::filesystem::path driveScript;  ///< empty = resources/scripts/default_drive.json
   std::filesystem::path database;     ///< empty = store::defaultDatabasePath()
+  std::filesystem::path snapshotDir;  ///< when set, the last frame of each camera is saved here
   double settleSeconds = 0.5;         ///< keep running after the script (dead-man stops it)
   /// Set from another thread (SIGINT): emergency stop and end the run within one cycle.
   const std::atomic<bool>* interrupted = nullptr;

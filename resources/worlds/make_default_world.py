@@ -168,11 +168,11 @@ DOCK = {"centre": [round(HALF_WIDTH + ROOM - THICK / 2 - 0.15, 3), 16.0], "yaw_d
         "markers": [[-0.2, 0.15], [0.2, 0.15], [-0.2, -0.15], [0.2, -0.12]],
         "material": [0.9, 0.9, 0.9]}
 
-LIGHTS = ([{"name": "corridor %d" % i, "position": [0.0, 2.5, z], "intensity": 0.7}
+LIGHTS = ([{"name": "corridor %d" % i, "position": [0.0, 2.5, z], "intensity": 0.32}
            for i, z in enumerate((4.0, 12.0, 20.0, 28.0, 36.0))]
-          + [{"name": "dock room", "position": [3.2, 2.5, 16.0], "intensity": 0.6},
+          + [{"name": "dock room", "position": [3.2, 2.5, 16.0], "intensity": 0.5},
              {"name": "room 0", "position": [3.2, 2.5, 2.0], "colour": [1.0, 0.95, 0.85],
-              "intensity": 0.5}])
+              "intensity": 0.45}])
 
 ROBOT = {
     "start": {"x": 0.0, "z": 0.0, "heading_deg": 0.0},

@@ -1,7 +1,6 @@
 #include "visnav/hardware/plugin_registry.h"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -9,6 +8,7 @@
 #include <sstream>
 
 #include "visnav/hardware/plugin_abi.h"
+#include "visnav/hardware/process_paths.h"
 
 namespace visnav::hardware {
 
@@ -82,13 +82,6 @@ PluginInfo readManifest(const Library& lib, const fs::path& file) {
   info.settingsSchema = m->settingsSchema ? m->settingsSchema : "{}";
   if (info.name.empty()) throw PluginError("plugin " + file.string() + ": manifest has no name");
   return info;
-}
-
-fs::path executableDir() {
-  std::array<char, 4096> buf{};
-  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
-  if (n <= 0) return fs::current_path();
-  return fs::path(std::string(buf.data(), static_cast<size_t>(n))).parent_path();
 }
 
 }  // namespace
