@@ -26,7 +26,7 @@ void FboCamera::setSize(int width, int height) {
   camera->setRenderOrder(osg::Camera::PRE_RENDER);
   camera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
   camera->setViewport(0, 0, width, height);
-  camera->setClearColor(osg::Vec4(0, 0, 0, 1));
+  camera->setClearColor(clearColour_);
   camera->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // Each setter below also stops inheriting that setting from the parent camera.
   camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -42,6 +42,16 @@ void FboCamera::setSize(int width, int height) {
   slot_->removeChildren(0, slot_->getNumChildren());
   slot_->addChild(camera.get());
   camera_ = camera;
+}
+
+void FboCamera::setCullMask(osg::Node::NodeMask cullMask) {
+  cullMask_ = cullMask;
+  if (camera_) camera_->setCullMask(cullMask);
+}
+
+void FboCamera::setClearColor(const osg::Vec4& colour) {
+  clearColour_ = colour;
+  if (camera_) camera_->setClearColor(colour);
 }
 
 void FboCamera::setView(const osg::Matrixd& view, const osg::Matrixd& projection) {

@@ -24,6 +24,10 @@ class FboCamera {
   osg::Group* slot() const { return slot_.get(); }
   /// Set the image size; the OSG camera and its FBO are re-created only when it changes.
   void setSize(int width, int height);
+  /// Change which nodes are drawn (node_masks.h); kept across resizes.
+  void setCullMask(osg::Node::NodeMask cullMask);
+  /// Background colour (RGBA, 0..1; black by default); kept across resizes.
+  void setClearColor(const osg::Vec4& colour);
   /// GL view and projection matrices (OSG row-vector convention).
   void setView(const osg::Matrixd& view, const osg::Matrixd& projection);
   /// The last rendered image, bottom row first, BGR8; a view of the camera's buffer valid until
@@ -36,6 +40,7 @@ class FboCamera {
  private:
   osg::ref_ptr<osg::Node> scene_;
   osg::Node::NodeMask cullMask_;
+  osg::Vec4 clearColour_{0, 0, 0, 1};
   osg::ref_ptr<osg::Group> slot_;
   osg::ref_ptr<osg::Camera> camera_;
   osg::ref_ptr<osg::Image> image_;

@@ -10,6 +10,7 @@
 #include "omni_renderer.h"
 #include "perspective_renderer.h"
 #include "render_thread.h"
+#include "scene_view_renderer.h"
 #include "scene_viewer.h"
 #include "world_scene.h"
 
@@ -25,13 +26,15 @@ struct RenderState {
   SceneViewer viewer;
   PerspectiveRenderer perspective;
   OmniRenderer omni;
+  SceneViewRenderer sceneView;
 
   explicit RenderState(const sim::World& world)
       : gl(createGlContext()),
         scene(world),
         viewer(gl->graphicsContext()),
         perspective(viewer, scene.root()),
-        omni(viewer, scene.root()) {}
+        omni(viewer, scene.root()),
+        sceneView(viewer, scene.root(), world) {}
 };
 
 class OsgRenderService final : public sim::RenderBackend {
@@ -67,7 +70,27 @@ class OsgRenderService final : public sim::RenderBackend {
   }
 
   void setRobotPose(const geometry::RobotPose& wMr) override {
-    thread_.call([&] { state_->scene.setRobotPose(wMr); });
+    thread_.call([&] {
+      state_->scene.setRobotPose(wMr);
+      state_->sceneView.setRobotPose(wMr);
+    });
+  }
+
+  void setPanTiltCameraPose(const Eigen::Isometry3d& wMc,
+                            const geometry::CameraIntrinsics& k) override {
+    thread_.call([&] { state_->sceneView.setPanTiltCamera(wMc, k); });
+  }
+
+  cv::Mat renderSceneView(const Eigen::Isometry3d& wMv, const geometry::CameraIntrinsics& view,
+                          const sim::SceneViewOptions& options) override {
+    return thread_.call([&] {
+      return timed(sceneViewStats_, [&] { return state_->sceneView.render(wMv, view, options); });
+    });
+  }
+
+  sim::RenderStats sceneViewStats() const override {
+    std::lock_guard lock(statsMutex_);
+    return sceneViewStats_;
   }
 
   sim::RenderStats perspectiveStats() const override {
@@ -95,7 +118,7 @@ class OsgRenderService final : public sim::RenderBackend {
   }
 
   mutable std::mutex statsMutex_;
-  sim::RenderStats perspectiveStats_, omniStats_;
+  sim::RenderStats perspectiveStats_, omniStats_, sceneViewStats_;
   std::string platform_;
   std::unique_ptr<RenderState> state_;  // touched on the render thread only
   RenderThread thread_;                 // last: joined before the members above go

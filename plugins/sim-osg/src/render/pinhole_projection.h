@@ -14,14 +14,15 @@ namespace visnav::simosg {
 constexpr double kNear_m = 0.05;
 constexpr double kFar_m = 100.0;
 
-inline osg::Matrixd pinholeProjection(const geometry::CameraIntrinsics& k) {
-  // At depth kNear_m the image spans x/z in [(-0.5 - cx)/fx, (W - 0.5 - cx)/fx]; GL's y is up,
+inline osg::Matrixd pinholeProjection(const geometry::CameraIntrinsics& k, double near_m = kNear_m,
+                                      double far_m = kFar_m) {
+  // At depth near_m the image spans x/z in [(-0.5 - cx)/fx, (W - 0.5 - cx)/fx]; GL's y is up,
   // so the top edge (v = -0.5) is y/z = (cy + 0.5)/fy.
-  const double left = kNear_m * (-0.5 - k.cx) / k.fx;
-  const double right = kNear_m * (k.width - 0.5 - k.cx) / k.fx;
-  const double top = kNear_m * (k.cy + 0.5) / k.fy;
-  const double bottom = -kNear_m * (k.height - 0.5 - k.cy) / k.fy;
-  return osg::Matrixd::frustum(left, right, bottom, top, kNear_m, kFar_m);
+  const double left = near_m * (-0.5 - k.cx) / k.fx;
+  const double right = near_m * (k.width - 0.5 - k.cx) / k.fx;
+  const double top = near_m * (k.cy + 0.5) / k.fy;
+  const double bottom = -near_m * (k.height - 0.5 - k.cy) / k.fy;
+  return osg::Matrixd::frustum(left, right, bottom, top, near_m, far_m);
 }
 
 }  // namespace visnav::simosg

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "mesh_builder.h"
+#include "node_masks.h"
 
 namespace visnav::simosg {
 
@@ -17,6 +18,9 @@ constexpr double kMarkerGap_m = 0.002;  // docking markers in front of the stati
 constexpr double kDoorLeaf_m = 0.04;    // door leaf thickness
 constexpr double kFramePost_m = 0.06;   // door frame post width and lintel height
 constexpr double kFrameDepth_m = 0.14;  // door frame depth across the wall
+// The posts reach this far into the doorway and an open leaf stands this far off its post, so
+// no face of a post is coplanar with the wall's end or the leaf (z-fighting from afar).
+constexpr double kFrameInset_m = 0.002;
 const Eigen::Vector3d kUp(0, 1, 0);
 
 Eigen::Vector3d floor3(const Eigen::Vector2d& xz, double y = 0.0) {
@@ -46,12 +50,13 @@ Eigen::Matrix3d yawAxes(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
 }
 
-void addMesh(osg::Group& parent, MeshBuilder& mesh, osg::ref_ptr<osg::StateSet> state) {
-  if (mesh.empty()) return;
+osg::Node* addMesh(osg::Group& parent, MeshBuilder& mesh, osg::ref_ptr<osg::StateSet> state) {
+  if (mesh.empty()) return nullptr;
   osg::ref_ptr<osg::Geode> geode = new osg::Geode;
   geode->addDrawable(mesh.build().get());
   geode->setStateSet(state.get());
   parent.addChild(geode.get());
+  return geode.get();
 }
 
 void addFloorAndCeiling(const sim::World& world, MaterialLibrary& materials, osg::Group& parent) {
@@ -72,7 +77,9 @@ void addFloorAndCeiling(const sim::World& world, MaterialLibrary& materials, osg
   ceiling.addRectangle(floor3(centre, world.ceilingHeight), x, z, half.x(), half.y(),
                        world.ceiling.textureTile_m);
   addMesh(parent, floor, materials.stateSet(world.floor));
-  addMesh(parent, ceiling, materials.stateSet(world.ceiling));
+  // The operator's 3D view drops the ceiling when looking from above (node_masks.h).
+  if (osg::Node* node = addMesh(parent, ceiling, materials.stateSet(world.ceiling)))
+    node->setNodeMask(kCeilingNodeMask);
 }
 
 void addWall(const sim::Wall& wall, MaterialLibrary& materials, osg::Group& parent) {
@@ -118,7 +125,8 @@ void addDoor(const sim::Door& door, const std::vector<sim::Wall>& walls, Materia
   if (door.open) {
     // Swung 90 deg about the hinge at a into the normal side: the leaf runs from a along n.
     const Segment swung(door.a, door.a + Eigen::Vector2d(s.n.x(), s.n.z()));
-    const Eigen::Vector3d hinge = floor3(door.a, 0.5 * door.height) + 0.5 * kDoorLeaf_m * s.d;
+    const Eigen::Vector3d hinge =
+        floor3(door.a, 0.5 * door.height) + (0.5 * kDoorLeaf_m + 2 * kFrameInset_m) * s.d;
     leaf.addBox(hinge + 0.5 * s.length * s.n, swung.axes(), half, door.material.textureTile_m);
   } else {
     leaf.addBox(floor3(0.5 * (door.a + door.b), 0.5 * door.height), s.axes(), half,
@@ -129,9 +137,10 @@ void addDoor(const sim::Door& door, const std::vector<sim::Wall>& walls, Materia
   MeshBuilder frame;
   const double postHeight = door.height + kFramePost_m;
   const Eigen::Vector3d postHalf(0.5 * kFramePost_m, 0.5 * postHeight, 0.5 * kFrameDepth_m);
-  frame.addBox(floor3(door.a, 0.5 * postHeight) - 0.5 * kFramePost_m * s.d, s.axes(), postHalf,
+  const double postOffset = 0.5 * kFramePost_m - kFrameInset_m;  // post centre outside a, b
+  frame.addBox(floor3(door.a, 0.5 * postHeight) - postOffset * s.d, s.axes(), postHalf,
                door.frame.textureTile_m);
-  frame.addBox(floor3(door.b, 0.5 * postHeight) + 0.5 * kFramePost_m * s.d, s.axes(), postHalf,
+  frame.addBox(floor3(door.b, 0.5 * postHeight) + postOffset * s.d, s.axes(), postHalf,
                door.frame.textureTile_m);
   frame.addBox(floor3(0.5 * (door.a + door.b), door.height + 0.5 * kFramePost_m), s.axes(),
                {0.5 * s.length + kFramePost_m, 0.5 * kFramePost_m, 0.5 * kFrameDepth_m},

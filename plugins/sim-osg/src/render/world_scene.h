@@ -11,14 +11,12 @@
 
 #include <vector>
 
+#include "node_masks.h"  // robot cameras cull with kCameraVisibleMask: no robot body
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/sim/world.h"
 
 namespace visnav::simosg {
 
-/// Node masks: robot cameras cull with kCameraVisibleMask and so never see the robot body.
-constexpr osg::Node::NodeMask kCameraVisibleMask = 0x1;
-constexpr osg::Node::NodeMask kOperatorOnlyMask = 0x2;
 /// Fixed-function GL has 8 lights; further World::lights are ignored (with a warning).
 constexpr std::size_t kMaxLights = 8;
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "visnav/geometry/camera_intrinsics.h"
@@ -15,6 +16,13 @@ namespace visnav::sim {
 struct RenderStats {
   double lastMs = 0.0;
   std::uint64_t frames = 0;
+};
+
+/// What the operator's 3D view draws besides the world.
+struct SceneViewOptions {
+  bool showRobot = true;
+  bool showFrusta = true;      ///< the pan-tilt camera's viewing frustum and the omni ring
+  double frustumDepth = 1.5;   ///< m
 };
 
 class RenderBackend {
@@ -34,6 +42,24 @@ class RenderBackend {
   virtual void setLight(std::size_t index, const Light& light) = 0;
   /// Where the robot body is drawn (for the operator's 3D view; cameras never see it).
   virtual void setRobotPose(const geometry::RobotPose& wMr) = 0;
+  /// Where the robot's pan-tilt camera is (wMc) and its intrinsics, for the frustum the 3D view
+  /// draws. The simulated camera device updates it with every frame it grabs.
+  virtual void setPanTiltCameraPose(const Eigen::Isometry3d& wMc,
+                                    const geometry::CameraIntrinsics& k) {
+    (void)wMc;
+    (void)k;
+  }
+  /// The operator's 3D view: the scene seen from a free viewpoint wMv (OpenCV camera frame)
+  /// with `view`'s size and focal length, BGR8. Renderers without a 3D view throw
+  /// std::logic_error.
+  virtual cv::Mat renderSceneView(const Eigen::Isometry3d& wMv, const geometry::CameraIntrinsics& view,
+                                  const SceneViewOptions& options) {
+    (void)wMv;
+    (void)view;
+    (void)options;
+    throw std::logic_error("this renderer has no operator 3D view");
+  }
+  virtual RenderStats sceneViewStats() const { return {}; }
   /// Median-free running stats of the last render of each kind.
   virtual RenderStats perspectiveStats() const = 0;
   virtual RenderStats omniStats() const = 0;
