@@ -18,14 +18,19 @@ ExtractorKind parseExtractorKind(const std::string& name) {
 
 std::string toString(ExtractorKind kind) {
   switch (kind) {
-    case ExtractorKind::Sift: return "sift";
-    case ExtractorKind::Orb: return "orb";
-    case ExtractorKind::Akaze: return "akaze";
+    case ExtractorKind::Sift:
+      return "sift";
+    case ExtractorKind::Orb:
+      return "orb";
+    case ExtractorKind::Akaze:
+      return "akaze";
   }
   return "unknown";
 }
 
-bool isBinaryDescriptor(ExtractorKind kind) { return kind != ExtractorKind::Sift; }
+bool isBinaryDescriptor(ExtractorKind kind) {
+  return kind != ExtractorKind::Sift;
+}
 
 AugmentedFeature AugmentedFeature::fromKeyPoint(const cv::KeyPoint& k) {
   AugmentedFeature f;
@@ -50,7 +55,8 @@ FeatureSet FeatureSet::subset(const std::vector<int>& indices) const {
     out.descriptors.create(static_cast<int>(indices.size()), descriptors.cols, descriptors.type());
   for (std::size_t r = 0; r < indices.size(); ++r) {
     out.features.push_back(features.at(static_cast<std::size_t>(indices[r])));
-    if (!descriptors.empty()) descriptors.row(indices[r]).copyTo(out.descriptors.row(static_cast<int>(r)));
+    if (!descriptors.empty())
+      descriptors.row(indices[r]).copyTo(out.descriptors.row(static_cast<int>(r)));
   }
   return out;
 }

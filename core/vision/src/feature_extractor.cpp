@@ -41,7 +41,8 @@ FeatureSet FeatureExtractor::extract(const cv::Mat& image, const cv::Mat& mask) 
   out.kind = settings_.kind;
   if (settings_.kind == ExtractorKind::Akaze) {
     impl_->detector->detect(grey, keypoints, mask);
-    if (settings_.maxFeatures > 0) cv::KeyPointsFilter::retainBest(keypoints, settings_.maxFeatures);
+    if (settings_.maxFeatures > 0)
+      cv::KeyPointsFilter::retainBest(keypoints, settings_.maxFeatures);
     if (!keypoints.empty()) impl_->detector->compute(grey, keypoints, out.descriptors);
   } else {
     impl_->detector->detectAndCompute(grey, mask, keypoints, out.descriptors);

@@ -8,7 +8,9 @@
 namespace visnav::vision {
 
 namespace {
-std::string sizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+std::string sizeText(cv::Size s) {
+  return std::to_string(s.width) + "x" + std::to_string(s.height);
+}
 }  // namespace
 
 void requireImage(const char* who, const cv::Mat& image, cv::Size expected) {

@@ -10,7 +10,9 @@ namespace visnav::vision {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-int normFor(ExtractorKind kind) { return isBinaryDescriptor(kind) ? cv::NORM_HAMMING : cv::NORM_L2; }
+int normFor(ExtractorKind kind) {
+  return isBinaryDescriptor(kind) ? cv::NORM_HAMMING : cv::NORM_L2;
+}
 }  // namespace
 
 std::vector<FeatureMatch> Matcher::match(const FeatureSet& query, const FeatureSet& train) const {
@@ -32,7 +34,8 @@ std::vector<FeatureMatch> Matcher::match(const FeatureSet& query, const FeatureS
   }
   for (const auto& k : knn) {
     if (k.empty()) continue;
-    FeatureMatch m{k[0].queryIdx, k[0].trainIdx, k[0].distance, k.size() > 1 ? k[1].distance : kInf};
+    FeatureMatch m{k[0].queryIdx, k[0].trainIdx, k[0].distance,
+                   k.size() > 1 ? k[1].distance : kInf};
     if (settings_.ratio < 1.0 && !(m.distance < settings_.ratio * m.secondDistance)) continue;
     if (settings_.crossCheck && backBest[static_cast<std::size_t>(m.train)] != m.query) continue;
     out.push_back(m);

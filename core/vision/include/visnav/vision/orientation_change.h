@@ -14,9 +14,9 @@ namespace visnav::vision {
 double wrapDegrees(double deg);
 
 /// Per-match orientation change phi_query - phi_train in degrees, wrapped to (-180, 180]
-/// (eq. 5.1 fixed: per-match differences). With OpenCV's clockwise-positive phi, a camera
-/// rotation of +gamma about its optical axis (x towards y) changes every phi by -gamma... see
-/// docs/perception.md for the sign used by servoing.
+/// (eq. 5.1 fixed: per-match differences). phi is OpenCV's clockwise-positive angle, so a
+/// camera rotation of +gamma about its optical axis (from its x towards its y axis) turns the
+/// image content by -gamma and every change is about -gamma (docs/perception.md).
 std::vector<double> orientationChanges(const FeatureSet& query, const FeatureSet& train,
                                        const std::vector<FeatureMatch>& matches);
 
