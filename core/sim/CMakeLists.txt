@@ -3,4 +3,5 @@
 file(GLOB _src CONFIGURE_DEPENDS src/*.cpp)
 visnav_core_module(sim SOURCES ${_src}
   PUBLIC_DEPS visnav::geometry visnav::hardware Eigen3::Eigen opencv_core
+              visnav::vision visnav::servo  # projected-feature camera, servo episodes
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
