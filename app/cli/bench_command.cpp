@@ -1,15 +1,18 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app_paths.h"
 #include "commands.h"
 #include "engine_bench.h"
+#include "map_bench.h"
+#include "perception_bench.h"
 
 namespace visnav::cli {
 
 int benchCommand(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("bench: name a suite (engine)");
+  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map)");
   const std::string suite = args[0];
-  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed"}, {"check"});
+  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes"}, {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
   if (suite == "engine") {
@@ -18,8 +21,23 @@ int benchCommand(const std::vector<std::string>& args) {
     o.seed = a.unsignedValue("seed", 1);
     out = bench::runEngineBench(o);
     failed = bench::checkEngineBench(out);
+  } else if (suite == "perception") {
+    bench::PerceptionBenchOptions o;
+    o.textureDir = app::resourceDir() / "textures";
+    o.repetitions = static_cast<int>(a.unsignedValue("repetitions", 30));
+    o.maxFeatures = static_cast<int>(a.unsignedValue("features", 1000));
+    out = bench::runPerceptionBench(o);
+    failed = bench::checkPerceptionBench(out);
+  } else if (suite == "map") {
+    bench::MapBenchOptions o;
+    o.seed = a.unsignedValue("seed", 1);
+    o.kills = static_cast<int>(a.unsignedValue("kills", 20));
+    const auto maxNodes = a.unsignedValue("max-nodes", 10000);
+    std::erase_if(o.nodeCounts, [&](int n) { return static_cast<std::uint64_t>(n) > maxNodes; });
+    out = bench::runMapBench(o);
+    failed = bench::checkMapBench(out);
   } else {
-    throw UsageError("bench: unknown suite '" + suite + "' (known: engine)");
+    throw UsageError("bench: unknown suite '" + suite + "' (known: engine, perception, map)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

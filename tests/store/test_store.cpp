@@ -90,8 +90,15 @@ std::string pragmaText(const Database& db, const char* pragma) {
   return st.step() ? st.columnText(0) : std::string();
 }
 
-std::vector<Migration> withSteps(std::vector<Migration> extra) {
+/// Schema 1 of this build alone: the migration tests below run on top of it.
+std::vector<Migration> schemaV1() {
   auto steps = schemaMigrations();
+  steps.resize(1);
+  return steps;
+}
+
+std::vector<Migration> withSteps(std::vector<Migration> extra) {
+  auto steps = schemaV1();
   for (auto& m : extra) steps.push_back(std::move(m));
   return steps;
 }
@@ -154,7 +161,7 @@ class TestStore : public QObject {
              static_cast<long long>(Database::kApplicationId));
     QCOMPARE(Database::kApplicationId, 0x56534E56);  // 'VSNV'
     QCOMPARE(db.schemaVersion(), currentSchemaVersion());
-    QCOMPARE(currentSchemaVersion(), 1);
+    QCOMPARE(currentSchemaVersion(), 2);
     QVERIFY(db.meta("created_by").value_or("").starts_with("VisNav "));
     const QString createdAt = QString::fromStdString(db.meta("created_at").value_or(""));
     QVERIFY2(QRegularExpression(R"(^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z$)")
@@ -308,7 +315,7 @@ class TestStore : public QObject {
   void migrationBacksUpThenMigrates() {
     const QString path = file("old.db");
     {
-      auto db = Database::open(p(path));
+      auto db = Database::open(p(path), OpenMode::CreateIfMissing, schemaV1());
       db.appendEvent(7, EventLevel::Info, "engine", "before the upgrade");
     }
     const auto steps = withSteps({
@@ -340,7 +347,7 @@ class TestStore : public QObject {
     QVERIFY(!QFile::exists(path + ".v3.bak"));
     QCOMPARE(schemaOf(Database::open(p(file("fresh3.db")), OpenMode::CreateIfMissing, steps)),
              migratedSchema);
-    // This build (schema 1) refuses the migrated file.
+    // This build (schema 2) refuses the migrated file.
     QVERIFY(refusedUnmodified(path).contains("schema 3"));
 
     // Migrating from v1 again never overwrites the first backup.
@@ -353,7 +360,7 @@ class TestStore : public QObject {
   void failingMigrationLeavesOldVersion() {
     const QString path = file("fail.db");
     {
-      auto db = Database::open(p(path));
+      auto db = Database::open(p(path), OpenMode::CreateIfMissing, schemaV1());
       db.appendEvent(1, EventLevel::Info, "engine", "precious");
     }
     const auto steps = withSteps({
@@ -365,7 +372,7 @@ class TestStore : public QObject {
                  message.contains("no_such_table") && message.contains("left at schema 1"),
              qPrintable(message));
     QVERIFY(QFile::exists(path + ".v1.bak"));
-    auto db = Database::open(p(path), OpenMode::MustExist);
+    auto db = Database::open(p(path), OpenMode::MustExist, schemaV1());
     QCOMPARE(db.schemaVersion(), 1);
     const auto events = db.events(10);
     QCOMPARE(events.size(), std::size_t(1));
@@ -384,7 +391,7 @@ class TestStore : public QObject {
     QVERIFY(!QFile::exists(path));
     QVERIFY(!QFile::exists(path + "-wal"));
     // A malformed migration list is a programming error, reported before touching anything.
-    std::vector<Migration> gap = schemaMigrations();
+    std::vector<Migration> gap = schemaV1();
     gap.push_back({3, "skips 2", "SELECT 1"});
     QVERIFY(storeErrorOf([&] {
               Database::open(p(path), OpenMode::CreateIfMissing, gap);

@@ -85,6 +85,15 @@ Database Database::open(const fs::path& path, OpenMode mode,
   detail::Connection db(raw);
   try {
     if (rc != SQLITE_OK) detail::throwSqlite(db.get(), "cannot open the file for writing");
+    // SQLite falls back to read-only when the file cannot be opened for writing; VisNav writes
+    // (WAL, migrations, captures), so refuse before anything touches the file.
+    if (sqlite3_db_readonly(db.get(), "main") == 1) {
+      throw StoreError(dbName(file) +
+                           " is read-only (no write permission, an immutable file or a read-only "
+                           "file system); it was left untouched. Make it writable or copy it "
+                           "somewhere writable",
+                       SQLITE_READONLY);
+    }
     configure(db.get());
     if (found == Found::Existing) {
       // Checked again on this connection: the file may have changed since the probe.

@@ -27,7 +27,111 @@ CREATE TABLE events(
   message TEXT NOT NULL
 );
 )sql"},
-      // {2, "...", R"sql( ... )sql"},
+      {2, "topological maps: nodes, views, features, edges, object sets, missions", R"sql(
+CREATE TABLE maps(
+  id         INTEGER PRIMARY KEY,
+  name       TEXT NOT NULL UNIQUE CHECK(length(name) > 0),
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  notes      TEXT NOT NULL DEFAULT ''
+);
+CREATE TABLE nodes(
+  id            INTEGER PRIMARY KEY,
+  map_id        INTEGER NOT NULL REFERENCES maps(id) ON DELETE CASCADE,
+  type          TEXT NOT NULL CHECK(type IN ('room', 'door', 'corridor')),
+  name          TEXT NOT NULL DEFAULT '',
+  odom_x        REAL NOT NULL,
+  odom_z        REAL NOT NULL,
+  odom_theta    REAL NOT NULL,
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  damaged       INTEGER NOT NULL DEFAULT 0 CHECK(damaged IN (0, 1)),
+  damage_reason TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX nodes_by_map ON nodes(map_id);
+CREATE TABLE object_sets(
+  id         INTEGER PRIMARY KEY,
+  map_id     INTEGER REFERENCES maps(id) ON DELETE CASCADE,
+  name       TEXT NOT NULL CHECK(length(name) > 0),
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+CREATE INDEX object_sets_by_map ON object_sets(map_id);
+CREATE TABLE views(
+  id            INTEGER PRIMARY KEY,
+  node_id       INTEGER REFERENCES nodes(id) ON DELETE CASCADE,
+  object_set_id INTEGER REFERENCES object_sets(id) ON DELETE CASCADE,
+  camera        TEXT NOT NULL CHECK(camera IN ('omni', 'mono')),
+  pan           REAL NOT NULL DEFAULT 0,
+  tilt          REAL NOT NULL DEFAULT 0,
+  fx            REAL NOT NULL,
+  fy            REAL NOT NULL,
+  cx            REAL NOT NULL,
+  cy            REAL NOT NULL,
+  width         INTEGER NOT NULL CHECK(width > 0),
+  height        INTEGER NOT NULL CHECK(height > 0),
+  distortion    TEXT NOT NULL DEFAULT '[]'
+                CHECK(json_valid(distortion) AND json_type(distortion) = 'array'),
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  image_format  TEXT NOT NULL CHECK(image_format IN ('none', 'png', 'jpeg')),
+  image         BLOB,
+  CHECK((node_id IS NULL) <> (object_set_id IS NULL)),
+  CHECK((image_format = 'none') = (image IS NULL))
+);
+CREATE INDEX views_by_node ON views(node_id) WHERE node_id IS NOT NULL;
+CREATE INDEX views_by_object_set ON views(object_set_id) WHERE object_set_id IS NOT NULL;
+CREATE TABLE features(
+  view_id           INTEGER PRIMARY KEY REFERENCES views(id) ON DELETE CASCADE,
+  count             INTEGER NOT NULL CHECK(count >= 0),
+  extractor         TEXT NOT NULL,
+  descriptor_type   TEXT NOT NULL CHECK(descriptor_type IN ('u8', 'f32')),
+  descriptor_cols   INTEGER NOT NULL CHECK(descriptor_cols >= 0),
+  keypoints         BLOB NOT NULL,
+  descriptors       BLOB NOT NULL,
+  keypoints_crc32   INTEGER NOT NULL,
+  descriptors_crc32 INTEGER NOT NULL
+);
+CREATE TABLE edges(
+  id             INTEGER PRIMARY KEY,
+  map_id         INTEGER NOT NULL REFERENCES maps(id) ON DELETE CASCADE,
+  from_node      INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  to_node        INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  type           TEXT NOT NULL CHECK(type IN ('corridor', 'door', 'open_space')),
+  behaviours     TEXT NOT NULL DEFAULT '[]'
+                 CHECK(json_valid(behaviours) AND json_type(behaviours) = 'array'),
+  failure_policy TEXT NOT NULL DEFAULT '{"kind":"replan"}'
+                 CHECK(json_valid(failure_policy) AND json_extract(failure_policy, '$.kind')
+                       IN ('retry', 'wait', 'replan', 'abort')),
+  cost           REAL NOT NULL DEFAULT 1 CHECK(cost >= 0),
+  created_at     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  UNIQUE(from_node, to_node),
+  CHECK(from_node <> to_node)
+);
+CREATE INDEX edges_by_map ON edges(map_id);
+CREATE INDEX edges_by_to_node ON edges(to_node);
+CREATE TRIGGER edges_stay_in_their_map BEFORE INSERT ON edges
+WHEN (SELECT map_id FROM nodes WHERE id = NEW.from_node) IS NOT NEW.map_id
+  OR (SELECT map_id FROM nodes WHERE id = NEW.to_node) IS NOT NEW.map_id
+BEGIN
+  SELECT RAISE(ABORT, 'an edge joins two nodes of its own map');
+END;
+CREATE TABLE missions(
+  id         INTEGER PRIMARY KEY,
+  map_id     INTEGER NOT NULL REFERENCES maps(id) ON DELETE CASCADE,
+  name       TEXT NOT NULL CHECK(length(name) > 0),
+  goal_node  INTEGER REFERENCES nodes(id) ON DELETE SET NULL,
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  UNIQUE(map_id, name)
+);
+CREATE INDEX missions_by_goal ON missions(goal_node);
+CREATE TABLE mission_runs(
+  id         INTEGER PRIMARY KEY,
+  mission_id INTEGER NOT NULL REFERENCES missions(id) ON DELETE CASCADE,
+  started_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  ended_at   TEXT,
+  outcome    TEXT CHECK(outcome IS NULL OR outcome IN ('succeeded', 'failed', 'aborted')),
+  log        TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX mission_runs_by_mission ON mission_runs(mission_id);
+)sql"},
+      // {3, "...", R"sql( ... )sql"},
   };
 }
 

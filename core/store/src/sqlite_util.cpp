@@ -11,12 +11,13 @@ std::string fileOf(sqlite3* db) {
 
 void throwSqlite(sqlite3* db, std::string_view what) {
   std::string message = "VisNav database " + fileOf(db) + ": " + std::string(what);
+  const int code = db ? sqlite3_extended_errcode(db) : 0;
   if (db) {
     message += ": ";
     message += sqlite3_errmsg(db);
     message += " (SQLite error " + std::to_string(sqlite3_extended_errcode(db)) + ")";
   }
-  throw StoreError(message);
+  throw StoreError(message, code);
 }
 
 std::optional<std::string> tryExec(sqlite3* db, std::string_view sql) {
@@ -30,7 +31,8 @@ std::optional<std::string> tryExec(sqlite3* db, std::string_view sql) {
 
 void exec(sqlite3* db, std::string_view sql, std::string_view what) {
   if (auto error = tryExec(db, sql)) {
-    throw StoreError("VisNav database " + fileOf(db) + ": " + std::string(what) + ": " + *error);
+    throw StoreError("VisNav database " + fileOf(db) + ": " + std::string(what) + ": " + *error,
+                     sqlite3_extended_errcode(db));
   }
 }
 

@@ -56,7 +56,9 @@ Statement& Statement::bind(int index, double value) {
 }
 
 Statement& Statement::bind(int index, std::string_view text) {
-  if (sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_TRANSIENT, SQLITE_UTF8) !=
+  // An empty string_view may have a null data(): still text, not NULL.
+  const char* data = text.data() ? text.data() : "";
+  if (sqlite3_bind_text64(stmt_, index, data, text.size(), SQLITE_TRANSIENT, SQLITE_UTF8) !=
       SQLITE_OK) {
     fail("cannot bind parameter");
   }
@@ -118,11 +120,10 @@ std::string Statement::columnText(int column) const {
 }
 
 std::vector<std::byte> Statement::columnBlob(int column) const {
-  const void* data = sqlite3_column_blob(stmt_, column);
+  const auto* data = static_cast<const std::byte*>(sqlite3_column_blob(stmt_, column));
   const auto size = static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column));
-  std::vector<std::byte> bytes(size);
-  if (size > 0) std::memcpy(bytes.data(), data, size);
-  return bytes;
+  if (!data || size == 0) return {};
+  return std::vector<std::byte>(data, data + size);  // one copy, no zero-fill first
 }
 
 Transaction::Transaction(sqlite3* db) : db_(db) {

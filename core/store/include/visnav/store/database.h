@@ -2,7 +2,8 @@
 // The VisNav database: one SQLite file in WAL mode with synchronous=FULL and foreign keys on.
 // Opening refuses, without modifying it, any file that is not a SQLite database, belongs to
 // another application (PRAGMA application_id), was written by a newer VisNav (PRAGMA
-// user_version above what this build knows) or fails PRAGMA quick_check. A new or empty file
+// user_version above what this build knows), fails PRAGMA quick_check or cannot be written
+// (read-only file or file system). A new or empty file
 // gets the whole schema in one transaction; an older one is backed up to "<name>.v<old>.bak"
 // and migrated forward (see migration.h). quick_check reads the whole file (its structure,
 // not every value), so opening a large database takes a moment.

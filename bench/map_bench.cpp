@@ -1,0 +1,314 @@
+#include "map_bench.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <thread>
+
+#include "bench_machine.h"
+#include "visnav/store/capture_writer.h"
+#include "visnav/store/map_repository.h"
+#include "visnav/store/view_repository.h"
+
+namespace visnav::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace visnav::store;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::vector<std::byte> randomBytes(std::size_t n, std::mt19937& rng) {
+  std::vector<std::byte> out(n);
+  for (auto& b : out) b = static_cast<std::byte>(rng() & 0xff);
+  return out;
+}
+
+FeatureBlob syntheticFeatures(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(0, 640), v(0, 480), phi(0, 360), sigma(1, 20);
+  std::vector<PackedKeypoint> k(static_cast<std::size_t>(count));
+  for (auto& f : k) f = {u(rng), v(rng), phi(rng), sigma(rng)};
+  return {count, "sift",           DescriptorType::U8,
+          128,   packKeypoints(k), randomBytes(static_cast<std::size_t>(count) * 128, rng)};
+}
+
+/// A camera-like image (shading, edges, sensor noise): a few 100 KB as PNG.
+RawImage texturedImage(int width, int height, std::mt19937& rng) {
+  RawImage img{width, height, PixelFormat::Bgr8, {}};
+  img.pixels.resize(static_cast<std::size_t>(width * height * 3));
+  std::uniform_int_distribution<int> noise(-2, 2);
+  std::size_t i = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const int stripe = ((x / 40) + (y / 60)) % 2 ? 60 : 0;
+        img.pixels[i++] =
+            static_cast<std::byte>((x * (c + 1) / 5 + y / 3 + stripe + noise(rng)) & 0xff);
+      }
+  return img;
+}
+
+EncodedImage fakePng(std::size_t size, std::mt19937& rng) {
+  auto bytes = randomBytes(size, rng);
+  const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  for (int i = 0; i < 8; ++i) bytes[static_cast<std::size_t>(i)] = std::byte{sig[i]};
+  return {ImageFormat::Png, std::move(bytes)};
+}
+
+WaypointCapture waypoint(std::int64_t mapId, int index, ViewImage omni, ViewImage mono,
+                         int features, std::mt19937& rng) {
+  WaypointCapture c;
+  c.mapId = mapId;
+  c.type = NodeType::Corridor;
+  c.name = "wp" + std::to_string(index);
+  c.pose = {0.5 * index, 0.0, 0.0};
+  c.views.push_back({CameraKind::Omni,
+                     0,
+                     0,
+                     {300, 300, 320, 320, 640, 640, {}},
+                     std::move(omni),
+                     syntheticFeatures(features, rng)});
+  c.views.push_back({CameraKind::Mono,
+                     0,
+                     0,
+                     {500, 500, 320, 240, 640, 480, {}},
+                     std::move(mono),
+                     syntheticFeatures(features, rng)});
+  if (index > 0) c.edgeFromPrevious = EdgeFromPrevious{};
+  return c;
+}
+
+std::int64_t count(const Database& db, const std::string& what) {
+  auto st = db.prepare("SELECT count(*) FROM " + what);
+  st.step();
+  return st.columnInt64(0);
+}
+
+/// capture_commit_ms: realistic waypoints (PNG bytes of both cameras, 500 features x 128 B per
+/// view) through a CaptureWriter; the first capture encodes raw pixels on the writer thread.
+nlohmann::json captureBench(const fs::path& dir, const MapBenchOptions& o, std::mt19937& rng) {
+  const fs::path file = dir / "capture.db";
+  std::int64_t map = 0;
+  {
+    auto db = Database::open(file);
+    map = MapRepository(db).createMap("capture bench");
+  }
+  CaptureWriter writer(Database::open(file, OpenMode::MustExist));
+  auto first = writer
+                   .submit(waypoint(map, 0, texturedImage(640, 640, rng),
+                                    texturedImage(640, 480, rng), 500, rng))
+                   .get();
+  if (!first.ok()) throw StoreError("bench map: " + first.error);
+  Database reader = Database::open(file, OpenMode::MustExist);
+  ViewRepository views(reader);
+  const auto omni = views.image(first.viewIds[0]);
+  const auto mono = views.image(first.viewIds[1]);
+  std::vector<double> commit, latency;
+  for (int i = 1; i <= o.captures; ++i) {
+    auto c = waypoint(map, i, EncodedImage{ImageFormat::Png, omni},
+                      EncodedImage{ImageFormat::Png, mono}, 500, rng);
+    const auto t0 = Clock::now();
+    const auto r = writer.submit(std::move(c)).get();
+    if (!r.ok()) throw StoreError("bench map: " + r.error);
+    latency.push_back(msSince(t0));
+    commit.push_back(r.commitMs);
+  }
+  return {{"capture_commit_ms", median(commit)},
+          {"capture_commit_max_ms", *std::max_element(commit.begin(), commit.end())},
+          {"capture_latency_ms", median(latency)},
+          {"png_encode_both_views_ms", first.encodeMs},
+          {"image_kb_per_waypoint", static_cast<double>(omni.size() + mono.size()) / 1024.0}};
+}
+
+/// A map of `nodes` nodes in a chain, one view each with `descriptors` features of 128 B.
+void generateMap(const fs::path& file, int nodes, int descriptors, std::mt19937& rng) {
+  auto db = Database::open(file);
+  MapRepository maps(db);
+  ViewRepository views(db);
+  const auto map = maps.createMap("load " + std::to_string(nodes));
+  std::int64_t previous = 0;
+  for (int start = 0; start < nodes; start += 500) {
+    auto tx = db.beginTransaction();
+    for (int i = start; i < std::min(nodes, start + 500); ++i) {
+      const auto node =
+          maps.addNode({0, map, NodeType::Corridor, "n" + std::to_string(i), {0.5 * i, 0.0, 0.0}});
+      ViewRecord v;
+      v.nodeId = node;
+      v.intrinsics = {300, 300, 320, 320, 640, 640, {}};
+      v.features = syntheticFeatures(descriptors, rng);
+      views.addView(v);
+      if (previous) maps.addEdge({0, map, previous, node, EdgeType::Corridor, {}, {}, 1.0, {}});
+      previous = node;
+    }
+    tx.commit();
+  }
+}
+
+/// load_ms: graph + every view's feature blobs (checked), each time on a fresh connection
+/// (open_ms, with its quick_check, apart); median of 5 (3 for 10 000 nodes).
+nlohmann::json loadBench(const fs::path& dir, const MapBenchOptions& o, std::mt19937& rng) {
+  nlohmann::json load, generate, open, size;
+  for (const int n : o.nodeCounts) {
+    const fs::path file = dir / ("load-" + std::to_string(n) + ".db");
+    const auto g0 = Clock::now();
+    generateMap(file, n, o.descriptorsPerNode, rng);
+    generate[std::to_string(n)] = msSince(g0) / 1000.0;
+    std::vector<double> times, opens;
+    for (int rep = 0; rep < (n <= 1000 ? 5 : 3); ++rep) {
+      const auto t0 = Clock::now();
+      auto db = Database::open(file, OpenMode::MustExist);
+      opens.push_back(msSince(t0));
+      const auto t1 = Clock::now();
+      const auto graph = MapRepository(db).graph(1);
+      const auto features = ViewRepository(db).loadMapFeatures(1);
+      times.push_back(msSince(t1));
+      if (graph.nodes.size() != static_cast<std::size_t>(n) ||
+          features.views.size() != static_cast<std::size_t>(n) || !features.damaged.empty())
+        throw StoreError("bench map: the generated map of " + std::to_string(n) +
+                         " nodes reads back wrong");
+    }
+    load[std::to_string(n)] = median(times);
+    open[std::to_string(n)] = median(opens);
+    size[std::to_string(n)] = static_cast<double>(fs::file_size(file)) / (1024.0 * 1024.0);
+    fs::remove(file);
+  }
+  return {{"load_ms", load}, {"open_ms", open}, {"generate_s", generate}, {"database_mb", size}};
+}
+
+[[noreturn]] void teachUntilKilled(const fs::path& file, std::int64_t mapId, int fd,
+                                   std::uint32_t seed) {
+  try {
+    std::mt19937 rng(seed);
+    CaptureWriter writer(Database::open(file, OpenMode::MustExist));
+    for (int i = 0; i < 100000; ++i) {
+      const auto r =
+          writer.submit(waypoint(mapId, i, fakePng(40'000, rng), fakePng(30'000, rng), 300, rng))
+              .get();
+      if (!r.ok() || ::write(fd, &r.nodeId, sizeof r.nodeId) != sizeof r.nodeId) _exit(3);
+    }
+  } catch (...) {
+    _exit(4);
+  }
+  _exit(0);
+}
+
+/// crash_safety: a child teaches through a CaptureWriter and reports each returned node id on a
+/// pipe; it is SIGKILLed after a random 100-600 ms (seeded), then the database is checked.
+nlohmann::json crashBench(const fs::path& dir, const MapBenchOptions& o, std::mt19937& rng) {
+  const fs::path file = dir / "crash.db";
+  std::int64_t map = 0;
+  {
+    auto db = Database::open(file);
+    map = MapRepository(db).createMap("crash");
+  }
+  std::set<std::int64_t> returned;
+  std::int64_t lost = 0, partial = 0, selfExits = 0;
+  bool integrity = true;
+  for (int k = 0; k < o.kills; ++k) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw StoreError("bench map: pipe() failed");
+    const auto seed = static_cast<std::uint32_t>(rng());
+    const pid_t child = ::fork();
+    if (child < 0) throw StoreError("bench map: fork() failed");
+    if (child == 0) {
+      ::close(fds[0]);
+      teachUntilKilled(file, map, fds[1], seed);
+    }
+    ::close(fds[1]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100 + rng() % 500));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    if (!WIFSIGNALED(status)) ++selfExits;
+    std::int64_t id = 0;
+    while (::read(fds[0], &id, sizeof id) == sizeof id) returned.insert(id);
+    ::close(fds[0]);
+
+    auto db = Database::open(file, OpenMode::MustExist);
+    integrity = integrity && count(db, "pragma_integrity_check WHERE integrity_check <> 'ok'") == 0;
+    lost = 0;
+    for (const auto n : returned) {
+      auto st = db.prepare(
+          "SELECT count(*) FROM views v JOIN features f ON f.view_id = v.id WHERE v.node_id = ?1");
+      st.bind(1, n);
+      st.step();
+      if (st.columnInt64(0) != 2) ++lost;
+    }
+    partial = count(db,
+                    "nodes n WHERE (SELECT count(*) FROM views v JOIN features f ON "
+                    "f.view_id = v.id WHERE v.node_id = n.id) <> 2");
+    const auto checked = ViewRepository(db).loadMapFeatures(map);  // every blob's CRC
+    partial += static_cast<std::int64_t>(checked.damaged.size());
+  }
+  return {{"kills", o.kills},          {"lost_committed", lost},
+          {"partial", partial},        {"waypoints_returned", returned.size()},
+          {"integrity_ok", integrity}, {"children_that_ended_early", selfExits}};
+}
+
+}  // namespace
+
+nlohmann::json runMapBench(const MapBenchOptions& options) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("visnav-map-bench-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::mt19937 rng(static_cast<std::uint32_t>(options.seed));
+  nlohmann::json out;
+  out["bench"] = "map";
+  addProvenance(out);
+  out["sqlite"] = {{"journal_mode", "wal"}, {"synchronous", "full"}};
+  try {
+    out.update(captureBench(dir, options, rng));
+    out.update(loadBench(dir, options, rng));
+    out["descriptors_per_node"] = options.descriptorsPerNode;
+    out["crash_safety"] = crashBench(dir, options, rng);
+  } catch (...) {
+    fs::remove_all(dir);
+    throw;
+  }
+  fs::remove_all(dir);
+  const std::string note = "requires core/navigation localization (not built yet)";
+  out["global_query_ms"] = nullptr;
+  out["global_recall"] = nullptr;
+  out["corridor_replay"] = nullptr;
+  out["notes"] = {{"global_query_ms", note}, {"global_recall", note}, {"corridor_replay", note}};
+  return out;
+}
+
+std::vector<std::string> checkMapBench(nlohmann::json& out) {
+  std::vector<std::string> failed;
+  const auto& load = out["load_ms"];
+  const bool loadOk = load.contains("1000") && load["1000"].get<double>() <= 300.0;
+  const bool captureOk = out["capture_commit_ms"].get<double>() <= 20.0;
+  const auto& crash = out["crash_safety"];
+  const bool crashOk = crash["lost_committed"].get<int>() == 0 &&
+                       crash["partial"].get<int>() == 0 && crash["integrity_ok"].get<bool>();
+  out["checks"] = {{"load_ms_1000_le_300", loadOk},
+                   {"capture_commit_ms_le_20", captureOk},
+                   {"crash_safety_nothing_lost_or_partial", crashOk}};
+  if (!loadOk)
+    failed.push_back(load.contains("1000") ? "load_ms[1000] = " + load["1000"].dump() + " > 300"
+                                           : "load_ms[1000] was not measured");
+  if (!captureOk)
+    failed.push_back("capture_commit_ms = " + out["capture_commit_ms"].dump() + " > 20");
+  if (!crashOk) failed.push_back("crash safety: " + crash.dump());
+  return failed;
+}
+
+}  // namespace visnav::bench

@@ -1,0 +1,34 @@
+#pragma once
+// Missions (go to a goal node of a map) and their runs (schema 2).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace visnav::store {
+
+enum class MissionOutcome { Succeeded, Failed, Aborted };
+
+/// "succeeded", "failed", "aborted" (mission_runs.outcome).
+std::string_view missionOutcomeName(MissionOutcome outcome);
+MissionOutcome missionOutcomeFromName(std::string_view text);
+
+struct MissionRecord {
+  std::int64_t id = 0;
+  std::int64_t mapId = 0;
+  std::string name;
+  std::int64_t goalNode = 0;  ///< 0 once the goal node was deleted: the mission needs a new goal
+  std::string createdAt;
+};
+
+struct MissionRunRecord {
+  std::int64_t id = 0;
+  std::int64_t missionId = 0;
+  std::string startedAt;
+  std::optional<std::string> endedAt;  ///< nullopt while running (or after a crash)
+  std::optional<MissionOutcome> outcome;
+  std::string log;
+};
+
+}  // namespace visnav::store

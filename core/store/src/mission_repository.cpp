@@ -1,0 +1,144 @@
+// MissionRepository: missions (a goal node on a map) and their runs.
+
+#include "visnav/store/mission_repository.h"
+
+#include "map_rows.h"
+#include "write_scope.h"
+
+namespace visnav::store {
+namespace {
+
+constexpr std::string_view kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
+MissionRecord readMission(const Statement& st) {
+  return {st.columnInt64(0), st.columnInt64(1), st.columnText(2), st.columnInt64(3),
+          st.columnText(4)};
+}
+
+}  // namespace
+
+std::int64_t MissionRepository::createMission(std::int64_t mapId, std::string_view name,
+                                              std::int64_t goalNode) {
+  detail::WriteScope scope(db_.handle());
+  auto goal = db_.prepare("SELECT map_id FROM nodes WHERE id = ?1");
+  goal.bind(1, goalNode);
+  if (!goal.step() || goal.columnInt64(0) != mapId) {
+    throw StoreError("VisNav database " + db_.path().string() + ": mission \"" + std::string(name) +
+                     "\": goal node " + std::to_string(goalNode) + " is not a node of map " +
+                     std::to_string(mapId));
+  }
+  try {
+    db_.prepare("INSERT INTO missions(map_id, name, goal_node) VALUES (?1, ?2, ?3)")
+        .bind(1, mapId)
+        .bind(2, name)
+        .bind(3, goalNode)
+        .run();
+  } catch (const StoreError& e) {
+    if (!detail::isConstraintError(e)) throw;
+    throw StoreError("VisNav database " + db_.path().string() + ": map " + std::to_string(mapId) +
+                         " has a mission named \"" + std::string(name) +
+                         "\" already (or the name is empty)",
+                     e.sqliteCode());
+  }
+  const auto id = sqlite3_last_insert_rowid(db_.handle());
+  scope.commit();
+  return id;
+}
+
+std::optional<MissionRecord> MissionRepository::findMission(std::int64_t missionId) const {
+  auto st = db_.prepare(
+      "SELECT id, map_id, name, ifnull(goal_node, 0), created_at FROM missions WHERE id = ?1");
+  st.bind(1, missionId);
+  if (!st.step()) return std::nullopt;
+  return readMission(st);
+}
+
+std::vector<MissionRecord> MissionRepository::missions(std::int64_t mapId) const {
+  auto st = db_.prepare(
+      "SELECT id, map_id, name, ifnull(goal_node, 0), created_at FROM missions "
+      "WHERE map_id = ?1 ORDER BY name");
+  st.bind(1, mapId);
+  std::vector<MissionRecord> out;
+  while (st.step()) out.push_back(readMission(st));
+  return out;
+}
+
+void MissionRepository::renameMission(std::int64_t missionId, std::string_view name) {
+  detail::WriteScope scope(db_.handle());
+  db_.prepare("UPDATE missions SET name = ?2 WHERE id = ?1").bind(1, missionId).bind(2, name).run();
+  if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission", missionId);
+  scope.commit();
+}
+
+void MissionRepository::setGoal(std::int64_t missionId, std::int64_t goalNode) {
+  const auto mission = findMission(missionId);
+  if (!mission) detail::throwMissing(db_, "mission", missionId);
+  detail::WriteScope scope(db_.handle());
+  db_.prepare(
+         "UPDATE missions SET goal_node = ?2 WHERE id = ?1 AND "
+         "(SELECT map_id FROM nodes WHERE id = ?2) = map_id")
+      .bind(1, missionId)
+      .bind(2, goalNode)
+      .run();
+  if (sqlite3_changes(db_.handle()) == 0) {
+    throw StoreError("VisNav database " + db_.path().string() + ": mission " +
+                     std::to_string(missionId) + ": goal node " + std::to_string(goalNode) +
+                     " is not a node of map " + std::to_string(mission->mapId));
+  }
+  scope.commit();
+}
+
+void MissionRepository::deleteMission(std::int64_t missionId) {
+  detail::WriteScope scope(db_.handle());
+  db_.prepare("DELETE FROM missions WHERE id = ?1").bind(1, missionId).run();
+  if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission", missionId);
+  scope.commit();
+}
+
+std::int64_t MissionRepository::startRun(std::int64_t missionId) {
+  if (!findMission(missionId)) detail::throwMissing(db_, "mission", missionId);
+  detail::WriteScope scope(db_.handle());
+  db_.prepare("INSERT INTO mission_runs(mission_id) VALUES (?1)").bind(1, missionId).run();
+  const auto id = sqlite3_last_insert_rowid(db_.handle());
+  scope.commit();
+  return id;
+}
+
+void MissionRepository::appendLog(std::int64_t runId, std::string_view line) {
+  detail::WriteScope scope(db_.handle());
+  db_.prepare("UPDATE mission_runs SET log = log || ?2 || char(10) WHERE id = ?1")
+      .bind(1, runId)
+      .bind(2, line)
+      .run();
+  if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission run", runId);
+  scope.commit();
+}
+
+void MissionRepository::finishRun(std::int64_t runId, MissionOutcome outcome) {
+  detail::WriteScope scope(db_.handle());
+  db_.prepare("UPDATE mission_runs SET ended_at = " + std::string(kNow) +
+              ", outcome = ?2 WHERE id = ?1")
+      .bind(1, runId)
+      .bind(2, missionOutcomeName(outcome))
+      .run();
+  if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission run", runId);
+  scope.commit();
+}
+
+std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) const {
+  auto st = db_.prepare(
+      "SELECT id, mission_id, started_at, ended_at, outcome, log FROM mission_runs "
+      "WHERE mission_id = ?1 ORDER BY id");
+  st.bind(1, missionId);
+  std::vector<MissionRunRecord> out;
+  while (st.step()) {
+    MissionRunRecord r{st.columnInt64(0), st.columnInt64(1), st.columnText(2), {}, {},
+                       st.columnText(5)};
+    if (!st.columnIsNull(3)) r.endedAt = st.columnText(3);
+    if (!st.columnIsNull(4)) r.outcome = missionOutcomeFromName(st.columnText(4));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace visnav::store
