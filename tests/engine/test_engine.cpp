@@ -37,6 +37,23 @@ class RecordingBase final : public hardware::MobileBase {
   std::vector<Entry> log;
 };
 
+/// A base whose odometry read throws once, at the given call: a transient fault.
+class GlitchingBase final : public hardware::MobileBase {
+ public:
+  explicit GlitchingBase(int failAt) : failAt_(failAt) {}
+  std::string name() const override { return "glitching-base"; }
+  void setTwist(const geometry::Twist2D& cmd, Time) override { last = cmd; }
+  hardware::Odometry readOdometry(Time t) override {
+    if (++reads_ == failAt_) throw std::runtime_error("serial frame checksum error");
+    return {t, {}, {}, false};
+  }
+  hardware::BaseLimits limits() const override { return {}; }
+  geometry::Twist2D last;
+
+ private:
+  int failAt_, reads_ = 0;
+};
+
 struct Rig {
   std::shared_ptr<RecordingBase> base = std::make_shared<RecordingBase>();
   std::unique_ptr<engine::Engine> engine;
@@ -112,6 +129,29 @@ class TestEngine : public QObject {
       if (cycle >= 60 && cycle < 90) QCOMPARE(e.cmd.v, 0.1);
     }
     QVERIFY(!eng.telemetry()->emergencyStop);
+  }
+
+  void resumeClearsTransientDeviceFault() {
+    auto base = std::make_shared<GlitchingBase>(10);
+    engine::DeviceSet d;
+    d.base = base;
+    engine::Engine eng(lockStep(3.0), std::make_shared<hardware::SimulatedClock>(), std::move(d));
+    bool sawFault = false;
+    eng.addTask("operator", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle == 20) {
+        sawFault = eng.telemetry()->safeStop;
+        eng.post(engine::Resume{});
+      }
+      eng.post(engine::TeleopTwist{{0.25, 0.0}});
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QVERIFY(sawFault);  // latched by the glitch
+    const auto t = eng.telemetry();
+    QVERIFY2(!t->safeStop, t->stopReason.c_str());  // the explicit Resume cleared it
+    QCOMPARE(t->devices.at(0).state, engine::DeviceState::Ok);
+    QCOMPARE(base->last.v, 0.0);  // zeroed on shutdown
+    QVERIFY(eng.report().stopReason.empty());
   }
 
   void deadManZeroesTwistAfter250ms() {

@@ -101,6 +101,13 @@ void DeviceGuard::fault(const std::string& message) {
   if (worker_->fault.empty()) worker_->fault = device_ + ": " + message;
 }
 
+bool DeviceGuard::clearFault() {
+  std::lock_guard lock(worker_->mutex);
+  if (worker_->running) return false;
+  worker_->fault.clear();
+  return true;
+}
+
 bool DeviceGuard::faulted() const {
   std::lock_guard lock(worker_->mutex);
   return !worker_->fault.empty();

@@ -29,6 +29,12 @@ struct Engine::Guards {
       if (c->stuck()) return true;
     return false;
   }
+  /// Resume: clear every fault whose device is no longer blocked.
+  void clearFaults() {
+    if (base) base->clearFault();
+    if (panTilt) panTilt->clearFault();
+    for (const auto& c : cameras) c->clearFault();
+  }
   std::string firstFault() const {
     if (base && base->faulted()) return base->faultMessage();
     if (panTilt && panTilt->faulted()) return panTilt->faultMessage();
@@ -186,6 +192,7 @@ void Engine::handleCommands(Time now) {
       s.panTiltRates = *p;
       s.panTiltTime = now;
     } else if (std::holds_alternative<Resume>(c)) {
+      guards_->clearFaults();  // a device still blocked in a call stays faulted
       const std::string fault = guards_->firstFault();
       s.estop = false;
       s.teleopTime.reset();

@@ -54,15 +54,16 @@ class OsgRenderService final : public sim::RenderBackend {
 
   cv::Mat renderPerspective(const Eigen::Isometry3d& wMc,
                             const geometry::CameraIntrinsics& k) override {
-    return thread_.call([&] {
-      return timed(perspectiveStats_, [&] { return state_->perspective.render(wMc, k); });
-    });
+    return thread_.call(
+        [&] { return timed(perspectiveStats_, [&] { return state_->perspective.render(wMc, k); }); },
+        RenderThread::Priority::Camera);
   }
 
   cv::Mat renderOmni(const Eigen::Isometry3d& wMo,
                      const geometry::ParabolicOmniModel& model) override {
     return thread_.call(
-        [&] { return timed(omniStats_, [&] { return state_->omni.render(wMo, model); }); });
+        [&] { return timed(omniStats_, [&] { return state_->omni.render(wMo, model); }); },
+        RenderThread::Priority::Camera);
   }
 
   void setLight(std::size_t index, const sim::Light& light) override {
@@ -70,15 +71,17 @@ class OsgRenderService final : public sim::RenderBackend {
   }
 
   void setRobotPose(const geometry::RobotPose& wMr) override {
-    thread_.call([&] {
-      state_->scene.setRobotPose(wMr);
-      state_->sceneView.setRobotPose(wMr);
-    });
+    thread_.call(  // called by the camera devices before each frame: camera priority
+        [&] {
+          state_->scene.setRobotPose(wMr);
+          state_->sceneView.setRobotPose(wMr);
+        },
+        RenderThread::Priority::Camera);
   }
 
   void setPanTiltCameraPose(const Eigen::Isometry3d& wMc,
                             const geometry::CameraIntrinsics& k) override {
-    thread_.call([&] { state_->sceneView.setPanTiltCamera(wMc, k); });
+    thread_.call([&] { state_->sceneView.setPanTiltCamera(wMc, k); }, RenderThread::Priority::Camera);
   }
 
   cv::Mat renderSceneView(const Eigen::Isometry3d& wMv, const geometry::CameraIntrinsics& view,

@@ -13,10 +13,10 @@ RenderThread::~RenderThread() {
   thread_.join();
 }
 
-void RenderThread::post(std::function<void()> job) {
+void RenderThread::post(std::function<void()> job, Priority priority) {
   {
     std::lock_guard lock(mutex_);
-    jobs_.push_back(std::move(job));
+    (priority == Priority::Camera ? cameraJobs_ : jobs_).push_back(std::move(job));
   }
   wake_.notify_one();
 }
@@ -26,10 +26,11 @@ void RenderThread::loop() {
     std::function<void()> job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
-      if (jobs_.empty()) return;  // stopping, nothing left to do
-      job = std::move(jobs_.front());
-      jobs_.pop_front();
+      wake_.wait(lock, [this] { return stopping_ || !cameraJobs_.empty() || !jobs_.empty(); });
+      auto& queue = cameraJobs_.empty() ? jobs_ : cameraJobs_;
+      if (queue.empty()) return;  // stopping, nothing left to do
+      job = std::move(queue.front());
+      queue.pop_front();
     }
     job();  // a packaged_task: exceptions go to the caller's future
   }

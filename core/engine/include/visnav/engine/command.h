@@ -20,8 +20,9 @@ struct PanTiltRates {
   double tilt = 0.0;
 };
 
-/// Explicit operator action that clears a latched emergency stop or safe stop. Faulted
-/// devices stay faulted (the stop is re-latched) until the hardware is reconnected.
+/// Explicit operator action that clears a latched emergency stop or safe stop. Device faults
+/// are cleared too, except for a device still blocked inside a call: then the stop stays
+/// latched with "cannot resume: ...".
 struct Resume {};
 
 /// Ends the engine loop after the current cycle; actuators are commanded to zero first.

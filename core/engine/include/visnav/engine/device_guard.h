@@ -34,6 +34,10 @@ class DeviceGuard {
   /// Latch a fault found by the caller (e.g. a non-finite value the device returned).
   void fault(const std::string& message);
 
+  /// The operator's Resume: clear a latched fault unless a call is still blocked inside the
+  /// device. Returns whether the guard is usable again.
+  bool clearFault();
+
   bool faulted() const;
   std::string faultMessage() const;
   /// True while a call that missed its deadline is still running on the worker.
