@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # VisNav developer entry point: installs what is missing, builds, and runs or tests.
-#   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), run the main job
+#   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), open the operator
+#                   window (build/bin/visnav); extra arguments go to visnav (--world, --seed, ...)
 #   ./dev.sh test   the same set-up, then the whole test suite through CTest
 # Environment: BUILD_DIR (default: build), JOBS (default: nproc).
 set -euo pipefail
@@ -14,7 +15,7 @@ shift || true
 # Debian 12 packages the build, the tests and the run need.
 packages=(
   cmake g++ make ccache pkg-config git
-  qt6-base-dev libopencv-dev libeigen3-dev libopenscenegraph-dev libsqlite3-dev nlohmann-json3-dev
+  qt6-base-dev libqt6svg6 libopencv-dev libeigen3-dev libopenscenegraph-dev libsqlite3-dev nlohmann-json3-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
 )
@@ -43,7 +44,13 @@ case "$mode" in
   run)
     install_missing
     configure_and_build
-    exec "$build/bin/visnav-cli" demo "$@"
+    # The operator window. The headless job (no display needed) is `build/bin/visnav-cli demo`.
+    if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}${QT_QPA_PLATFORM:-}" ]; then
+      echo "dev.sh: no display (DISPLAY and WAYLAND_DISPLAY are unset); the operator window needs" >&2
+      echo "        one. Headless: $build/bin/visnav-cli demo, or xvfb-run -a $build/bin/visnav" >&2
+      exit 1
+    fi
+    exec "$build/bin/visnav" "$@"
     ;;
   test)
     install_missing

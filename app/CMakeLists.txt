@@ -1,4 +1,4 @@
-# Executables: visnav-cli (headless) now; the visnav GUI arrives with the operator-window issue.
+# Executables: visnav (the operator window, ui/) and visnav-cli (headless: demo, bench, plugins).
 add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp common/demo.cpp
   common/frame_digest.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
@@ -7,8 +7,18 @@ target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::store nlohm
 target_compile_definitions(visnav_appcommon PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 
 add_executable(visnav-cli cli/main.cpp cli/demo_command.cpp cli/bench_command.cpp
-  cli/plugins_command.cpp cli/cli_args.cpp)
+  cli/plugins_command.cpp cli/cli_args.cpp cli/servo_command.cpp)
 target_link_libraries(visnav-cli PRIVATE visnav_appcommon visnav_bench)
 target_compile_definitions(visnav-cli PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS visnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(TARGET visnav_ui)
+  add_executable(visnav gui/main.cpp gui/gui_options.cpp)
+  set_target_properties(visnav PROPERTIES AUTOMOC ON)
+  target_link_libraries(visnav PRIVATE visnav_ui)
+  target_compile_definitions(visnav PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
+  # The simulator plugin is loaded at run time; build it with the GUI.
+  add_dependencies(visnav visnav-plugin-sim-osg)
+  install(TARGETS visnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/ DESTINATION ${VISNAV_RESOURCE_SUBDIR})

@@ -1,0 +1,52 @@
+#include "gui_options.h"
+
+#include <QCommandLineParser>
+
+namespace visnav::app {
+
+std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString& error) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      "VisNav operator window: drive the robot, watch its cameras and the 3D scene.\n"
+      "The headless jobs (demo, bench) are in visnav-cli.");
+  p.addHelpOption();
+  p.addVersionOption();
+  const QCommandLineOption world("world", "World file to simulate (default: the default world).",
+                                 "FILE");
+  const QCommandLineOption database("database",
+                                    "Operator database (default: "
+                                    "$XDG_DATA_HOME/VisNav/visnav/visnav.db).",
+                                    "FILE");
+  const QCommandLineOption seed("seed", "Seed of the simulator's noise (default 1).", "N", "1");
+  const QCommandLineOption screenshot("screenshot",
+                                      "Save a PNG of the window after a few seconds "
+                                      "and quit.",
+                                      "FILE");
+  const QCommandLineOption delay("screenshot-delay", "Seconds before the screenshot (default 6).",
+                                 "S", "6");
+  p.addOptions({world, database, seed, screenshot, delay});
+  p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
+
+  GuiOptions o;
+  o.world = p.value(world);
+  o.database = p.value(database);
+  o.screenshot = p.value(screenshot);
+  bool ok = false;
+  o.seed = p.value(seed).toULongLong(&ok);
+  if (!ok) {
+    error = QStringLiteral("--seed wants a non-negative integer, not \"%1\"").arg(p.value(seed));
+    return std::nullopt;
+  }
+  o.screenshotDelayS = p.value(delay).toDouble(&ok);
+  if (!ok || o.screenshotDelayS < 0) {
+    error = QStringLiteral("--screenshot-delay wants seconds, not \"%1\"").arg(p.value(delay));
+    return std::nullopt;
+  }
+  if (!p.positionalArguments().isEmpty()) {
+    error = QStringLiteral("unexpected argument \"%1\"").arg(p.positionalArguments().first());
+    return std::nullopt;
+  }
+  return o;
+}
+
+}  // namespace visnav::app

@@ -1,0 +1,23 @@
+#pragma once
+// Command line of the visnav GUI.
+
+#include <QString>
+#include <QStringList>
+#include <cstdint>
+#include <optional>
+
+namespace visnav::app {
+
+struct GuiOptions {
+  QString world;     ///< empty = the default world
+  QString database;  ///< empty = store::defaultDatabasePath()
+  std::uint64_t seed = 1;
+  QString screenshot;  ///< grab the window into this PNG and quit
+  double screenshotDelayS = 6.0;
+};
+
+/// Parses QCoreApplication's arguments; prints help/version and exits for --help/--version.
+/// Returns nullopt with `error` set for bad input.
+std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString& error);
+
+}  // namespace visnav::app

@@ -1,0 +1,97 @@
+// visnav: the operator window. Opens the default (or given) world in the simulator on the wall
+// clock, the operator database, and the main window. Anything that cannot be opened is shown in
+// a message box naming the file and the problem, and the exit code is non-zero.
+
+#include <QApplication>
+#include <QMessageBox>
+#include <QSettings>
+#include <cstdio>
+#include <exception>
+#include <memory>
+
+#include "app_paths.h"
+#include "engine_bridge.h"
+#include "gui_options.h"
+#include "main_window.h"
+#include "session.h"
+#include "visnav/store/database.h"
+
+using namespace visnav;
+
+namespace {
+
+int fail(const QString& title, const QString& text) {
+  std::fprintf(stderr, "visnav: %s: %s\n", qPrintable(title), qPrintable(text));
+  QMessageBox box(QMessageBox::Critical, QObject::tr("VisNav — %1").arg(title), text);
+  box.exec();
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("VisNav");
+  QApplication::setApplicationName("visnav");
+  QApplication::setApplicationDisplayName("VisNav");
+  QApplication::setApplicationVersion(VISNAV_VERSION);
+
+  QString error;
+  const auto options = app::parseGuiOptions(QApplication::arguments(), error);
+  if (!options) return fail(QObject::tr("Bad command line"), error);
+
+  // The database first: refusing it must not leave a running engine behind.
+  std::filesystem::path dbPath;
+  std::optional<store::Database> database;
+  try {
+    dbPath = options->database.isEmpty() ? store::defaultDatabasePath()
+                                         : std::filesystem::path(options->database.toStdString());
+    database.emplace(store::Database::open(dbPath));
+  } catch (const std::exception& e) {
+    return fail(QObject::tr("Cannot open the database"),
+                QObject::tr("The database %1 cannot be opened:\n\n%2\n\nChoose another file with "
+                            "--database FILE.")
+                    .arg(QString::fromStdString(dbPath.string()), QString::fromUtf8(e.what())));
+  }
+
+  const std::filesystem::path world = options->world.isEmpty()
+                                          ? app::defaultWorldFile()
+                                          : std::filesystem::path(options->world.toStdString());
+  app::SimSession session;
+  try {
+    app::SimSessionOptions so;
+    so.world = world;
+    so.seed = options->seed;
+    so.realtime = true;  // the operator drives against the wall clock
+    session = app::openSimSession(so);
+  } catch (const std::exception& e) {
+    return fail(QObject::tr("Cannot start the simulator"),
+                QObject::tr("The simulator could not be started with the world %1:\n\n%2")
+                    .arg(QString::fromStdString(world.string()), QString::fromUtf8(e.what())));
+  }
+
+  ui::SessionInfo info;
+  info.worldFile = QString::fromStdString(world.string());
+  info.databasePath = QString::fromStdString(database->path().string());
+  info.pluginFile = QString::fromStdString(session.pluginFile);
+  info.renderPlatform = QString::fromStdString(session.renderPlatform);
+  info.simulated = true;
+
+  int code = 0;
+  {
+    auto bridge = std::make_unique<ui::EngineBridge>(std::move(session.engine));
+    {
+      QSettings settings;  // ~/.config/VisNav/visnav.conf
+      ui::MainWindow window(*bridge, session.renderer, info, settings);
+      window.show();
+      window.warmUpRendering();  // before the engine's camera grabs share the render thread
+      bridge->start();
+      if (!options->screenshot.isEmpty())
+        window.scheduleScreenshot(options->screenshot,
+                                  static_cast<int>(options->screenshotDelayS * 1000));
+      code = QApplication::exec();
+    }  // the window (and its 3D view render thread) goes before the renderer and the engine
+    session.renderer.reset();
+  }  // the bridge stops the engine
+  return code;
+}

@@ -1,0 +1,5 @@
+# The operator window on QT_QPA_PLATFORM=offscreen against the real simulator (sim-osg plugin,
+# wall clock): driving keys, e-stop, joystick, saved layout, images, and a frozen UI thread.
+visnav_qtest(test_ui SOURCES test_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui TIMEOUT 120)
+add_dependencies(test_ui visnav-plugin-sim-osg)
+set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine's wall-clock rate

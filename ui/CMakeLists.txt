@@ -1,0 +1,28 @@
+# visnav_ui: the operator window (Qt 6 Widgets). It talks to the engine only through
+# EngineBridge (commands in, telemetry snapshots out); the 3D view is an image rendered by the
+# render service on a worker thread, so the whole UI also runs on QT_QPA_PLATFORM=offscreen.
+add_library(visnav_ui STATIC
+  about_dialog.cpp
+  camera_panel.cpp
+  engine_bridge.cpp
+  estop_banner.cpp
+  image_view.cpp
+  joystick_widget.cpp
+  keyboard_teleop.cpp
+  main_window.cpp
+  operator_key_filter.cpp
+  operator_status_bar.cpp
+  orbit_camera.cpp
+  pan_tilt_goto.cpp
+  scene_render_worker.cpp
+  scene_view_3d.cpp
+  shortcut_sheet.cpp
+  teleop_panel.cpp
+  themed_icon.cpp
+  window_layout_store.cpp
+  ${CMAKE_SOURCE_DIR}/resources/icons/icons.qrc)
+set_target_properties(visnav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(visnav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
+target_compile_options(visnav_ui PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(visnav_ui PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")

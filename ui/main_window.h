@@ -1,0 +1,116 @@
+#pragma once
+// The operator window. Every panel is a dock widget added with one call, addPanel(); the
+// emergency stop lives in a toolbar (never in a dock) and the stop banner with its Resume
+// button spans the window under it. Geometry and dock state persist in QSettings under
+// versioned keys (WindowLayoutStore); a saved state Qt refuses falls back to the default
+// layout with a message in the status bar.
+//
+// The window never touches the engine: EngineBridge carries commands in and telemetry out.
+
+#include <QMainWindow>
+#include <memory>
+#include <vector>
+
+#include "about_dialog.h"
+#include "keyboard_teleop.h"
+#include "telemetry_ptr.h"
+#include "window_layout_store.h"
+
+class QAbstractButton;
+class QDockWidget;
+class QSettings;
+class QToolBar;
+class QToolButton;
+
+namespace visnav::sim {
+class RenderBackend;
+}
+
+namespace visnav::ui {
+
+class CameraPanel;
+class EngineBridge;
+class EStopBanner;
+class OperatorKeyFilter;
+class OperatorStatusBar;
+class SceneView3D;
+class TeleopPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  static constexpr int kLayoutVersion = 1;
+
+  MainWindow(EngineBridge& bridge, std::shared_ptr<sim::RenderBackend> renderer, SessionInfo info,
+             QSettings& settings, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Add a panel as a dock widget: placed in `area` by the default layout, listed in the View
+  /// menu, its place saved with the layout. objectName must be unique and stable (it is the
+  /// key of the saved state).
+  QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& objectName,
+                        Qt::DockWidgetArea area, const QString& iconResource = {});
+  QDockWidget* dock(const QString& objectName) const;
+  /// Put every panel back where the default layout has it, docked and visible.
+  void resetLayout();
+
+  SceneView3D* sceneView() const { return scene_; }
+  CameraPanel* panTiltCamera() const { return panTiltCamera_; }
+  CameraPanel* omniCamera() const { return omniCamera_; }
+  TeleopPanel* teleopPanel() const { return teleop_; }
+  OperatorStatusBar* operatorStatusBar() const { return status_; }
+  QAbstractButton* emergencyStopButton() const;
+  QAbstractButton* resumeButton() const;
+  bool stopBannerShown() const;
+  KeyboardTeleop& keyboard() { return keys_; }
+  EngineBridge& bridge() { return bridge_; }
+
+  /// Before the engine starts: let the layout settle and render the 3D view once, so its
+  /// one-time set-up in the render service never delays a camera grab of the running engine.
+  void warmUpRendering();
+  /// Grab the window into `file` (PNG) after delayMs, then quit the application
+  /// (exit code 0 when saved). For `visnav --screenshot`.
+  void scheduleScreenshot(const QString& file, int delayMs);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  /// Dock toggles only: the toolbars with the e-stop and the stop banner cannot be hidden.
+  QMenu* createPopupMenu() override;
+
+ private:
+  struct Panel {
+    QDockWidget* dock;
+    Qt::DockWidgetArea area;
+  };
+
+  void buildToolBars();
+  void buildPanels(std::shared_ptr<sim::RenderBackend> renderer);
+  void buildMenus();
+  void wireInput();
+  void restoreLayout();
+  void applyDefaultLayout();
+  void sizeDefaultDocks();
+  void showTelemetry(const TelemetryPtr& t);
+  void showShortcuts();
+
+  EngineBridge& bridge_;
+  SessionInfo info_;
+  QSettings& settings_;
+  WindowLayoutStore layoutStore_;
+  KeyboardTeleop keys_;
+  std::unique_ptr<OperatorKeyFilter> keyFilter_;
+  std::vector<Panel> panels_;
+  QMenu* viewMenu_ = nullptr;
+  QToolBar *operatorBar_ = nullptr, *bannerBar_ = nullptr;
+  QToolButton* estop_ = nullptr;
+  EStopBanner* banner_ = nullptr;
+  SceneView3D* scene_ = nullptr;
+  CameraPanel *panTiltCamera_ = nullptr, *omniCamera_ = nullptr;
+  TeleopPanel* teleop_ = nullptr;
+  OperatorStatusBar* status_ = nullptr;
+  bool defaultSizesPending_ = false;
+  bool shownOnce_ = false;
+};
+
+}  // namespace visnav::ui
