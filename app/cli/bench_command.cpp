@@ -6,13 +6,14 @@
 #include "engine_bench.h"
 #include "map_bench.h"
 #include "perception_bench.h"
+#include "servo_bench.h"
 
 namespace visnav::cli {
 
 int benchCommand(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map)");
+  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo)");
   const std::string suite = args[0];
-  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes"}, {"check"});
+  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes", "starts"}, {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
   if (suite == "engine") {
@@ -36,8 +37,15 @@ int benchCommand(const std::vector<std::string>& args) {
     std::erase_if(o.nodeCounts, [&](int n) { return static_cast<std::uint64_t>(n) > maxNodes; });
     out = bench::runMapBench(o);
     failed = bench::checkMapBench(out);
+  } else if (suite == "servo") {
+    bench::ServoBenchOptions o;
+    o.scenarioDir = app::resourceDir() / "scenarios";
+    o.seed = a.unsignedValue("seed", 1);
+    o.starts = static_cast<int>(a.unsignedValue("starts", 100));
+    out = bench::runServoBench(o);
+    failed = bench::checkServoBench(out);
   } else {
-    throw UsageError("bench: unknown suite '" + suite + "' (known: engine, perception, map)");
+    throw UsageError("bench: unknown suite '" + suite + "' (known: engine, perception, map, servo)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

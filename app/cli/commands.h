@@ -11,6 +11,8 @@ namespace visnav::cli {
 
 int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 int benchCommand(const std::vector<std::string>& args);
+/// One servo scenario run (docs/servo-scenarios.md); 0 converged, 3 not converged.
+int servoCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);

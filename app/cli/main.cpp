@@ -28,6 +28,12 @@ commands:
       --no-render           kinematics only, no cameras
   bench engine [--json OUT] [--check] [--cycles N]
                             render and engine-cycle benchmark; --check exits 4 below target
+  bench servo [--json OUT] [--check]
+                            servo scenarios and the 100-start robustness sets (docs/benchmarks.md)
+  servo --scenario FILE [--controller moments|ibvs|virtual-plane] [--ibvs-depth desired|current|mean]
+        [--json OUT] [--no-trace]
+                            one closed-loop servo run on the projected-feature camera
+                            (docs/servo-scenarios.md); exits 3 when it does not converge
   plugins                   list the hardware plugins found
 
 Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
@@ -75,6 +81,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::demoCommand(rest, interrupted);
     } else if (cmd == "bench") {
       rc = visnav::cli::benchCommand(rest);
+    } else if (cmd == "servo") {
+      rc = visnav::cli::servoCommand(rest);
     } else if (cmd == "plugins") {
       rc = visnav::cli::pluginsCommand(rest);
     } else {

@@ -1,6 +1,11 @@
 # core/servo tests on the projected-feature camera (core/sim): the moments and their sensitivity
 # structure (eq. 5.21 / B.14) with negative controls, and closed-loop runs of the controllers
-# under the issue's iteration protocol.
+# under the issue's iteration protocol (moments, IBVS, virtual camera plane).
 visnav_qtest(test_servo SOURCES test_moments.cpp test_sensitivity.cpp test_closed_loop.cpp
-  servo_test_main.cpp
+  test_virtual_plane.cpp servo_test_main.cpp
   LIBS visnav::servo visnav::sim LABELS servo TIMEOUT 120)
+
+# `visnav-cli servo` on the shipped scenarios, JSON numbers checked.
+visnav_qtest(test_servo_cli SOURCES test_servo_cli.cpp LABELS servo TIMEOUT 120)
+add_dependencies(test_servo_cli visnav-cli)
+target_compile_definitions(test_servo_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")

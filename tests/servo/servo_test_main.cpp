@@ -1,15 +1,18 @@
-// One executable, several QtTest classes (one per file): moments, sensitivity, closed loop.
+// One executable, several QtTest classes (one per file): moments, sensitivity, closed loop, virtual
+// plane.
 #include <QtTest>
 #include <memory>
 
 QObject* makeMomentTests();
 QObject* makeSensitivityTests();
 QObject* makeClosedLoopTests();
+QObject* makeVirtualPlaneTests();
 
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   int rc = 0;
-  for (auto make : {makeMomentTests, makeSensitivityTests, makeClosedLoopTests}) {
+  for (auto make :
+       {makeMomentTests, makeSensitivityTests, makeClosedLoopTests, makeVirtualPlaneTests}) {
     std::unique_ptr<QObject> t(make());
     rc |= QTest::qExec(t.get(), argc, argv);
   }

@@ -1,0 +1,70 @@
+#pragma once
+// Servo scenarios (docs/servo-scenarios.md): a documented JSON file with the start pose, scene,
+// camera, noise, seed, controller, gains, saturation and stopping rule, read defensively (every
+// error names the file and the field; unknown fields are refused), and one closed-loop run of it
+// on the projected-feature camera with the episode runner. Shared by `visnav-cli servo` and
+// `visnav-cli bench servo`.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "visnav/geometry/camera_intrinsics.h"
+#include "visnav/servo/moments_controller.h"
+#include "visnav/servo/visual_servo_controller.h"
+#include "visnav/sim/servo_episode.h"
+
+namespace visnav::bench {
+
+struct ServoScenario {
+  std::string name;
+  std::string description;
+  double desiredDistance = 0.5;  ///< m, desired camera to the poster / the box's front face
+  Eigen::Vector3d startOffset = Eigen::Vector3d::Zero();       ///< m, desired camera's axes
+  Eigen::Vector3d startRotationDeg = Eigen::Vector3d::Zero();  ///< Rx(a) Ry(b) Rz(c)
+  std::string scene = "poster";                                ///< poster | cuboid
+  double posterWidth = 0.6, posterHeight = 0.4;
+  int features = 300;  ///< poster features, or features per cuboid face
+  Eigen::Vector3d sceneCentre = Eigen::Vector3d::Zero();  ///< poster centre offset in its plane
+  Eigen::Vector3d cuboidSize{0.2, 0.15, 0.08};
+  std::uint64_t sceneSeed = 7;
+  geometry::CameraIntrinsics camera;  ///< 640x480, f = 600 unless given
+  sim::FeatureNoise noise{0.3, 0.5, 0.01};
+  std::uint64_t seed = 1;              ///< noise stream of the camera
+  std::string controller = "moments";  ///< moments | ibvs | virtual-plane
+  std::string ibvsDepth = "current";   ///< desired | current | mean
+  int momentDofs = 6;                  ///< 4 or 6
+  std::string centroid = "decoupled";  ///< decoupled | conventional
+  servo::MomentGains gains;            ///< moments and virtual-plane
+  double ibvsGain = 2.0;
+  servo::VelocityLimits limits;
+  sim::ServoEpisodeSettings episode;
+};
+
+/// The scenario with the defaults (camera, noise, saturation, protocol).
+ServoScenario defaultServoScenario();
+/// Reads and checks `file`; throws std::runtime_error("FILE: field 'a.b': ...").
+ServoScenario loadServoScenario(const std::filesystem::path& file);
+
+/// The controller the scenario names (moments | ibvs | virtual-plane); IBVS is wrapped so its
+/// trace carries the six generic moment errors too (observed, not used by its law).
+std::unique_ptr<servo::VisualServoController> makeServoController(const ServoScenario& s);
+
+struct ServoScenarioRun {
+  std::string scenario;
+  std::string controller;
+  std::vector<std::string> errorNames;
+  sim::ServoEpisodeResult result;
+  double msPerIteration = 0.0;  ///< whole simulated cycle: projection, matching, law
+  double lawMsPerIteration = 0.0;
+};
+
+ServoScenarioRun runServoScenario(const ServoScenario& s);
+/// converged, iterations, residual_mm, residual_deg, max_distance_growth, ..., and with
+/// `trace` the per-iteration record (docs/servo-scenarios.md).
+nlohmann::json servoRunJson(const ServoScenarioRun& run, bool trace);
+
+}  // namespace visnav::bench
