@@ -12,6 +12,11 @@ jobs=${JOBS:-$(nproc)}
 mode=${1:-run}
 shift || true
 
+# ccache: paths relative to the checkout and no working directory in the hash, so a fresh
+# clone elsewhere (CI) reuses the objects a previous build of the same sources made.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+
 # Debian 12 packages the build, the tests and the run need.
 packages=(
   cmake g++ make ccache pkg-config git
