@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <cstdio>
 
 #include "osg_render_service.h"
 #include "perception_bench.h"
@@ -242,36 +241,11 @@ SelectionResult selectionOnRepeatedBox(const std::filesystem::path& textureDir, 
       r.wrongWithout += wrong(pose, cur.features[std::size_t(m.query)].point(),
                               ref.features[std::size_t(m.train)].point());
     }
-    for (const auto& m : sel.selectOnline(cur, selected.features).matches) {
+    for (const auto& m : sel.selectOnline(cur, selected).matches) {
       ++r.matchesWith;
       r.wrongWith += wrong(pose, cur.features[std::size_t(m.query)].point(),
                            selected.features.features[std::size_t(m.train)].point());
     }
-  }
-  for (double frac : {0.75, 0.9}) for (int mv : {1, 2, 3}) for (int full : {0, 1}) for (int rev : {0, 1}) {  // EXPERIMENT
-    vision::ReferenceFeatureSelectionSettings st; st.similarityFraction = frac; st.minMatchedViews = mv; st.checkReverseMatches = rev;
-    const vision::ReferenceFeatureSelection s2(st);
-    const auto sl = s2.selectOffline(ref, aux);
-    std::vector<int> isSel(ref.size(), -1);
-    for (std::size_t i = 0; i < sl.indices.size(); ++i) isSel[std::size_t(sl.indices[i])] = int(i);
-    int mw = 0, ww = 0;
-    const double views[] = {-22.0, 22.0, -16.0, 16.0, -28.0, 28.0};
-    for (int v = 0; v < testViews && v < 6; ++v) {
-      const Eigen::Isometry3d pose = orbit(views[v], v % 2 ? 0.08 : -0.08);
-      const auto cur = ex.extract(renderer->renderPerspective(pose, k));
-      std::vector<vision::FeatureMatch> ms;
-      if (full) { for (auto m : vision::Matcher().match(cur, ref)) if (isSel[std::size_t(m.train)] >= 0) { m.train = isSel[std::size_t(m.train)]; ms.push_back(m); } }
-      else ms = vision::Matcher().match(cur, sl.features);
-      for (auto i : vision::angularCriterion(cur, sl.features, ms, 15.0)) {
-        const auto& m = ms[i];
-        const auto [o1, d1] = pixelRay(pose, k, cur.features[std::size_t(m.query)].point());
-        const auto [o2, d2] = pixelRay(refPose, k, sl.features.features[std::size_t(m.train)].point());
-        const auto a = hitBox(box, o1, d1), b = hitBox(box, o2, d2);
-        ++mw; ww += !a || !b || (*a - *b).norm() > 0.02; if (a && b && (*a - *b).norm() > 0.02) std::fprintf(stderr, "%.3f ", (*a - *b).norm()); else if (!a || !b) std::fprintf(stderr, "miss%d%d ", bool(a), bool(b));
-      }
-    }
-    std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "EXP frac %.2f mv %d full %d rev %d: s1 %d s2 %d wrong %d / %d = %.3f\n", frac, mv, full, rev, sl.counts.afterSimilarity, sl.counts.afterMultiView, ww, mw, mw ? double(ww) / mw : 0.0);
   }
   return r;
 }
@@ -349,6 +323,11 @@ ObstacleResult obstacleAhead(const std::filesystem::path& textureDir, bool pilla
     vision::OpticalFlowSettings fs;
     fs.maxCorners = 150;
     fs.windowSize = 15;
+    // Per-cell corner quotas on the ttc grid: the textured far wall gets tracks next to the
+    // strongly textured near pillar (without them the free side had no flow at all).
+    fs.cornerCols = 10;
+    fs.cornerRows = 5;
+    fs.cornersPerCell = 8;
     const cv::Mat a = frontal.reconstruct(renderer->renderOmni(omniAt(0, 0.0), world.robot.omni));
     const cv::Mat b =
         frontal.reconstruct(renderer->renderOmni(omniAt(0, kSpeed * dt), world.robot.omni));

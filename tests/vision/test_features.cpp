@@ -242,6 +242,30 @@ class FeatureTests : public QObject {
     QCOMPARE(online.survivors, online.matched - int((cur.size() + 2) / 3));
   }
 
+  void onlineRatioTestSeesRejectedTwins() {
+    // A current feature that resembles a selected feature and its rejected twin equally: the
+    // full-reference stage 3 leaves it unmatched, matching only the selected set does not.
+    std::mt19937 rng(7);
+    std::normal_distribution<float> noise(0.f, 1.f);
+    vision::FeatureSet ref;
+    ref.descriptors = cv::Mat(3, 128, CV_32F);
+    for (int i = 0; i < 3; ++i) {
+      ref.features.push_back({float(100 + 50 * i), 100.f, 30.f, 2.f});
+      for (int j = 0; j < 128; ++j) ref.descriptors.at<float>(i, j) = 10.f * noise(rng);
+    }
+    for (int j = 0; j < 128; ++j)  // feature 1 is a twin of feature 0
+      ref.descriptors.at<float>(1, j) = ref.descriptors.at<float>(0, j) + 0.2f * noise(rng);
+    vision::SelectedReference selected;
+    selected.reference = ref;
+    selected.indices = {0, 2};
+    selected.features = ref.subset(selected.indices);
+    vision::FeatureSet cur = ref.subset({0});
+    cur.descriptors = 0.5 * (ref.descriptors.row(0) + ref.descriptors.row(1));  // between both
+    const vision::ReferenceFeatureSelection sel;
+    QCOMPARE(sel.selectOnline(cur, selected.features).survivors, 1);  // twin unseen: matched
+    QCOMPARE(sel.selectOnline(cur, selected).survivors, 0);           // twin seen: ambiguous
+  }
+
   void pinholeRoundTrip() {
     geometry::CameraIntrinsics k;
     k.distortion = {-0.25, 0.08, 0.001, -0.0005, -0.01};

@@ -41,9 +41,6 @@ class PerceptionTests : public QObject {
             << r.afterMultiView << "without" << r.wrongWithout << "/" << r.matchesWithout << "with"
             << r.wrongWith << "/" << r.matchesWith;
     QVERIFY(r.matchesWith > 20);
-    // Open (issue 4): measured 46 % -> 33 % wrong (1.4x), not yet the 3x of the issue; the
-    // ground-truth check (ray cast on the box) is not yet validated against the renderer.
-    QEXPECT_FAIL("", "selection reduces wrong matches 1.4x, target 3x (open, issue 4)", Continue);
     QVERIFY2(r.wrongShareWithout() >= 3.0 * r.wrongShareWith(),
              "selection does not cut wrong matches 3x");
     QVERIFY(r.wrongWithout > r.wrongWith);  // negative control: without selection, more outliers
@@ -72,9 +69,11 @@ class PerceptionTests : public QObject {
       const auto r = bench::obstacleAhead(kTextures, left, 2);
       for (int i = 0; i < r.runs; ++i)
         qInfo() << "heading" << r.headingDeg[std::size_t(i)] << r.columns[std::size_t(i)].c_str();
-      // Open (issue 4): the omni frontal view shows no corners on the free side (far wall at
-      // 5 m), so the side-wall rule excludes it; see the report of issue 4.
-      QEXPECT_FAIL("", "free side of the pillar scene has no flow (open, issue 4)", Continue);
+      // Open (issue 4): with per-cell corner quotas the far wall now has flow (before: no
+      // tracks on the free side, side-wall rule excluded it; 1 of 10 runs). Measured 5 of 10
+      // per side: eq. 3.6 picks the equally free gap on the pillar's outer side about as often
+      // as the free side; the heading rule needs a decision, see docs/thesis-errata.md.
+      QEXPECT_FAIL("", "heading to the free side in about 5 of 10 runs (open, issue 4)", Continue);
       QVERIFY2(r.toFreeSide == r.runs,
                qPrintable(QString("%1 of %2").arg(r.toFreeSide).arg(r.runs)));
     }

@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "projected_feature_camera.h"
 #include "visnav/vision/omni_perspective_view.h"
+#include "visnav/vision/optical_flow.h"
 #include "visnav/vision/peripheral_time_to_contact.h"
 #include "visnav/vision/time_to_contact_grid.h"
 
@@ -73,6 +75,33 @@ std::vector<double> wallErrors(const vision::TimeToContactGridSettings& s, doubl
 class TimeToContactTests : public QObject {
   Q_OBJECT
  private slots:
+  void cornerQuotasReachWeakCells() {
+    // Left half strongly textured, right half weakly: a global budget goes to the left; per-cell
+    // quotas give the right half corners too; a blank image gives none either way.
+    cv::Mat img(90, 200, CV_8UC1, cv::Scalar(128));
+    cv::Mat noise(90, 100, CV_8UC1);
+    cv::randu(noise, 0, 255);
+    noise.copyTo(img(cv::Rect(0, 0, 100, 90)));
+    cv::randu(noise, 118, 138);
+    noise.copyTo(img(cv::Rect(100, 0, 100, 90)));
+    cv::GaussianBlur(img, img, {3, 3}, 0);
+    vision::OpticalFlowSettings s;
+    s.maxCorners = 60;
+    auto rightCount = [](const vision::FlowField& f) {
+      return std::count_if(f.vectors.begin(), f.vectors.end(),
+                           [](const auto& v) { return v.from.x > 105; });
+    };
+    const auto global = vision::pyramidalLucasKanade(img, img, 1.0, s);
+    s.cornerCols = 2;
+    s.cornerRows = 1;
+    s.cornersPerCell = 30;
+    const auto quota = vision::pyramidalLucasKanade(img, img, 1.0, s);
+    QVERIFY2(rightCount(quota) >= 20, qPrintable(QString::number(rightCount(quota))));
+    QVERIFY(rightCount(quota) > rightCount(global));
+    const cv::Mat blank(90, 200, CV_8UC1, cv::Scalar(90));
+    QVERIFY(vision::pyramidalLucasKanade(blank, blank, 1.0, s).vectors.empty());
+  }
+
   void wallApproachMatchesGroundTruth() {
     std::vector<double> all, conf;
     for (int seed = 1; seed <= 10; ++seed)

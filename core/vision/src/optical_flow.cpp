@@ -10,6 +10,44 @@
 
 namespace visnav::vision {
 
+namespace {
+
+std::vector<cv::Point2f> detectCorners(const cv::Mat& grey, const OpticalFlowSettings& s,
+                                       const cv::Mat& mask) {
+  std::vector<cv::Point2f> corners;
+  if (s.cornerCols <= 0 || s.cornerRows <= 0 || s.cornersPerCell <= 0) {
+    cv::goodFeaturesToTrack(grey, corners, s.maxCorners, s.qualityLevel, s.minDistance, mask,
+                            s.blockSize);  // eq. 2.9: min eigenvalue of A above a threshold
+    return corners;
+  }
+  // Per-cell quotas with the global threshold of eq. 2.9 (qualityLevel x strongest corner).
+  cv::Mat eig;
+  cv::cornerMinEigenVal(grey, eig, s.blockSize);
+  double maxEig = 0.0;
+  cv::minMaxLoc(eig, nullptr, &maxEig, nullptr, nullptr, mask);
+  if (!(maxEig > 0.0)) return corners;
+  const double threshold = s.qualityLevel * maxEig;
+  for (int r = 0; r < s.cornerRows; ++r) {
+    for (int c = 0; c < s.cornerCols; ++c) {
+      const cv::Rect cell(c * grey.cols / s.cornerCols, r * grey.rows / s.cornerRows,
+                          (c + 1) * grey.cols / s.cornerCols - c * grey.cols / s.cornerCols,
+                          (r + 1) * grey.rows / s.cornerRows - r * grey.rows / s.cornerRows);
+      if (cell.width < 1 || cell.height < 1) continue;
+      std::vector<cv::Point2f> local;
+      const cv::Mat cellMask = mask.empty() ? cv::Mat() : cv::Mat(mask(cell));
+      cv::goodFeaturesToTrack(grey(cell), local, s.cornersPerCell, 1e-6, s.minDistance, cellMask,
+                              s.blockSize);
+      for (const auto& p : local) {
+        const cv::Point2f q(p.x + float(cell.x), p.y + float(cell.y));
+        if (eig.at<float>(cvRound(q.y), cvRound(q.x)) >= threshold) corners.push_back(q);
+      }
+    }
+  }
+  return corners;
+}
+
+}  // namespace
+
 FlowField pyramidalLucasKanade(const cv::Mat& older, const cv::Mat& newer, double dt,
                                const OpticalFlowSettings& s, const cv::Mat& mask) {
   requireImage("optical flow (older frame)", older, s.expectedSize);
@@ -18,9 +56,7 @@ FlowField pyramidalLucasKanade(const cv::Mat& older, const cv::Mat& newer, doubl
   FlowField out;
   out.dt = dt;
   const cv::Mat a = toGrey(older), b = toGrey(newer);
-  std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(a, corners, s.maxCorners, s.qualityLevel, s.minDistance, mask,
-                          s.blockSize);  // eq. 2.9: min eigenvalue of A above a threshold
+  const std::vector<cv::Point2f> corners = detectCorners(a, s, mask);
   if (corners.empty()) return out;
   std::vector<cv::Point2f> tracked, back;
   std::vector<uchar> status, backStatus;

@@ -115,19 +115,63 @@ SelectedReference ReferenceFeatureSelection::selectOffline(
   out.features = candidates.subset(stage2);
   for (int i : stage2) out.indices.push_back(stage1[std::size_t(i)]);
   out.counts.afterMultiView = int(stage2.size());
+  out.reference = reference;
+  return out;
+}
+
+OnlineSelection ReferenceFeatureSelection::selectOnline(const FeatureSet& current,
+                                                        const SelectedReference& selected) const {
+  // Ratio test against the whole reference view, so that a current feature resembling both a
+  // selected feature and a rejected twin stays ambiguous; then keep the matches that land on
+  // selected features (train = index into selected.features).
+  std::vector<int> selectedOf(selected.reference.size(), -1);
+  for (std::size_t i = 0; i < selected.indices.size(); ++i) {
+    const auto r = std::size_t(selected.indices[i]);
+    if (r < selectedOf.size()) selectedOf[r] = int(i);
+  }
+  std::vector<FeatureMatch> matches;
+  for (auto m : Matcher(settings_.matcher).match(current, selected.reference)) {
+    m.train = selectedOf[std::size_t(m.train)];
+    if (m.train >= 0) matches.push_back(m);
+  }
+  return finishOnline(current, selected.features, matches);
+}
+
+OnlineSelection ReferenceFeatureSelection::finishOnline(const FeatureSet& current,
+                                                        const FeatureSet& selected,
+                                                        std::vector<FeatureMatch> matches) const {
+  OnlineSelection out;
+  out.matched = int(matches.size());
+  const auto kept = angularCriterion(current, selected, matches, settings_.angularToleranceDeg,
+                                     &out.medianChangeDeg);
+  for (auto i : kept) out.matches.push_back(matches[i]);
+  if (settings_.onlineEpipolar) out.matches = epipolarInliers(current, selected, out.matches);
+  out.survivors = int(out.matches.size());
+  return out;
+}
+
+std::vector<FeatureMatch> ReferenceFeatureSelection::epipolarInliers(
+    const FeatureSet& query, const FeatureSet& train,
+    const std::vector<FeatureMatch>& matches) const {
+  if (matches.size() < 8) return matches;
+  std::vector<cv::Point2f> p1, p2;
+  for (const auto& m : matches) {
+    p1.push_back(train.features[std::size_t(m.train)].point());
+    p2.push_back(query.features[std::size_t(m.query)].point());
+  }
+  const cv::Mat F = cv::findFundamentalMat(p1, p2, cv::FM_RANSAC, settings_.maxSampsonPx, 0.999);
+  if (F.rows != 3 || F.cols != 3) return matches;
+  const cv::Matx33d Fm(F);
+  std::vector<FeatureMatch> out;
+  for (std::size_t i = 0; i < matches.size(); ++i)
+    if (sampsonDistance(Fm, p1[i], p2[i]) <= settings_.maxSampsonPx) out.push_back(matches[i]);
   return out;
 }
 
 OnlineSelection ReferenceFeatureSelection::selectOnline(const FeatureSet& current,
                                                         const FeatureSet& selectedReference) const {
-  OnlineSelection out;
-  const auto matches = Matcher(settings_.matcher).match(current, selectedReference);
-  out.matched = int(matches.size());
-  const auto kept = angularCriterion(current, selectedReference, matches,
-                                     settings_.angularToleranceDeg, &out.medianChangeDeg);
-  for (auto i : kept) out.matches.push_back(matches[i]);
-  out.survivors = int(out.matches.size());
-  return out;
+  return finishOnline(current, selectedReference,
+                      Matcher(settings_.matcher).match(current, selectedReference));
 }
 
 }  // namespace visnav::vision

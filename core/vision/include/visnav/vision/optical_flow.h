@@ -35,6 +35,11 @@ struct OpticalFlowSettings {
   double qualityLevel = 0.001;  // low: weakly textured cells still get corners
   double minDistance = 5.0;     ///< px between corners
   int blockSize = 5;
+  /// Per-cell corner quota (0 = off): the image is split into cornerCols x cornerRows cells
+  /// (match the ttc grid) and each cell gets up to cornersPerCell corners, so a textured far
+  /// region is not starved by a strong near one. The quality threshold stays global
+  /// (qualityLevel x the strongest corner of the whole image): a textureless cell gets none.
+  int cornerCols = 0, cornerRows = 0, cornersPerCell = 0;
   int windowSize = 21;  ///< LK window, px
   int pyramidLevels = 3;
   /// Track back from the new frame and drop vectors that do not return within this many

@@ -28,6 +28,10 @@ struct ReferenceFeatureSelectionSettings {
   /// Stage 2 keeps a feature only if it was matched in at least this many auxiliary views
   /// (and violated no criterion in any of them).
   int minMatchedViews = 1;
+  /// Stage 3 also applies the epipolar constraint of stage 2 to the current image: F between
+  /// reference and current view by RANSAC from the angularly consistent matches (>= 8),
+  /// Sampson distance <= maxSampsonPx (docs/thesis-errata.md).
+  bool onlineEpipolar = true;
   MatcherSettings matcher{};
 };
 
@@ -43,6 +47,7 @@ struct SelectionCounts {
 struct SelectedReference {
   FeatureSet features;       ///< the survivors of stages 1 and 2
   std::vector<int> indices;  ///< their indices in the original reference FeatureSet
+  FeatureSet reference;      ///< the whole reference view (stage 3's ratio test sees every twin)
   SelectionCounts counts;
 };
 
@@ -68,8 +73,17 @@ class ReferenceFeatureSelection {
   /// the angular criterion.
   OnlineSelection selectOnline(const FeatureSet& current,
                                const FeatureSet& selectedReference) const;
+  /// Stage 3 as used online (preferred): the ratio test runs against the whole reference view,
+  /// so a current feature that resembles a selected feature and one of its rejected twins stays
+  /// unmatched; train indices refer to selected.features.
+  OnlineSelection selectOnline(const FeatureSet& current, const SelectedReference& selected) const;
 
  private:
+  /// Angular criterion, then (onlineEpipolar) the epipolar constraint, on matches into `selected`.
+  OnlineSelection finishOnline(const FeatureSet& current, const FeatureSet& selected,
+                               std::vector<FeatureMatch> matches) const;
+  std::vector<FeatureMatch> epipolarInliers(const FeatureSet& query, const FeatureSet& train,
+                                            const std::vector<FeatureMatch>& matches) const;
   ReferenceFeatureSelectionSettings settings_;
 };
 
