@@ -217,6 +217,31 @@ class TestEngine : public QObject {
     }
   }
 
+  void taskProductsReachTelemetryAndStay() {
+    // A 2 Hz producer and a per-cycle consumer: the consumer sees the producer's latest value in
+    // every cycle after the first production, and telemetry carries it between productions.
+    Rig rig(lockStep(1.0));
+    auto& eng = *rig.engine;
+    int produced = 0, seenByConsumer = 0, missing = 0;
+    eng.addTask("producer", 500ms, [&](const engine::CycleContext& c) {
+      c.products.put("count", std::make_shared<const int>(++produced));
+    });
+    eng.addTask("consumer", 0ns, [&](const engine::CycleContext& c) {
+      const auto v = c.products.get<int>("count");
+      if (!v) ++missing;
+      else seenByConsumer = *v;
+      QVERIFY(!c.products.get<double>("count"));  // wrong type reads as absent, never throws
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QCOMPARE(produced, 2);
+    QCOMPARE(seenByConsumer, 2);
+    QCOMPARE(missing, 0);  // the producer ran first in cycle 0 and its value stayed
+    const auto t = eng.telemetry();
+    QVERIFY(t->products.get<int>("count"));
+    QCOMPARE(*t->products.get<int>("count"), 2);
+  }
+
   void wallClockPeriodUnderLoad() {
     // 20 ms of synthetic work in every 33.3 ms cycle; the period's p99 error stays <= 5 ms.
     engine::EngineConfig cfg;

@@ -60,6 +60,7 @@ struct Engine::State {
   std::string stopReason;
   bool shutdown = false;
   RateSchedule sensors, tasks;
+  TaskProducts products;
   CycleStatistics cycleMs, periodErrorMs, periodMs;
   std::optional<Time> lastStart;
   std::deque<Time> recentStarts;
@@ -92,7 +93,8 @@ Engine::~Engine() {
 
 void Engine::addTask(std::string name, Duration period, std::function<void(const CycleContext&)> task) {
   state_->tasks.add(std::move(name), period, [this, task = std::move(task)](Time now) {
-    const CycleContext ctx{now, state_->cycle, state_->odometry, state_->panTilt, state_->frames};
+    const CycleContext ctx{now,           state_->cycle,  state_->odometry,
+                           state_->panTilt, state_->frames, state_->products};
     task(ctx);
   });
 }
@@ -327,6 +329,7 @@ void Engine::publish(Time now, double cycleMs) {
   if (guards_->panTilt) t->devices.push_back(status(*guards_->panTilt));
   for (const auto& g : guards_->cameras) t->devices.push_back(status(*g));
   t->frames = s.frames;
+  t->products = s.products;
   t->framesRendered = s.framesRendered;
   t->cycleMs = cycleMs;
   t->meanCycleMs = s.cycleMs.mean();

@@ -38,6 +38,9 @@ struct CycleContext {
   const hardware::Odometry& odometry;
   const hardware::PanTiltState& panTilt;
   const std::vector<NamedFrame>& frames;
+  /// Outputs of the tasks so far (this and earlier cycles); a task put()s its own here and it
+  /// reaches telemetry at the end of the cycle.
+  TaskProducts& products;
 };
 
 struct EngineReport {

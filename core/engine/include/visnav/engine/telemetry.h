@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "visnav/hardware/devices.h"
+#include "visnav/engine/task_products.h"
 #include "visnav/sim/simulator_oracle.h"
 
 namespace visnav::engine {
@@ -46,6 +47,8 @@ struct Telemetry {
   double cycleMs = 0;      ///< work time of the last cycle
   double meanCycleMs = 0;  ///< since start
   double rateHz = 0;       ///< achieved cycle rate over the last second of clock time
+  /// Latest output of each scheduled task (perception, teach, localization, ...).
+  TaskProducts products;
   /// Simulator ground truth, for the sim-only status readout and tests. Controllers never read
   /// telemetry; they get only sensor data.
   std::optional<sim::GroundTruth> groundTruth;
