@@ -15,3 +15,4 @@ function(visnav_plugin name)
 endfunction()
 
 add_subdirectory(sim-osg)
+add_subdirectory(opencv-camera)

@@ -14,6 +14,8 @@ int benchCommand(const std::vector<std::string>& args);
 /// One servo scenario run (docs/servo-scenarios.md); 0 converged, 3 not converged.
 int servoCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
+/// hardware check PROFILE (docs/hardware.md); 0 healthy, 5 a device faulted.
+int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);
 

@@ -35,6 +35,9 @@ commands:
                             one closed-loop servo run on the projected-feature camera
                             (docs/servo-scenarios.md); exits 3 when it does not converge
   plugins                   list the hardware plugins found
+  hardware check PROFILE [--seconds S] [--json OUT]
+                            open the devices of a hardware profile (docs/hardware.md), run the
+                            engine with actuators at zero, report each device; exits 5 on a fault
 
 Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
 )";
@@ -85,6 +88,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::servoCommand(rest);
     } else if (cmd == "plugins") {
       rc = visnav::cli::pluginsCommand(rest);
+    } else if (cmd == "hardware") {
+      rc = visnav::cli::hardwareCommand(rest, interrupted);
     } else {
       throw visnav::cli::UsageError("unknown command '" + cmd + "'");
     }

@@ -17,6 +17,10 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                     "Operator database (default: "
                                     "$XDG_DATA_HOME/VisNav/visnav/visnav.db).",
                                     "FILE");
+  const QCommandLineOption profile("profile",
+                                   "Hardware profile naming the plugin of each device "
+                                   "(docs/hardware.md; default: the simulator).",
+                                   "FILE");
   const QCommandLineOption seed("seed", "Seed of the simulator's noise (default 1).", "N", "1");
   const QCommandLineOption screenshot("screenshot",
                                       "Save a PNG of the window after a few seconds "
@@ -24,12 +28,18 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                       "FILE");
   const QCommandLineOption delay("screenshot-delay", "Seconds before the screenshot (default 6).",
                                  "S", "6");
-  p.addOptions({world, database, seed, screenshot, delay});
+  p.addOptions({world, profile, database, seed, screenshot, delay});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
   o.world = p.value(world);
   o.database = p.value(database);
+  o.profile = p.value(profile);
+  if (!o.profile.isEmpty() && !o.world.isEmpty()) {
+    error =
+        QStringLiteral("--world and --profile exclude each other: a profile names its own world");
+    return std::nullopt;
+  }
   o.screenshot = p.value(screenshot);
   bool ok = false;
   o.seed = p.value(seed).toULongLong(&ok);

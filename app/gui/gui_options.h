@@ -10,6 +10,7 @@ namespace visnav::app {
 
 struct GuiOptions {
   QString world;     ///< empty = the default world
+  QString profile;   ///< hardware profile (docs/hardware.md); empty = the simulator
   QString database;  ///< empty = store::defaultDatabasePath()
   std::uint64_t seed = 1;
   QString screenshot;  ///< grab the window into this PNG and quit

@@ -13,6 +13,7 @@
 #include "engine_bridge.h"
 #include "gui_options.h"
 #include "main_window.h"
+#include "profile_session.h"
 #include "session.h"
 #include "visnav/store/database.h"
 
@@ -58,24 +59,43 @@ int main(int argc, char** argv) {
                                           ? app::defaultWorldFile()
                                           : std::filesystem::path(options->world.toStdString());
   app::SimSession session;
-  try {
-    app::SimSessionOptions so;
-    so.world = world;
-    so.seed = options->seed;
-    so.realtime = true;  // the operator drives against the wall clock
-    session = app::openSimSession(so);
-  } catch (const std::exception& e) {
-    return fail(QObject::tr("Cannot start the simulator"),
-                QObject::tr("The simulator could not be started with the world %1:\n\n%2")
-                    .arg(QString::fromStdString(world.string()), QString::fromUtf8(e.what())));
-  }
-
   ui::SessionInfo info;
-  info.worldFile = QString::fromStdString(world.string());
+  if (!options->profile.isEmpty()) {
+    // Real (or mixed) hardware: the devices the profile names, on the wall clock.
+    const std::filesystem::path profile = options->profile.toStdString();
+    try {
+      auto ps = app::openProfileSession(profile, {});
+      session.engine = std::move(ps.engine);
+      info.worldFile =
+          QObject::tr("hardware profile %1").arg(QString::fromStdString(profile.string()));
+      info.pluginFile = QString::fromStdString(ps.profile.name);
+      info.simulated = false;
+    } catch (const std::exception& e) {
+      return fail(QObject::tr("Cannot open the hardware"),
+                  QObject::tr("The hardware profile %1 could not be opened:\n\n%2")
+                      .arg(QString::fromStdString(profile.string()), QString::fromUtf8(e.what())));
+    }
+  } else {
+    const std::filesystem::path world = options->world.isEmpty()
+                                            ? app::defaultWorldFile()
+                                            : std::filesystem::path(options->world.toStdString());
+    try {
+      app::SimSessionOptions so;
+      so.world = world;
+      so.seed = options->seed;
+      so.realtime = true;  // the operator drives against the wall clock
+      session = app::openSimSession(so);
+    } catch (const std::exception& e) {
+      return fail(QObject::tr("Cannot start the simulator"),
+                  QObject::tr("The simulator could not be started with the world %1:\n\n%2")
+                      .arg(QString::fromStdString(world.string()), QString::fromUtf8(e.what())));
+    }
+    info.worldFile = QString::fromStdString(world.string());
+    info.pluginFile = QString::fromStdString(session.pluginFile);
+    info.renderPlatform = QString::fromStdString(session.renderPlatform);
+    info.simulated = true;
+  }
   info.databasePath = QString::fromStdString(database->path().string());
-  info.pluginFile = QString::fromStdString(session.pluginFile);
-  info.renderPlatform = QString::fromStdString(session.renderPlatform);
-  info.simulated = true;
 
   int code = 0;
   {

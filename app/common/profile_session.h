@@ -1,0 +1,27 @@
+#pragma once
+// A session on the devices a hardware profile names (docs/hardware.md): each entry's plugin
+// loaded through the registry with its settings, the roles combined into one DeviceSet, the
+// engine on the wall clock (real hardware has no lock-step).
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "visnav/engine/engine.h"
+#include "visnav/hardware/hardware_profile.h"
+
+namespace visnav::app {
+
+struct ProfileSession {
+  hardware::HardwareProfile profile;
+  std::vector<std::string> roles;  ///< what the engine got: "base", "camera:pantilt", ...
+  std::unique_ptr<engine::Engine> engine;
+};
+
+/// Throws hardware::ProfileError / hardware::PluginError naming the profile entry and the
+/// plugin when an entry cannot be opened; devices opened before the failure are closed again.
+ProfileSession openProfileSession(const std::filesystem::path& profileFile,
+                                  engine::EngineConfig config);
+
+}  // namespace visnav::app
