@@ -94,10 +94,11 @@ ImportedMap importMap(Database& db, const fs::path& file, const std::optional<st
   const std::string m = std::to_string(out.mapId);
   const std::string inserts[] = {
       "INSERT INTO main.nodes(id, map_id, type, name, odom_x, odom_z, odom_theta, created_at, "
-      "damaged, damage_reason) SELECT id + " +
+      "damaged, damage_reason, display_x, display_z) SELECT id + " +
           node + ", " + m +
           ", type, name, odom_x, odom_z, "
-          "odom_theta, created_at, damaged, damage_reason FROM visnav_import.nodes",
+          "odom_theta, created_at, damaged, damage_reason, display_x, display_z "
+          "FROM visnav_import.nodes",
       "INSERT INTO main.object_sets(id, map_id, name, created_at) SELECT id + " + set +
           ", CASE WHEN map_id IS NULL THEN NULL ELSE " + m +
           " END, name, created_at FROM visnav_import.object_sets",

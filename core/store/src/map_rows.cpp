@@ -14,6 +14,7 @@ NodeRecord readNode(const Statement& st) {
   n.createdAt = st.columnText(7);
   n.damaged = st.columnInt64(8) != 0;
   n.damageReason = st.columnText(9);
+  if (!st.columnIsNull(10)) n.display = DisplayPosition{st.columnDouble(10), st.columnDouble(11)};
   return n;
 }
 

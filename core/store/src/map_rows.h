@@ -14,7 +14,8 @@ namespace visnav::store::detail {
 
 /// Columns the readers below expect, in this order.
 inline constexpr std::string_view kNodeColumns =
-    "id, map_id, type, name, odom_x, odom_z, odom_theta, created_at, damaged, damage_reason";
+    "id, map_id, type, name, odom_x, odom_z, odom_theta, created_at, damaged, damage_reason, "
+    "display_x, display_z";
 inline constexpr std::string_view kEdgeColumns =
     "id, map_id, from_node, to_node, type, behaviours, failure_policy, cost, created_at";
 

@@ -131,7 +131,12 @@ CREATE TABLE mission_runs(
 );
 CREATE INDEX mission_runs_by_mission ON mission_runs(mission_id);
 )sql"},
-      // {3, "...", R"sql( ... )sql"},
+      {3, "display positions of nodes (map view)", R"sql(
+ALTER TABLE nodes ADD COLUMN display_x REAL;
+ALTER TABLE nodes ADD COLUMN display_z REAL
+  CHECK((display_x IS NULL) = (display_z IS NULL));
+)sql"},
+      // {4, "...", R"sql( ... )sql"},
   };
 }
 

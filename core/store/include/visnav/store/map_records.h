@@ -3,6 +3,7 @@
 // SQLite row ids (> 0); 0 means "none" or "not stored yet".
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,14 @@ struct OdometryPose {
   double z = 0.0;
   double theta = 0.0;
   bool operator==(const OdometryPose&) const = default;
+};
+
+/// Where the map view draws a node the operator has moved: a point on the floor in the thesis
+/// frame [x, z], metres, like OdometryPose. Display only; the odometry pose stays as taught.
+struct DisplayPosition {
+  double x = 0.0;
+  double z = 0.0;
+  bool operator==(const DisplayPosition&) const = default;
 };
 
 /// What Navigation does when traversing an edge fails. Stored as JSON in edges.failure_policy:
@@ -61,6 +70,8 @@ struct NodeRecord {
   std::string createdAt;
   bool damaged = false;      ///< a stored blob of this node failed its check
   std::string damageReason;  ///< what failed, for the map view
+  /// Set when the operator moved the node in the map view (schema 3); nullopt: drawn at pose.
+  std::optional<DisplayPosition> display;
 };
 
 struct EdgeRecord {

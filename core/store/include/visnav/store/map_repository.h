@@ -45,6 +45,9 @@ class MapRepository {
   void setNodeType(std::int64_t nodeId, NodeType type);
   void renameNode(std::int64_t nodeId, std::string_view name);
   void moveNode(std::int64_t nodeId, const OdometryPose& pose);
+  /// Where the map view draws the node (an operator's drag); nullopt: back to its odometry pose.
+  /// The odometry pose is not changed.
+  void setDisplayPosition(std::int64_t nodeId, const std::optional<DisplayPosition>& position);
   /// Deletes the node with its edges (both directions) and its views and features.
   void deleteNode(std::int64_t nodeId);
   /// Flag a node whose stored data failed a check; the map view shows `reason`.
