@@ -10,6 +10,12 @@ add_library(visnav_ui STATIC
   joystick_widget.cpp
   keyboard_teleop.cpp
   main_window.cpp
+  map_commands.cpp
+  map_document.cpp
+  map_node_details.cpp
+  map_painting.cpp
+  map_panel.cpp
+  map_view.cpp
   operator_key_filter.cpp
   operator_status_bar.cpp
   orbit_camera.cpp

@@ -18,6 +18,7 @@
 #include "camera_panel.h"
 #include "engine_bridge.h"
 #include "estop_banner.h"
+#include "map_panel.h"
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
 #include "scene_view_3d.h"
@@ -139,7 +140,8 @@ void MainWindow::buildToolBars() {
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
-                                  Qt::DockWidgetArea area, const QString& iconResource) {
+                                  Qt::DockWidgetArea area, const QString& iconResource,
+                                  QDockWidget* tabWith) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(objectName);
   dock->setWidget(panel);
@@ -147,7 +149,8 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QS
                     QDockWidget::DockWidgetFloatable);
   if (!iconResource.isEmpty()) dock->toggleViewAction()->setIcon(themedIcon(iconResource));
   addDockWidget(area, dock);
-  panels_.push_back({dock, area});
+  if (tabWith) tabifyDockWidget(tabWith, dock);
+  panels_.push_back({dock, area, tabWith});
   if (viewMenu_)
     viewMenu_->insertAction(viewMenu_->actions().value(panels_.size() - 1),
                             dock->toggleViewAction());
@@ -163,7 +166,8 @@ QDockWidget* MainWindow::dock(const QString& objectName) const {
 void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   scene_ = new SceneView3D(std::move(renderer), this);
   scene_->setEngineNominalRate(bridge_.nominalRateHz());
-  addPanel(scene_, tr("3D scene"), "sceneDock", Qt::LeftDockWidgetArea, ":/icons/cube.svg");
+  auto* sceneDock =
+      addPanel(scene_, tr("3D scene"), "sceneDock", Qt::LeftDockWidgetArea, ":/icons/cube.svg");
   const auto clock = [this] { return bridge_.engineTime(); };
   panTiltCamera_ = new CameraPanel("pantilt", clock, this);
   addPanel(panTiltCamera_, tr("Pan-tilt camera"), "panTiltCameraDock", Qt::RightDockWidgetArea,
@@ -183,6 +187,14 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   teleop_->setLimits(limits);
   keys_.setLimits(teleop_->limits());
 
+  // The topological map of the operator database, in a tab behind the 3D scene.
+  map_ = new MapPanel(this);
+  addPanel(map_, tr("Map"), "mapDock", Qt::LeftDockWidgetArea, {}, sceneDock);
+  sceneDock->raise();
+  connect(map_, &MapPanel::message, status_, &QStatusBar::showMessage);
+  if (!info_.databasePath.isEmpty()) map_->openDatabase(info_.databasePath);
+  connect(&bridge_, &EngineBridge::telemetryUpdated, map_, &MapPanel::showTelemetry);
+
   connect(&bridge_, &EngineBridge::telemetryUpdated, scene_, &SceneView3D::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, panTiltCamera_, &CameraPanel::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, omniCamera_, &CameraPanel::showTelemetry);
@@ -194,6 +206,14 @@ void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu(tr("&File"));
   auto* quit = file->addAction(themedIcon(":/icons/quit.svg"), tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  for (auto* a : map_->editActions()) {
+    if (a)
+      edit->addAction(a);
+    else
+      edit->addSeparator();
+  }
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   for (const auto& p : panels_) viewMenu_->addAction(p.dock->toggleViewAction());
@@ -279,8 +299,11 @@ void MainWindow::applyDefaultLayout() {
   }
   for (const auto& p : panels_) {
     addDockWidget(p.area, p.dock);
+    if (p.tabWith) tabifyDockWidget(p.tabWith, p.dock);
     p.dock->show();
   }
+  for (const auto& p : panels_)
+    if (p.tabWith) p.tabWith->raise();
   operatorBar_->show();
   sizeDefaultDocks();
 }

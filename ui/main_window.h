@@ -31,6 +31,7 @@ namespace visnav::ui {
 class CameraPanel;
 class EngineBridge;
 class EStopBanner;
+class MapPanel;
 class OperatorKeyFilter;
 class OperatorStatusBar;
 class SceneView3D;
@@ -47,9 +48,11 @@ class MainWindow : public QMainWindow {
 
   /// Add a panel as a dock widget: placed in `area` by the default layout, listed in the View
   /// menu, its place saved with the layout. objectName must be unique and stable (it is the
-  /// key of the saved state).
+  /// key of the saved state). With `tabWith`, the default layout puts it in a tab behind that
+  /// dock.
   QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& objectName,
-                        Qt::DockWidgetArea area, const QString& iconResource = {});
+                        Qt::DockWidgetArea area, const QString& iconResource = {},
+                        QDockWidget* tabWith = nullptr);
   QDockWidget* dock(const QString& objectName) const;
   /// Put every panel back where the default layout has it, docked and visible.
   void resetLayout();
@@ -58,6 +61,7 @@ class MainWindow : public QMainWindow {
   CameraPanel* panTiltCamera() const { return panTiltCamera_; }
   CameraPanel* omniCamera() const { return omniCamera_; }
   TeleopPanel* teleopPanel() const { return teleop_; }
+  MapPanel* mapPanel() const { return map_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -82,6 +86,7 @@ class MainWindow : public QMainWindow {
   struct Panel {
     QDockWidget* dock;
     Qt::DockWidgetArea area;
+    QDockWidget* tabWith = nullptr;
   };
 
   void buildToolBars();
@@ -108,6 +113,7 @@ class MainWindow : public QMainWindow {
   SceneView3D* scene_ = nullptr;
   CameraPanel *panTiltCamera_ = nullptr, *omniCamera_ = nullptr;
   TeleopPanel* teleop_ = nullptr;
+  MapPanel* map_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

@@ -3,3 +3,6 @@
 visnav_qtest(test_ui SOURCES test_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui TIMEOUT 120)
 add_dependencies(test_ui visnav-plugin-sim-osg)
 set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine's wall-clock rate
+# The map view and its editor on a temporary database (no engine): edits, undo/redo, rows.
+visnav_qtest(test_map_view SOURCES test_map_view.cpp map_test_fixtures.h
+             LIBS visnav_ui Qt6::Widgets SQLite::SQLite3 LABELS ui)
