@@ -34,6 +34,8 @@ MapNodeDetails::MapNodeDetails(QWidget* parent) : QWidget(parent) {
   list_ = new QListWidget(this);
   list_->setObjectName("mapDetailsViews");
   list_->setMaximumHeight(fontMetrics().height() * 5);
+  list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  list_->setWordWrap(true);
   layout->addWidget(list_);
   image_ = new ImageView(this);
   image_->setObjectName("mapDetailsImage");

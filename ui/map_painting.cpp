@@ -97,7 +97,7 @@ void drawLabel(QPainter& p, const QPointF& anchor, const QString& text, const QP
 void drawActivation(QPainter& p, const QPointF& node, double value, double threshold,
                     const QPalette& palette) {
   const double h = 30.0, w = 6.0;
-  const QRectF frame(node.x() - kNodeRadius - 6 - w, node.y() - h / 2, w, h);
+  const QRectF frame(node.x() - kNodeRadius - 12 - w, node.y() - h / 2, w, h);  // outside rings
   const double v = std::clamp(value, 0.0, 1.0);
   // 0.5 fills the bar: similarities above half the view's features are rare (sec. 3.1).
   const double full = 0.5;

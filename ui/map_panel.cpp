@@ -174,7 +174,7 @@ void MapPanel::fillMapChooser(qint64 select) {
   const auto maps = doc_->maps();
   for (const auto& m : maps) maps_->addItem(QString::fromStdString(m.name), qint64(m.id));
   filling_ = false;
-  maps_->setEnabled(maps.size() > 1);
+  maps_->setEnabled(!maps.empty());
   int index = maps_->findData(select ? select : doc_->mapId());
   if (index < 0) index = maps.empty() ? -1 : 0;
   if (index >= 0) {

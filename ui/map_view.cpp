@@ -288,9 +288,9 @@ void MapView::paintEvent(QPaintEvent*) {
       p.drawEllipse(c, kNodeRadius + 10, kNodeRadius + 10);
     }
     const QColor colour = nodeColour(n.type);
-    // With activations shown, candidates below the threshold are hollow and recognised ones
-    // filled (fig. 3.3 b-d); without, every node is filled with its type's colour.
-    const bool hollow = !activations_.empty() && !recognised;
+    // Candidates below the threshold are hollow, recognised ones filled (fig. 3.3 b-d); the
+    // others keep their type's colour.
+    const bool hollow = candidate && !recognised;
     drawNodeSymbol(p, c, n.type, kNodeRadius,
                    QPen(n.damaged ? QColor(0xc6, 0x28, 0x28) : colour.darker(160), 1.5),
                    hollow ? QBrush(pal.color(QPalette::Base)) : QBrush(colour));

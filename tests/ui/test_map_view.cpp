@@ -342,6 +342,34 @@ class TestMapView : public QObject {
     panel->fitAction()->trigger();
     QCOMPARE(view->pixelsPerMetre(), before);
   }
+
+  /// docs/screenshots/map-view.png: VISNAV_MAP_SCREENSHOT=FILE (under xvfb-run) writes it.
+  void docsScreenshot() {
+    const QString file = qEnvironmentVariable("VISNAV_MAP_SCREENSHOT");
+    if (file.isEmpty()) QSKIP("set VISNAV_MAP_SCREENSHOT=FILE to write the user guide's picture");
+    const QString path = tmp_.filePath("corridor.db");
+    const auto corridor = [&] {
+      auto db = Database::open(path.toStdString());
+      return mapfixtures::buildCorridorMap(db);
+    }();
+    ui::MapPanel panel;
+    panel.resize(1400, 860);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(panel.openDatabase(path));
+    panel.view()->fitToMap();
+    // Localization between door 3 and door 4, heading down the corridor (fig. 3.3 b).
+    panel.view()->setRobotPose(geometry::RobotPose{0.12, 14.5, 0.04});
+    const auto& d = corridor.doors;
+    panel.view()->setActivations({{d[4], 0.27}, {d[3], 0.12}, {d[5], 0.07}, {d[2], 0.03}});
+    panel.view()->setCurrentNode(d[4]);
+    panel.view()->setPlannedPath({d[4], d[5], d[6], d[7], d[8], d[9], corridor.room9});
+    QTest::mouseClick(panel.view(), Qt::LeftButton, {}, panel.view()->nodeCentre(d[3]).toPoint());
+    QCOMPARE(panel.view()->selectedNode(), d[3]);
+    QVERIFY(panel.details()->drawnFeatures() > 20);
+    QTest::qWait(200);
+    QVERIFY(panel.grab().save(file, "PNG"));
+  }
 };
 
 QTEST_MAIN(TestMapView)
