@@ -205,11 +205,18 @@ void MapView::fitToMap() {
     scale_ = std::clamp(std::min({sx, sz, 300.0}), kMinScale, kMaxScale);
   }
   fitted_ = true;
+  autoFit_ = true;
   update();
+}
+
+void MapView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  if (autoFit_ && fitted_) fitToMap();
 }
 
 void MapView::zoomAbout(const QPointF& w, double factor) {
   const auto before = toFloor(w);
+  autoFit_ = false;
   scale_ = std::clamp(scale_ * factor, kMinScale, kMaxScale);
   const auto after = toFloor(w);
   centreX_ += before.x - after.x;
@@ -368,6 +375,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
                start.z - (at.y() - pressAt_.y()) / scale_};
     update();
   } else if (panning_) {
+    autoFit_ = false;
     centreX_ += delta.x() / scale_;
     centreZ_ += delta.y() / scale_;
     update();

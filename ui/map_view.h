@@ -103,6 +103,9 @@ class MapView : public QWidget {
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
+  /// Until the operator zooms or pans, the fit follows the widget's size (the dock may be
+  /// hidden in a tab when the map is first set).
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   const store::NodeRecord* findNode(std::int64_t nodeId) const;
@@ -134,6 +137,7 @@ class MapView : public QWidget {
   double centreX_ = 0.0, centreZ_ = 0.0;
   double scale_ = 60.0;  ///< pixels per metre
   bool fitted_ = false;
+  bool autoFit_ = true;  ///< refit on resize: the operator has not zoomed or panned since
 };
 
 }  // namespace visnav::ui

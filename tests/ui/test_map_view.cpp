@@ -339,7 +339,14 @@ class TestMapView : public QObject {
     QVERIFY(std::abs(view->pixelsPerMetre() / before - 1.44) < 1e-9);
     QVERIFY((view->nodeCentre(m_.c) - at).manhattanLength() < 1e-6);  // C stays under the cursor
     QVERIFY((view->nodeCentre(m_.a) - at).manhattanLength() > 50);
+    const int h0 = view->height();
+    panel->resize(panel->width(), panel->height() - 200);  // zoomed by hand: kept on resize
+    QTRY_VERIFY(view->height() < h0);
+    QVERIFY(std::abs(view->pixelsPerMetre() / before - 1.44) < 1e-9);
     panel->fitAction()->trigger();
+    QVERIFY(view->pixelsPerMetre() < before);              // the lower view fits a smaller scale
+    panel->resize(panel->width(), panel->height() + 200);  // fitted: follows the size
+    QTRY_COMPARE(view->height(), h0);
     QCOMPARE(view->pixelsPerMetre(), before);
   }
 
