@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "bench_machine.h"
+#include "map_localization.h"
 #include "visnav/store/capture_writer.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/store/view_repository.h"
@@ -261,6 +262,72 @@ nlohmann::json crashBench(const fs::path& dir, const MapBenchOptions& o, std::mt
           {"integrity_ok", integrity}, {"children_that_ended_early", selfExits}};
 }
 
+/// global_query_ms and global_recall (map_localization.h).
+nlohmann::json scaleBench(const MapBenchOptions& o) {
+  nlohmann::json out;
+  ScaleOptions so;
+  so.worldFile = o.worldFile;
+  so.nodeCounts = o.nodeCounts;
+  so.descriptorsPerNode = o.descriptorsPerNode;
+  so.recallNodes = *std::max_element(o.nodeCounts.begin(), o.nodeCounts.end());
+  so.recallQueries = o.recallQueries;
+  so.cacheDir = o.cacheDir;
+  so.seed = o.seed;
+  const auto s = globalScale(so);
+
+  nlohmann::json q, p95, build;
+  for (const auto& [n, ms] : s.queryMs) q[std::to_string(n)] = ms;
+  for (const auto& [n, ms] : s.queryP95Ms) p95[std::to_string(n)] = ms;
+  for (const auto& [n, ms] : s.buildMs) build[std::to_string(n)] = ms;
+  out["global_query_ms"] = q;
+  out["global_query_p95_ms"] = p95;
+  out["global_index_build_ms"] = build;
+  out["global_recall"] = s.recall;
+  out["global_recall_detail"] = {{"nodes", s.recallNodes},
+                                 {"queries", s.recallQueries},
+                                 {"exhaustive_from_cache", s.recallFromCache},
+                                 {"min_descriptors_per_base_view", s.minDescriptors},
+                                 {"method", s.method}};
+  for (const auto& [n, ms] : s.exhaustiveMs)
+    out["global_recall_detail"]["exhaustive_query_ms"][std::to_string(n)] = ms;
+  return out;
+}
+
+/// corridor_replay (fig. 3.3, map_localization.h).
+nlohmann::json corridorBench(const MapBenchOptions& o) {
+  nlohmann::json out;
+  CorridorReplayOptions ro;
+  ro.worldFile = o.worldFile;
+  ro.waypoints = o.replayWaypoints;
+  ro.step = o.replayStep;
+  const auto replay = corridorReplay(
+      ro, {ReplayVariant::Unchanged, ReplayVariant::Offset, ReplayVariant::Lighting});
+  nlohmann::json cr;
+  for (const auto& run : replay.runs) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const auto& f : run.frames)
+      frames.push_back({{"z", f.z},
+                        {"status", f.status},
+                        {"best", f.bestSimilarity},
+                        {"nearest_activation", f.nearestActivation}});
+    cr[toString(run.variant)] = {{"recognised", run.recognised},
+                                 {"in_order", run.inOrder},
+                                 {"false_activations", run.falseActivations},
+                                 {"early_activations", run.earlyActivations},
+                                 {"sequence", run.sequence},
+                                 {"frames", run.frames.size()},
+                                 {"mean_extract_ms", run.meanExtractMs},
+                                 {"mean_localize_ms", run.meanLocalizeMs},
+                                 {"trace", frames}};
+  }
+  cr["waypoints"] = replay.waypointZ.size();
+  cr["waypoint_z"] = replay.waypointZ;
+  cr["taught_features"] = replay.taughtFeatures;
+  cr["step_m"] = ro.step;
+  out["corridor_replay"] = cr;
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json runMapBench(const MapBenchOptions& options) {
@@ -274,40 +341,63 @@ nlohmann::json runMapBench(const MapBenchOptions& options) {
   addProvenance(out);
   out["sqlite"] = {{"journal_mode", "wal"}, {"synchronous", "full"}};
   try {
-    out.update(captureBench(dir, options, rng));
-    out.update(loadBench(dir, options, rng));
-    out["descriptors_per_node"] = options.descriptorsPerNode;
-    out["crash_safety"] = crashBench(dir, options, rng);
+    if (options.store) {
+      out.update(captureBench(dir, options, rng));
+      out.update(loadBench(dir, options, rng));
+      out["descriptors_per_node"] = options.descriptorsPerNode;
+      out["crash_safety"] = crashBench(dir, options, rng);
+    }
   } catch (...) {
     fs::remove_all(dir);
     throw;
   }
   fs::remove_all(dir);
-  const std::string note = "requires core/navigation localization (not built yet)";
-  out["global_query_ms"] = nullptr;
-  out["global_recall"] = nullptr;
-  out["corridor_replay"] = nullptr;
-  out["notes"] = {{"global_query_ms", note}, {"global_recall", note}, {"corridor_replay", note}};
+  if (options.scale) out.update(scaleBench(options));
+  if (options.corridor) out.update(corridorBench(options));
   return out;
 }
 
 std::vector<std::string> checkMapBench(nlohmann::json& out) {
   std::vector<std::string> failed;
-  const auto& load = out["load_ms"];
-  const bool loadOk = load.contains("1000") && load["1000"].get<double>() <= 300.0;
-  const bool captureOk = out["capture_commit_ms"].get<double>() <= 20.0;
-  const auto& crash = out["crash_safety"];
-  const bool crashOk = crash["lost_committed"].get<int>() == 0 &&
-                       crash["partial"].get<int>() == 0 && crash["integrity_ok"].get<bool>();
-  out["checks"] = {{"load_ms_1000_le_300", loadOk},
-                   {"capture_commit_ms_le_20", captureOk},
-                   {"crash_safety_nothing_lost_or_partial", crashOk}};
-  if (!loadOk)
-    failed.push_back(load.contains("1000") ? "load_ms[1000] = " + load["1000"].dump() + " > 300"
-                                           : "load_ms[1000] was not measured");
-  if (!captureOk)
-    failed.push_back("capture_commit_ms = " + out["capture_commit_ms"].dump() + " > 20");
-  if (!crashOk) failed.push_back("crash safety: " + crash.dump());
+  nlohmann::json checks = nlohmann::json::object();
+  auto check = [&](const std::string& name, bool ok, const std::string& why) {
+    checks[name] = ok;
+    if (!ok) failed.push_back(why);
+  };
+  if (out.contains("load_ms")) {
+    const auto& load = out["load_ms"];
+    check("load_ms_1000_le_300", load.contains("1000") && load["1000"].get<double>() <= 300.0,
+          load.contains("1000") ? "load_ms[1000] = " + load["1000"].dump() + " > 300"
+                                : "load_ms[1000] was not measured");
+    check("capture_commit_ms_le_20", out["capture_commit_ms"].get<double>() <= 20.0,
+          "capture_commit_ms = " + out["capture_commit_ms"].dump() + " > 20");
+    const auto& crash = out["crash_safety"];
+    check("crash_safety_nothing_lost_or_partial",
+          crash["lost_committed"].get<int>() == 0 && crash["partial"].get<int>() == 0 &&
+              crash["integrity_ok"].get<bool>(),
+          "crash safety: " + crash.dump());
+  }
+  if (out.contains("global_query_ms")) {
+    for (const auto& [n, ms] : out["global_query_ms"].items())
+      check("global_query_ms_" + n + "_le_50", ms.get<double>() <= 50.0,
+            "global_query_ms[" + n + "] = " + ms.dump() + " > 50");
+    check("global_recall_ge_0.99", out["global_recall"].get<double>() >= 0.99,
+          "global_recall = " + out["global_recall"].dump() + " < 0.99");
+  }
+  if (out.contains("corridor_replay")) {
+    const auto& cr = out["corridor_replay"];
+    for (const auto* v : {"unchanged", "offset", "lighting"}) {
+      if (!cr.contains(v)) continue;
+      const auto& r = cr[v];
+      check(std::string("corridor_replay_") + v,
+            r["recognised"].get<int>() == cr["waypoints"].get<int>() && r["in_order"].get<bool>() &&
+                r["false_activations"].get<int>() == 0,
+            std::string("corridor replay ") + v + ": recognised " + r["recognised"].dump() +
+                ", in order " + r["in_order"].dump() + ", false activations " +
+                r["false_activations"].dump());
+    }
+  }
+  out["checks"] = checks;
   return failed;
 }
 

@@ -13,7 +13,10 @@ namespace visnav::cli {
 int benchCommand(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo)");
   const std::string suite = args[0];
-  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes", "starts"}, {"check"});
+  const CliArgs a({args.begin() + 1, args.end()},
+                  {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes",
+                   "starts", "cache", "recall-queries", "parts", "replay-step"},
+                  {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
   if (suite == "engine") {
@@ -35,6 +38,17 @@ int benchCommand(const std::vector<std::string>& args) {
     o.kills = static_cast<int>(a.unsignedValue("kills", 20));
     const auto maxNodes = a.unsignedValue("max-nodes", 10000);
     std::erase_if(o.nodeCounts, [&](int n) { return static_cast<std::uint64_t>(n) > maxNodes; });
+    o.worldFile = app::defaultWorldFile();
+    o.cacheDir = a.value("cache").value_or("");
+    o.recallQueries = static_cast<int>(a.unsignedValue("recall-queries", 200));
+    if (const auto step = a.value("replay-step")) o.replayStep = std::stod(*step);
+    const auto parts = a.value("parts").value_or("store,scale,corridor");
+    o.store = parts.find("store") != std::string::npos;
+    o.scale = parts.find("scale") != std::string::npos;
+    o.corridor = parts.find("corridor") != std::string::npos;
+    if (!o.store && !o.scale && !o.corridor)
+      throw UsageError("bench map: --parts takes a comma list of store, scale, corridor (got '" +
+                       parts + "')");
     out = bench::runMapBench(o);
     failed = bench::checkMapBench(out);
   } else if (suite == "servo") {
@@ -45,7 +59,8 @@ int benchCommand(const std::vector<std::string>& args) {
     out = bench::runServoBench(o);
     failed = bench::checkServoBench(out);
   } else {
-    throw UsageError("bench: unknown suite '" + suite + "' (known: engine, perception, map, servo)");
+    throw UsageError("bench: unknown suite '" + suite +
+                     "' (known: engine, perception, map, servo)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

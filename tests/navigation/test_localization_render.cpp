@@ -1,0 +1,80 @@
+// The rendered acceptance cases at test size (the full set: `visnav-cli bench map`).
+// Corridor replay (fig. 3.3) on omni views of resources/worlds/default.json, and global
+// localization on a 500-node map built from rendered views. Camera poses are the scenarios'
+// ground truth and only score the localizer, which sees images.
+
+#include <QtTest>
+
+#include "map_localization.h"
+
+using namespace visnav;
+
+namespace {
+std::filesystem::path worldFile() {
+  return std::filesystem::path(VISNAV_SOURCE_DIR) / "resources" / "worlds" / "default.json";
+}
+std::string describe(const bench::ReplayRun& r) {
+  std::string s = bench::toString(r.variant) + ": recognised " + std::to_string(r.recognised) +
+                  ", false " + std::to_string(r.falseActivations) + ", sequence";
+  for (const auto i : r.sequence) s += " " + std::to_string(i);
+  return s;
+}
+}  // namespace
+
+class TestLocalizationRender : public QObject {
+  Q_OBJECT
+ private slots:
+  void corridorReplay();
+  void corridorReplayWithoutRatioTestFails();
+  void globalIndexAtScale();
+};
+
+void TestLocalizationRender::corridorReplay() {
+  bench::CorridorReplayOptions o;
+  o.worldFile = worldFile();
+  o.step = 0.5;
+  const auto r =
+      bench::corridorReplay(o, {bench::ReplayVariant::Unchanged, bench::ReplayVariant::Offset,
+                                bench::ReplayVariant::Lighting});
+  QCOMPARE(r.runs.size(), std::size_t(3));
+  for (const auto n : r.taughtFeatures) QVERIFY(n >= 300);
+  for (const auto& run : r.runs) {
+    qInfo("%s", describe(run).c_str());
+    QVERIFY2(run.recognised == 10, describe(run).c_str());
+    QVERIFY2(run.inOrder, describe(run).c_str());
+    QVERIFY2(run.falseActivations == 0, describe(run).c_str());
+  }
+}
+
+void TestLocalizationRender::corridorReplayWithoutRatioTestFails() {
+  // Negative control: without Lowe's ratio test every feature "matches" every node, so the
+  // similarity says nothing and the replay must fail the acceptance.
+  bench::CorridorReplayOptions o;
+  o.worldFile = worldFile();
+  o.step = 0.5;
+  o.localizer.ratio = 1.0;
+  const auto r = bench::corridorReplay(o, {bench::ReplayVariant::Unchanged});
+  const auto& run = r.runs.front();
+  qInfo("%s", describe(run).c_str());
+  QVERIFY2(run.recognised < 10 || !run.inOrder || run.falseActivations > 0, describe(run).c_str());
+}
+
+void TestLocalizationRender::globalIndexAtScale() {
+  bench::ScaleOptions o;
+  o.worldFile = worldFile();
+  o.nodeCounts = {500};
+  o.baseViews = 40;
+  o.queries = 30;
+  o.recallNodes = 500;
+  o.recallQueries = 60;
+  const auto r = bench::globalScale(o);
+  qInfo("500 nodes: global %.1f ms (p95 %.1f), exhaustive %.1f ms, recall %.3f", r.queryMs.at(500),
+        r.queryP95Ms.at(500), r.exhaustiveMs.at(500), r.recall);
+  QVERIFY(r.minDescriptors >= 300);
+  QVERIFY2(r.recall >= 0.98, qPrintable(QString::number(r.recall)));
+  // the index is not brute force: far cheaper than comparing with every node
+  QVERIFY(r.queryMs.at(500) * 5 < r.exhaustiveMs.at(500));
+}
+
+QTEST_GUILESS_MAIN(TestLocalizationRender)
+#include "test_localization_render.moc"
