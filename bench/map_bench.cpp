@@ -269,7 +269,8 @@ nlohmann::json scaleBench(const MapBenchOptions& o) {
   so.worldFile = o.worldFile;
   so.nodeCounts = o.nodeCounts;
   so.descriptorsPerNode = o.descriptorsPerNode;
-  so.recallNodes = *std::max_element(o.nodeCounts.begin(), o.nodeCounts.end());
+  so.recallNodes = o.recallNodes > 0 ? o.recallNodes
+                                     : *std::max_element(o.nodeCounts.begin(), o.nodeCounts.end());
   so.recallQueries = o.recallQueries;
   so.cacheDir = o.cacheDir;
   so.seed = o.seed;

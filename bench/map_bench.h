@@ -25,6 +25,7 @@ struct MapBenchOptions {
   bool scale = true;                ///< global_query_ms, global_recall
   bool corridor = true;             ///< corridor_replay
   int recallQueries = 200;
+  int recallNodes = 0;  ///< map size of the recall check (0: the largest node count)
   int replayWaypoints = 10;
   double replayStep = 0.25;  ///< m between replay frames
 };

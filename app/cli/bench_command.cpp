@@ -15,7 +15,7 @@ int benchCommand(const std::vector<std::string>& args) {
   const std::string suite = args[0];
   const CliArgs a({args.begin() + 1, args.end()},
                   {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes",
-                   "starts", "cache", "recall-queries", "parts", "replay-step"},
+                   "starts", "cache", "recall-queries", "recall-nodes", "parts", "replay-step"},
                   {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
@@ -41,6 +41,7 @@ int benchCommand(const std::vector<std::string>& args) {
     o.worldFile = app::defaultWorldFile();
     o.cacheDir = a.value("cache").value_or("");
     o.recallQueries = static_cast<int>(a.unsignedValue("recall-queries", 200));
+    o.recallNodes = static_cast<int>(a.unsignedValue("recall-nodes", 0));
     if (const auto step = a.value("replay-step")) o.replayStep = std::stod(*step);
     const auto parts = a.value("parts").value_or("store,scale,corridor");
     o.store = parts.find("store") != std::string::npos;

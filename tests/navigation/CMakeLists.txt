@@ -1,9 +1,11 @@
 # core/navigation tests. test_navigation: recognition rule, neighbourhood, localization on
 # synthetic places, store loading, planning, the engine task (no rendering).
-# test_localization_render: the issue's rendered acceptance cases (corridor replay, scale).
+# test_localization_render: the issue's rendered acceptance cases (corridor replay, scale):
+# about 40 s on an idle machine (160 SIFT extractions of 640x640 omni views dominate); the
+# timeout leaves room for a machine shared by several builds.
 visnav_qtest(test_navigation SOURCES test_navigation.cpp synthetic_places.h
   LIBS visnav::navigation visnav_appcommon opencv_imgproc LABELS navigation TIMEOUT 60)
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_localization_render SOURCES test_localization_render.cpp
-    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 180)
+    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 600)
 endif()

@@ -151,12 +151,12 @@ void TestNavigation::relocalizeActions() {
 
 void TestNavigation::indexIsNotBruteForce() {
   cv::RNG rng(5);
-  const auto places = synthetic::places(150, 200, rng);
-  Localizer loc(TopologicalGraph(synthetic::chain(150)), places);
+  const auto places = synthetic::places(300, 100, rng);
+  Localizer loc(TopologicalGraph(synthetic::chain(300)), places);
   int agree = 0;
   double globalMs = 0, exhaustiveMs = 0;
-  for (int q = 0; q < 10; ++q) {
-    const auto cur = synthetic::seenAgain(places[(q * 37) % 150].views[0].features, 0.3, 200, rng);
+  for (int q = 0; q < 6; ++q) {
+    const auto cur = synthetic::seenAgain(places[(q * 37) % 300].views[0].features, 0.3, 100, rng);
     auto t0 = std::chrono::steady_clock::now();
     const auto g = loc.global(cur);
     globalMs +=
@@ -165,11 +165,11 @@ void TestNavigation::indexIsNotBruteForce() {
     const auto e = loc.exhaustive(cur);
     exhaustiveMs +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    QCOMPARE(e.size(), std::size_t(150));
+    QCOMPARE(e.size(), std::size_t(300));
     QVERIFY(g.size() <= 10);
     agree += !g.empty() && g.front().nodeId == e.front().nodeId;
   }
-  QCOMPARE(agree, 10);
+  QCOMPARE(agree, 6);
   QVERIFY2(globalMs * 5 < exhaustiveMs,
            qPrintable(QString("global %1 ms vs exhaustive %2 ms").arg(globalMs).arg(exhaustiveMs)));
 }

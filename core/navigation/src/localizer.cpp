@@ -100,12 +100,10 @@ LocalizationStatus Localizer::localize(const vision::FeatureSet& current) {
   auto node = recognise(s.candidates, settings_.thresholds);
   std::optional<std::int64_t> between;  // continuing: a candidate not yet clear of the last node
   if (node && lastNode_ && *node != *lastNode_) {
-    // the last node and its direct neighbours (either direction)
+    // the last node and its successors along the directed edges
     std::vector<Activation> near;
     for (const auto& c : s.candidates)
-      if (c.nodeId == *lastNode_ || graph_.edge(*lastNode_, c.nodeId) ||
-          graph_.edge(c.nodeId, *lastNode_))
-        near.push_back(c);
+      if (c.nodeId == *lastNode_ || graph_.edge(*lastNode_, c.nodeId)) near.push_back(c);
     double bestNear = 0.0;
     bool isNear = false;
     for (const auto& c : near) {

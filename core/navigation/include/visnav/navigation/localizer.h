@@ -29,8 +29,9 @@ struct LocalizerSettings {
   double ratio = 0.8;      ///< Lowe ratio of the similarity
   int neighbourhood = 10;  ///< continuing localization: topological neighbours
   int shortlist = 5;       ///< global localization: places ranked exactly
-  /// Continuing localization: recognising a node that is not the last node or one hop from it
-  /// (a jump past unrecognised nodes) needs this factor over the best of those.
+  /// Continuing localization: recognising a node that is neither the last node nor one of its
+  /// successors (going back against the edge direction, or jumping past unrecognised nodes)
+  /// needs this factor over the best of those.
   double jumpDominance = 2.0;
   /// Continuing localization: leaving the last node for another recognised node needs this
   /// factor over the last node's similarity; below it the robot is on the edge between them.
