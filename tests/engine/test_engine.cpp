@@ -131,6 +131,42 @@ class TestEngine : public QObject {
     QVERIFY(!eng.telemetry()->emergencyStop);
   }
 
+  void taskSafeStopLatchesUntilResume() {
+    // A task that finds a sensor fault posts SafeStop: the base gets zero from that very cycle
+    // on, telemetry names the reason, held keys do not restart it, and only Resume clears it.
+    for (const int resumeAt : {-1, 50}) {
+      Rig rig(lockStep(3.0));
+      auto& eng = *rig.engine;
+      eng.addTask("operator", 0ns, [&](const engine::CycleContext& c) {
+        eng.post(engine::TeleopTwist{{0.2, 0.0}});  // keys held the whole time
+        if (c.cycle == 10) eng.post(engine::SafeStop{"camera 'omni': image is 320x240"});
+        if (int(c.cycle) == resumeAt) eng.post(engine::Resume{});
+      });
+      eng.start();
+      eng.waitUntilStopped();
+      const double period = hardware::toSeconds(eng.config().period);
+      int movingBefore = 0, movingAfter = 0;
+      for (const auto& e : rig.base->entries()) {
+        const int cycle = static_cast<int>(std::lround(hardware::toSeconds(e.t) / period));
+        if (cycle < 10 && e.cmd.v == 0.2) ++movingBefore;
+        if (cycle >= 10 && (resumeAt < 0 || cycle <= resumeAt))
+          QCOMPARE(e.cmd.v, 0.0);  // the posting cycle included
+        if (resumeAt >= 0 && cycle > resumeAt + 1 && cycle < 89 && e.cmd.v == 0.2) ++movingAfter;
+      }
+      QCOMPARE(movingBefore, 10);  // negative control: it was moving before the fault
+      const auto t = eng.telemetry();
+      if (resumeAt < 0) {
+        QVERIFY(t->safeStop);
+        QCOMPARE(QString::fromStdString(t->stopReason),
+                 QString("safe stop: camera 'omni': image is 320x240"));
+      } else {
+        QVERIFY(!t->safeStop);
+        QVERIFY(t->stopReason.empty());
+        QVERIFY(movingAfter >= 30);  // the keys still held count as fresh input after Resume
+      }
+    }
+  }
+
   void resumeClearsTransientDeviceFault() {
     auto base = std::make_shared<GlitchingBase>(10);
     engine::DeviceSet d;

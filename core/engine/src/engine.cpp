@@ -206,6 +206,10 @@ void Engine::handleCommands(Time now) {
         s.safeStop = true;
         s.stopReason = "cannot resume: " + fault;
       }
+    } else if (auto* f = std::get_if<SafeStop>(&c)) {
+      latchFault(f->reason);
+      s.teleopTime.reset();  // resuming needs fresh input
+      s.panTiltTime.reset();
     } else if (std::holds_alternative<Shutdown>(c)) {
       s.shutdown = true;
     }

@@ -25,9 +25,16 @@ struct PanTiltRates {
 /// latched with "cannot resume: ...".
 struct Resume {};
 
+/// Latch a safe stop (every actuator commanded to zero) with `reason` in telemetry, as a device
+/// fault does; for faults a scheduled task finds in sensor data (e.g. a camera image of the
+/// wrong size). Applied in the cycle it is posted in; only Resume clears it.
+struct SafeStop {
+  std::string reason;
+};
+
 /// Ends the engine loop after the current cycle; actuators are commanded to zero first.
 struct Shutdown {};
 
-using Command = std::variant<TeleopTwist, PanTiltRates, Resume, Shutdown>;
+using Command = std::variant<TeleopTwist, PanTiltRates, Resume, SafeStop, Shutdown>;
 
 }  // namespace visnav::engine
