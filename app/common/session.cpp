@@ -25,12 +25,18 @@ SimSession openSimSession(const SimSessionOptions& options) {
     session.renderer = devices.simulation->renderer();
     session.renderPlatform = session.renderer->platform();
   }
+  session.simulation = devices.simulation;
+  auto perception = perceptionConfigFor(devices);
+  perception.motionPeriod = options.perceptionPeriod;
+  perception.featurePeriod = options.featurePeriod;
   std::shared_ptr<hardware::Clock> clock;
   if (options.realtime)
     clock = std::make_shared<hardware::WallClock>();
   else
     clock = std::make_shared<hardware::SimulatedClock>();
   session.engine = std::make_unique<engine::Engine>(options.engine, clock, std::move(devices));
+  session.perception = std::make_shared<PerceptionControl>(options.perception);
+  addPerceptionTasks(*session.engine, perception, session.perception);
   return session;
 }
 

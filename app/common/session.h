@@ -6,8 +6,13 @@
 #include <memory>
 #include <string>
 
+#include "perception_task.h"
 #include "visnav/engine/engine.h"
 #include "visnav/sim/render_backend.h"
+
+namespace visnav::sim {
+class Simulation;
+}
 
 namespace visnav::app {
 
@@ -17,13 +22,23 @@ struct SimSessionOptions {
   bool render = true;
   bool realtime = false;  ///< wall clock instead of lock-step
   engine::EngineConfig engine;
+  /// The perception tasks (perception_task.h) are registered with these periods; they run only
+  /// while SimSession::perception->needed().
+  hardware::Duration perceptionPeriod = std::chrono::milliseconds(100);
+  hardware::Duration featurePeriod = std::chrono::milliseconds(500);
+  vision::PerceptionSettings perception;
 };
 
 struct SimSession {
   std::string pluginFile;
-  std::string renderPlatform;  ///< empty when not rendering
+  std::string renderPlatform;                    ///< empty when not rendering
   std::shared_ptr<sim::RenderBackend> renderer;  ///< for timing and the 3D view; may be null
+  /// The simulator inside the engine's devices, for tests and benchmarks that read ground truth
+  /// through its SimulatorOracle; valid while `engine` lives. Controllers never get it.
+  sim::Simulation* simulation = nullptr;
   std::unique_ptr<engine::Engine> engine;
+  /// Switch and settings of the engine's perception tasks (off until someone requires it).
+  std::shared_ptr<PerceptionControl> perception;
 };
 
 /// Throws hardware::PluginError (plugin missing, ABI, world file errors) with a clear message.
