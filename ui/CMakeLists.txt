@@ -14,6 +14,9 @@ add_library(visnav_ui STATIC
   operator_status_bar.cpp
   orbit_camera.cpp
   pan_tilt_goto.cpp
+  perception_overlays.cpp
+  perception_panel.cpp
+  perception_settings_page.cpp
   scene_render_worker.cpp
   scene_view_3d.cpp
   shortcut_sheet.cpp

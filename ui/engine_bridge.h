@@ -18,6 +18,10 @@
 #include "telemetry_ptr.h"
 #include "visnav/engine/engine.h"
 
+namespace visnav::app {
+class PerceptionControl;
+}
+
 namespace visnav::ui {
 
 /// Who holds a base twist. While both are held, the joystick wins.
@@ -41,6 +45,11 @@ class EngineBridge : public QObject {
 
   /// Start the engine thread and the telemetry timer.
   void start();
+  /// The switch and settings of the engine's perception tasks (null when the session has none).
+  void setPerception(std::shared_ptr<app::PerceptionControl> control) {
+    perception_ = std::move(control);
+  }
+  const std::shared_ptr<app::PerceptionControl>& perception() const { return perception_; }
   /// The last snapshot emitted by telemetryUpdated (never null).
   TelemetryPtr latest() const { return latest_; }
   /// The engine's newest snapshot right now, without emitting anything.
@@ -80,6 +89,7 @@ class EngineBridge : public QObject {
   void dropHeldInput();
 
   std::unique_ptr<engine::Engine> engine_;
+  std::shared_ptr<app::PerceptionControl> perception_;
   QTimer poll_, resend_;
   TelemetryPtr latest_;
   std::array<std::optional<geometry::Twist2D>, 2> twists_;

@@ -20,6 +20,7 @@
 #include "estop_banner.h"
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
+#include "perception_panel.h"
 #include "scene_view_3d.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
@@ -171,6 +172,10 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   omniCamera_ = new CameraPanel("omni", clock, this);
   addPanel(omniCamera_, tr("Omni camera"), "omniCameraDock", Qt::RightDockWidgetArea,
            ":/icons/omni.svg");
+  perception_ = new PerceptionPanel(bridge_.perception(), settings_, panTiltCamera_, this);
+  addPanel(perception_, tr("Perception"), "perceptionDock", Qt::RightDockWidgetArea,
+           ":/icons/omni.svg");
+  connect(&bridge_, &EngineBridge::telemetryUpdated, perception_, &PerceptionPanel::showTelemetry);
   teleop_ = new TeleopPanel(this);
   addPanel(teleop_, tr("Teleoperation"), "teleopDock", Qt::BottomDockWidgetArea,
            ":/icons/joystick.svg");
@@ -206,6 +211,8 @@ void MainWindow::buildMenus() {
                                      this, &MainWindow::resetLayout);
   reset->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
   reset->setToolTip(tr("Put every panel back in its default place"));
+
+  perception_->populateMenu(menuBar()->addMenu(tr("&Perception")));
 
   auto* robot = menuBar()->addMenu(tr("&Robot"));
   auto* stop = robot->addAction(themedIcon(":/icons/estop.svg", true), tr("&Emergency stop\tSpace"),

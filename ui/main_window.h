@@ -33,6 +33,7 @@ class EngineBridge;
 class EStopBanner;
 class OperatorKeyFilter;
 class OperatorStatusBar;
+class PerceptionPanel;
 class SceneView3D;
 class TeleopPanel;
 
@@ -58,6 +59,7 @@ class MainWindow : public QMainWindow {
   CameraPanel* panTiltCamera() const { return panTiltCamera_; }
   CameraPanel* omniCamera() const { return omniCamera_; }
   TeleopPanel* teleopPanel() const { return teleop_; }
+  PerceptionPanel* perceptionPanel() const { return perception_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -108,6 +110,7 @@ class MainWindow : public QMainWindow {
   SceneView3D* scene_ = nullptr;
   CameraPanel *panTiltCamera_ = nullptr, *omniCamera_ = nullptr;
   TeleopPanel* teleop_ = nullptr;
+  PerceptionPanel* perception_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

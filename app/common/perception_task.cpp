@@ -1,5 +1,9 @@
 #include "perception_task.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <future>
 
 #include "visnav/vision/vision_error.h"
@@ -7,6 +11,16 @@
 namespace visnav::app {
 
 namespace {
+
+/// Runs `job` on a new thread at a lower scheduling priority (nice +10) than the engine and the
+/// render service, so a slow extraction yields the CPU to camera grabs on a loaded machine.
+std::future<std::shared_ptr<const vision::FeatureProducts>> startBackground(
+    vision::PerceptionPipeline::FeatureJob job) {
+  return std::async(std::launch::async, [job = std::move(job)] {
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);  // best effort
+    return job();
+  });
+}
 
 /// State shared by the two tasks; lives as long as the engine holds them (engine thread only).
 struct PerceptionTaskState {
@@ -130,8 +144,7 @@ struct PerceptionTaskState {
       }
       publish(c);
     }
-    if (!in.panTilt.image.empty())
-      job = std::async(std::launch::async, pipeline.featureJob(in.panTilt));
+    if (!in.panTilt.image.empty()) job = startBackground(pipeline.featureJob(in.panTilt));
   }
 
   void runMotion(const engine::CycleContext& c) {

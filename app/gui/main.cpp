@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   int code = 0;
   {
     auto bridge = std::make_unique<ui::EngineBridge>(std::move(session.engine));
+    bridge->setPerception(session.perception);
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);

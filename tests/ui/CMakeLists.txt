@@ -3,3 +3,6 @@
 visnav_qtest(test_ui SOURCES test_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui TIMEOUT 120)
 add_dependencies(test_ui visnav-plugin-sim-osg)
 set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine's wall-clock rate
+# The perception panel, overlays and settings page against an engine with fake cameras.
+visnav_qtest(test_perception_ui SOURCES test_perception_ui.cpp
+  LIBS visnav_ui Qt6::Widgets opencv_imgproc LABELS ui perception TIMEOUT 120)
