@@ -128,10 +128,13 @@ void paintTtcGrid(QPainter& p, const vision::TimeToContactField& f, QSize image)
     arrow.closeSubpath();
     p.fillPath(arrow, hc);
   } else if (f.turnAround) {
-    setPixelFont(p, ch * 0.6, true);
-    p.setPen(QColor(255, 80, 80));
-    p.drawText(QRectF(QPointF(0, 0), QSizeF(image)), Qt::AlignCenter,
-               QCoreApplication::translate("PerceptionOverlays", "turn around"));
+    setPixelFont(p, image.height() * 0.11, true);
+    const QString text = QCoreApplication::translate("PerceptionOverlays", "turn around");
+    QRectF box = p.fontMetrics().boundingRect(text).toRectF().adjusted(-3, -1, 3, 1);
+    box.moveCenter(QPointF(image.width() / 2.0, image.height() - box.height()));
+    p.fillRect(box, QColor(0, 0, 0, 170));
+    p.setPen(QColor(255, 110, 110));
+    p.drawText(box, Qt::AlignCenter, text);
   }
 }
 
@@ -142,11 +145,11 @@ void paintPeripheralTtc(QPainter& p, const vision::PeripheralTimeToContact& t, Q
                                  .arg(t.ttc, 0, 'f', 1)
                                  .arg(t.confidence, 0, 'f', 2)
                            : QCoreApplication::translate("PerceptionOverlays", "ttc —");
-  const QRectF box(3, 2, image.width() - 6, image.height() * 0.2);
-  p.setPen(QColor(0, 0, 0, 200));
-  p.drawText(box.translated(0.6, 0.6), Qt::AlignLeft | Qt::AlignTop, text);
+  QRectF box = p.fontMetrics().boundingRect(text).toRectF().adjusted(-2, 0, 2, 0);
+  box.moveTopLeft(QPointF(2, 2));
+  p.fillRect(box, QColor(0, 0, 0, 170));
   p.setPen(t.estimates > 0 ? ttcColour(t.ttc * t.confidence) : QColor(220, 220, 220));
-  p.drawText(box, Qt::AlignLeft | Qt::AlignTop, text);
+  p.drawText(box, Qt::AlignCenter, text);
 }
 
 }  // namespace visnav::ui
