@@ -34,6 +34,7 @@ class EStopBanner;
 class MapPanel;
 class OperatorKeyFilter;
 class OperatorStatusBar;
+class PerceptionPanel;
 class SceneView3D;
 class TeleopPanel;
 
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   CameraPanel* omniCamera() const { return omniCamera_; }
   TeleopPanel* teleopPanel() const { return teleop_; }
   MapPanel* mapPanel() const { return map_; }
+  PerceptionPanel* perceptionPanel() const { return perception_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -114,6 +116,7 @@ class MainWindow : public QMainWindow {
   CameraPanel *panTiltCamera_ = nullptr, *omniCamera_ = nullptr;
   TeleopPanel* teleop_ = nullptr;
   MapPanel* map_ = nullptr;
+  PerceptionPanel* perception_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

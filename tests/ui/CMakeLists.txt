@@ -6,3 +6,6 @@ set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine'
 # The map view and its editor on a temporary database (no engine): edits, undo/redo, rows.
 visnav_qtest(test_map_view SOURCES test_map_view.cpp map_test_fixtures.h
              LIBS visnav_ui Qt6::Widgets SQLite::SQLite3 LABELS ui)
+# The perception panel, overlays and settings page against an engine with fake cameras.
+visnav_qtest(test_perception_ui SOURCES test_perception_ui.cpp
+  LIBS visnav_ui Qt6::Widgets opencv_imgproc LABELS ui perception TIMEOUT 120)
