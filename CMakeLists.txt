@@ -37,6 +37,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
 
 include(cmake/VisNavModule.cmake)
+include(cmake/VisNavSanitize.cmake)
 
 enable_testing()
 add_subdirectory(core)
@@ -50,3 +51,4 @@ add_subdirectory(tests)
 add_subdirectory(packaging)
 
 include(cmake/VisNavLayering.cmake)
+include(cmake/VisNavCoreTests.cmake)

@@ -1,0 +1,37 @@
+# libFuzzer targets for every parser of untrusted files (docs/safety.md), built with
+# -DVISNAV_FUZZ=ON and clang (cmake/VisNavSanitize.cmake). Seeds: corpus/<target>/.
+#   ./dev.sh test        runs each for a few seconds
+#   ./dev.sh fuzz 600    runs each for 600 s (corpus growth goes to build-fuzz/corpus/<target>)
+# No hardware-profile format exists yet; when it does, it gets a target here.
+if(NOT VISNAV_FUZZ)
+  return()
+endif()
+
+function(visnav_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE VISNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  list(APPEND VISNAV_FUZZ_TARGETS ${name})
+  set(VISNAV_FUZZ_TARGETS ${VISNAV_FUZZ_TARGETS} PARENT_SCOPE)
+endfunction()
+
+set(VISNAV_FUZZ_TARGETS "")
+visnav_fuzz_target(fuzz_world SOURCES fuzz_world.cpp LIBS visnav::sim)
+visnav_fuzz_target(fuzz_drive_script SOURCES fuzz_drive_script.cpp LIBS visnav::engine)
+visnav_fuzz_target(fuzz_calibration SOURCES fuzz_calibration.cpp LIBS visnav::vision)
+visnav_fuzz_target(fuzz_map_import SOURCES fuzz_map_import.cpp LIBS visnav::store)
+# The scenario reader lives with the servo bench; compiled here without the bench's renderer.
+visnav_fuzz_target(fuzz_servo_scenario
+  SOURCES fuzz_servo_scenario.cpp ${CMAKE_SOURCE_DIR}/bench/servo_bench_scenario.cpp
+  LIBS visnav::servo visnav::sim nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_servo_scenario PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+
+add_executable(make_map_seed make_map_seed.cpp)
+target_link_libraries(make_map_seed PRIVATE visnav::store)
+target_link_options(make_map_seed PRIVATE -fsanitize=address,undefined)
+
+add_custom_target(visnav_fuzzers DEPENDS ${VISNAV_FUZZ_TARGETS})
+string(REPLACE ";" "\n" _f "${VISNAV_FUZZ_TARGETS}")
+file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "${_f}\n")

@@ -1,0 +1,20 @@
+// libFuzzer target: the world file loader (core/sim/world_loader, docs/world-format.md).
+// Any input must give a World or a WorldError; another exception, a crash or a sanitizer
+// finding is a bug. The file name sits in resources/worlds so texture_dir resolves as for the
+// shipped worlds.
+#include <cstdint>
+#include <string>
+
+#include "visnav/sim/world_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::filesystem::path file =
+      std::filesystem::path(VISNAV_SOURCE_DIR) / "resources/worlds/fuzz-input.json";
+  try {
+    const auto world =
+        visnav::sim::parseWorld(std::string(reinterpret_cast<const char*>(data), size), file);
+    (void)world;
+  } catch (const visnav::sim::WorldError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+#pragma once
+// The fuzz input as a file, for parsers that take a path: one scratch file per process in
+// $TMPDIR, rewritten for every input (the parsers read it whole and close it).
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace fuzz {
+
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& suffix) {
+    const char* dir = std::getenv("TMPDIR");
+    path_ = std::filesystem::path(dir && *dir ? dir : "/tmp") /
+            ("visnav-fuzz-" + std::to_string(::getpid()) + suffix);
+  }
+  ~ScratchFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  const std::filesystem::path& write(const std::uint8_t* data, std::size_t size) {
+    std::FILE* f = std::fopen(path_.c_str(), "wb");
+    if (!f) std::abort();
+    if (size && std::fwrite(data, 1, size, f) != size) std::abort();
+    std::fclose(f);
+    return path_;
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace fuzz
