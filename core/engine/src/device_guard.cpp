@@ -1,5 +1,8 @@
 #include "visnav/engine/device_guard.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -65,8 +68,18 @@ DeviceGuard::~DeviceGuard() {
 }
 
 bool DeviceGuard::run(const std::string& what, std::function<void()> fn) {
+  return runJob(what, std::move(fn), false);
+}
+
+bool DeviceGuard::runDespiteFault(const std::string& what, std::function<void()> fn) {
+  return runJob(what, std::move(fn), true);
+}
+
+bool DeviceGuard::runJob(const std::string& what, std::function<void()> fn, bool despiteFault) {
   std::unique_lock lock(worker_->mutex);
-  if (!worker_->fault.empty()) return false;
+  if (!despiteFault && !worker_->fault.empty()) return false;
+  if (worker_->running || worker_->hasJob) return false;  // still blocked in an earlier call
+  const std::string earlier = worker_->fault;             // kept: the first fault is the reason
   const auto start = std::chrono::steady_clock::now();
   worker_->job = std::move(fn);
   worker_->hasJob = true;
@@ -77,9 +90,11 @@ bool DeviceGuard::run(const std::string& what, std::function<void()> fn) {
   lastCallMs_ = Ms(std::chrono::steady_clock::now() - start).count();
   ++calls_;
   if (!inTime) {
-    worker_->fault = device_ + ": " + what + " missed its deadline of " +
-                     std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(deadline_).count()) +
-                     " ms (device blocked)";
+    if (!earlier.empty()) return false;
+    worker_->fault =
+        device_ + ": " + what + " missed its deadline of " +
+        std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(deadline_).count()) +
+        " ms (device blocked)";
     return false;
   }
   if (worker_->error) {
@@ -90,7 +105,7 @@ bool DeviceGuard::run(const std::string& what, std::function<void()> fn) {
       msg = e.what();
     } catch (...) {
     }
-    worker_->fault = device_ + ": " + what + " threw: " + msg;
+    if (earlier.empty()) worker_->fault = device_ + ": " + what + " threw: " + msg;
     return false;
   }
   return true;
@@ -106,6 +121,12 @@ bool DeviceGuard::clearFault() {
   if (worker_->running) return false;
   worker_->fault.clear();
   return true;
+}
+
+bool DeviceGuard::setRealtimePriority(int priority) {
+  sched_param param{};
+  param.sched_priority = priority;
+  return pthread_setschedparam(worker_->thread.native_handle(), SCHED_FIFO, &param) == 0;
 }
 
 bool DeviceGuard::faulted() const {

@@ -10,6 +10,7 @@
 #include "visnav/engine/device_guard.h"
 #include "visnav/engine/rate_schedule.h"
 #include "visnav/engine/safety_stage.h"
+#include "visnav/engine/sensor_watchdog.h"
 #include "visnav/sim/simulation.h"
 
 namespace visnav::engine {
@@ -64,6 +65,9 @@ struct Engine::State {
   CycleStatistics cycleMs, periodErrorMs, periodMs;
   std::optional<Time> lastStart;
   std::deque<Time> recentStarts;
+  std::optional<SensorWatchdog> watchdog;
+  std::optional<Time> lastActuation;
+  bool grabNow = false;  ///< a Resume asks for fresh frames before the cycle actuates
 };
 
 Engine::Engine(EngineConfig config, std::shared_ptr<hardware::Clock> clock, DeviceSet devices)
@@ -72,13 +76,20 @@ Engine::Engine(EngineConfig config, std::shared_ptr<hardware::Clock> clock, Devi
       devices_(std::move(devices)),
       guards_(std::make_unique<Guards>()),
       state_(std::make_unique<State>()) {
-  if (devices_.base) guards_->base = std::make_unique<DeviceGuard>(devices_.base->name(), config_.deviceDeadline);
+  if (devices_.base)
+    guards_->base = std::make_unique<DeviceGuard>(devices_.base->name(), config_.deviceDeadline);
   if (devices_.panTilt)
-    guards_->panTilt = std::make_unique<DeviceGuard>(devices_.panTilt->name(), config_.deviceDeadline);
+    guards_->panTilt =
+        std::make_unique<DeviceGuard>(devices_.panTilt->name(), config_.deviceDeadline);
+  const Duration cameraDeadline =
+      config_.cameraDeadline > Duration{0} ? config_.cameraDeadline : config_.deviceDeadline;
   for (const auto& cam : devices_.cameras) {
-    guards_->cameras.push_back(std::make_unique<DeviceGuard>(cam->name(), config_.deviceDeadline));
+    guards_->cameras.push_back(std::make_unique<DeviceGuard>(cam->name(), cameraDeadline));
     state_->frames.push_back({cam->name(), {}});
   }
+  state_->watchdog.emplace(SensorWatchdogLimits{config_.odometrySilence, config_.odometryJumpMetres,
+                                                config_.odometryJumpRadians, config_.cameraSilence},
+                           devices_.cameras.size());
   state_->sensors.add("cameras", config_.cameraPeriod, [this](Time now) { grabCameras(now); });
 }
 
@@ -91,10 +102,11 @@ Engine::~Engine() {
   }
 }
 
-void Engine::addTask(std::string name, Duration period, std::function<void(const CycleContext&)> task) {
+void Engine::addTask(std::string name, Duration period,
+                     std::function<void(const CycleContext&)> task) {
   state_->tasks.add(std::move(name), period, [this, task = std::move(task)](Time now) {
-    const CycleContext ctx{now,           state_->cycle,  state_->odometry,
-                           state_->panTilt, state_->frames, state_->products};
+    const CycleContext ctx{
+        now, state_->cycle, state_->odometry, state_->panTilt, state_->frames, state_->products};
     task(ctx);
   });
 }
@@ -121,6 +133,13 @@ void Engine::loop() {
     sched_param param{};
     param.sched_priority = 20;
     realtimeScheduling_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
+    if (realtimeScheduling_) {
+      // The device workers carry the commands to the hardware: same class, or a stop waits
+      // behind other programs for its worker to be scheduled.
+      if (guards_->base) guards_->base->setRealtimePriority(param.sched_priority);
+      if (guards_->panTilt) guards_->panTilt->setRealtimePriority(param.sched_priority);
+      for (const auto& c : guards_->cameras) c->setRealtimePriority(param.sched_priority);
+    }
   }
   const Time t0 = clock_->now();
   Time planned = t0;
@@ -164,16 +183,30 @@ void Engine::cycle(Time now) {
     s.periodMs.add(period);
     s.periodErrorMs.add(std::abs(period - Ms(config_.period).count()));
   }
+  if (!s.lastStart) s.watchdog->start(now);
   s.lastStart = now;
   s.recentStarts.push_back(now);
+  const auto work0 = std::chrono::steady_clock::now();
   while (!s.recentStarts.empty() && now - s.recentStarts.front() > std::chrono::seconds(1))
     s.recentStarts.pop_front();
 
   handleCommands(now);
   readDevices(now);
   s.sensors.runDue(now);
+  checkSensors(now);
   s.tasks.runDue(now);
-  handleCommands(now);  // an e-stop raised by a task or another thread in this cycle
+  handleCommands(now);               // an e-stop raised by a task or another thread in this cycle
+  if (s.grabNow) checkSensors(now);  // a Resume from a task: the devices must still be back
+  if (!clock_->isSimulated() && config_.overrunFactor > 0) {
+    // Watchdog: the work so far overran; this cycle's commands are too late to be trusted.
+    const Ms work = std::chrono::steady_clock::now() - work0;
+    const Ms limit = Ms(config_.period) * config_.overrunFactor;
+    if (work > limit)
+      latchFault("cycle overrun: " + std::to_string(std::lround(work.count())) +
+                 " ms of work before actuation, limit " +
+                 std::to_string(std::lround(limit.count())) + " ms (" +
+                 std::to_string(config_.overrunFactor) + " x the period)");
+  }
   actuate(now);
   ++s.cycle;
 }
@@ -195,6 +228,8 @@ void Engine::handleCommands(Time now) {
       s.panTiltTime = now;
     } else if (std::holds_alternative<Resume>(c)) {
       guards_->clearFaults();  // a device still blocked in a call stays faulted
+      s.watchdog->resume();
+      s.grabNow = true;
       const std::string fault = guards_->firstFault();
       s.estop = false;
       s.teleopTime.reset();
@@ -221,17 +256,24 @@ void Engine::latchFault(const std::string& message) {
 void Engine::readDevices(Time now) {
   auto& s = *state_;
   if (auto base = devices_.base; base && !guards_->base->faulted()) {
-    auto odo = guards_->base->call<hardware::Odometry>("readOdometry", [base, now] { return base->readOdometry(now); });
+    auto odo = guards_->base->call<hardware::Odometry>(
+        "readOdometry", [base, now] { return base->readOdometry(now); });
     if (odo && !(std::isfinite(odo->pose.x) && std::isfinite(odo->pose.z) &&
                  std::isfinite(odo->pose.theta) && std::isfinite(odo->twist.v) &&
                  std::isfinite(odo->twist.omega))) {
       guards_->base->fault("readOdometry returned a non-finite pose or twist");
       odo.reset();
     }
+    if (odo)
+      if (auto jump = s.watchdog->odometry(*odo, now)) {
+        guards_->base->fault(*jump);
+        odo.reset();
+      }
     if (odo) s.odometry = *odo;
   }
   if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted()) {
-    auto st = guards_->panTilt->call<hardware::PanTiltState>("read", [pt, now] { return pt->read(now); });
+    auto st =
+        guards_->panTilt->call<hardware::PanTiltState>("read", [pt, now] { return pt->read(now); });
     if (st && !(std::isfinite(st->pan) && std::isfinite(st->tilt))) {
       guards_->panTilt->fault("read returned a non-finite pan or tilt");
       st.reset();
@@ -242,8 +284,21 @@ void Engine::readDevices(Time now) {
   if (!fault.empty()) latchFault(fault);
 }
 
+void Engine::checkSensors(Time now) {
+  auto& s = *state_;
+  if (s.grabNow) grabCameras(now);  // no grab since a Resume: fresh frames before actuating
+  if (devices_.base && !guards_->base->faulted())
+    if (auto why = s.watchdog->odometrySilent(now)) guards_->base->fault(*why);
+  for (std::size_t i = 0; i < guards_->cameras.size(); ++i)
+    if (!guards_->cameras[i]->faulted())
+      if (auto why = s.watchdog->cameraSilent(i, now)) guards_->cameras[i]->fault(*why);
+  const std::string fault = guards_->firstFault();
+  if (!fault.empty()) latchFault(fault);
+}
+
 void Engine::grabCameras(Time now) {
   auto& s = *state_;
+  s.grabNow = false;
   for (std::size_t i = 0; i < devices_.cameras.size(); ++i) {
     auto& guard = *guards_->cameras[i];
     if (guard.faulted()) continue;
@@ -254,6 +309,7 @@ void Engine::grabCameras(Time now) {
       frame.reset();
     }
     if (frame) {
+      s.watchdog->frame(i, *frame, now);
       s.frames[i].frame = std::move(*frame);
       ++s.framesRendered;
     }
@@ -268,23 +324,39 @@ void Engine::actuate(Time now) {
   geometry::Twist2D twist;
   if (!stopped && s.teleopTime && now - *s.teleopTime <= config_.deadManTimeout) twist = s.teleop;
   PanTiltRates rates;
-  if (!stopped && s.panTiltTime && now - *s.panTiltTime <= config_.deadManTimeout) rates = s.panTiltRates;
+  if (!stopped && s.panTiltTime && now - *s.panTiltTime <= config_.deadManTimeout)
+    rates = s.panTiltRates;
+  const double dt = hardware::toSeconds(s.lastActuation ? now - *s.lastActuation : config_.period);
+  s.lastActuation = now;
 
   if (auto base = devices_.base; base && !guards_->base->faulted()) {
     const auto verdict = limitTwist(twist, base->limits());
     if (verdict.fault) latchFault("base: " + *verdict.fault);
-    s.commanded = (s.estop || s.safeStop) ? geometry::Twist2D{} : verdict.twist;
+    s.commanded = (s.estop || s.safeStop)
+                      ? geometry::Twist2D{}
+                      : limitAcceleration(verdict.twist, s.commanded, config_.maxLinearAccel,
+                                          config_.maxAngularAccel, dt);
     const auto cmd = s.commanded;
     guards_->base->run("setTwist", [base, cmd, now] { base->setTwist(cmd, now); });
+  } else if (base) {
+    // A faulted base still gets its zero command (unless a call is blocked inside it): it
+    // holds the last twist it was given.
+    s.commanded = {};
+    guards_->base->runDespiteFault("setTwist", [base, now] { base->setTwist({}, now); });
   } else {
     s.commanded = {};
   }
-  if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted()) {
+  if (auto pt = devices_.panTilt; pt && guards_->panTilt->faulted()) {
+    s.commandedPan = s.commandedTilt = 0.0;
+    guards_->panTilt->runDespiteFault("setRates", [pt, now] { pt->setRates(0.0, 0.0, now); });
+  } else if (pt) {
     const auto verdict = limitPanTiltRates(rates.pan, rates.tilt, pt->limits());
     if (verdict.fault) latchFault("pantilt: " + *verdict.fault);
     const bool zero = s.estop || s.safeStop;
-    s.commandedPan = zero ? 0.0 : verdict.pan;
-    s.commandedTilt = zero ? 0.0 : verdict.tilt;
+    s.commandedPan =
+        zero ? 0.0 : limitRateChange(verdict.pan, s.commandedPan, config_.maxPanTiltAccel, dt);
+    s.commandedTilt =
+        zero ? 0.0 : limitRateChange(verdict.tilt, s.commandedTilt, config_.maxPanTiltAccel, dt);
     const double p = s.commandedPan, t = s.commandedTilt;
     guards_->panTilt->run("setRates", [pt, p, t, now] { pt->setRates(p, t, now); });
   }
@@ -296,10 +368,10 @@ void Engine::zeroActuators(Time now) {
   auto& s = *state_;
   s.commanded = {};
   s.commandedPan = s.commandedTilt = 0.0;
-  if (auto base = devices_.base; base && !guards_->base->faulted())
-    guards_->base->run("setTwist", [base, now] { base->setTwist({}, now); });
-  if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted())
-    guards_->panTilt->run("setRates", [pt, now] { pt->setRates(0.0, 0.0, now); });
+  if (auto base = devices_.base)
+    guards_->base->runDespiteFault("setTwist", [base, now] { base->setTwist({}, now); });
+  if (auto pt = devices_.panTilt)
+    guards_->panTilt->runDespiteFault("setRates", [pt, now] { pt->setRates(0.0, 0.0, now); });
 }
 
 void Engine::publish(Time now, double cycleMs) {

@@ -17,6 +17,22 @@ SafetyVerdict limitTwist(const geometry::Twist2D& cmd, const hardware::BaseLimit
   return out;
 }
 
+double limitRateChange(double target, double previous, double maxAccel, double dt) {
+  if (maxAccel <= 0) return target;
+  // Slowing down: target between 0 and previous (same sign or zero).
+  if (target == 0.0 || (target * previous > 0 && std::abs(target) <= std::abs(previous)))
+    return target;
+  const double step = maxAccel * std::max(dt, 0.0);
+  return previous + std::clamp(target - previous, -step, step);
+}
+
+geometry::Twist2D limitAcceleration(const geometry::Twist2D& target,
+                                    const geometry::Twist2D& previous, double maxLinear,
+                                    double maxAngular, double dt) {
+  return {limitRateChange(target.v, previous.v, maxLinear, dt),
+          limitRateChange(target.omega, previous.omega, maxAngular, dt)};
+}
+
 PanTiltVerdict limitPanTiltRates(double pan, double tilt, const hardware::PanTiltLimits& limits) {
   PanTiltVerdict out;
   if (!std::isfinite(pan) || !std::isfinite(tilt)) {

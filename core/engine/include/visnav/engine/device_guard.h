@@ -24,6 +24,10 @@ class DeviceGuard {
   /// it must capture by value: devices as shared_ptr, arguments as copies.
   bool run(const std::string& what, std::function<void()> fn);
 
+  /// The same, also while the guard is faulted (the first fault message is kept): the engine
+  /// sends a faulted device its zero command this way. False when a call is still blocked.
+  bool runDespiteFault(const std::string& what, std::function<void()> fn);
+
   template <typename R, typename Fn>
   std::optional<R> call(const std::string& what, Fn fn) {
     auto result = std::make_shared<std::optional<R>>();
@@ -38,6 +42,10 @@ class DeviceGuard {
   /// device. Returns whether the guard is usable again.
   bool clearFault();
 
+  /// Run the worker with SCHED_FIFO at `priority` (the engine's own class on the wall clock),
+  /// so a command is not delayed behind other programs. False without the privilege.
+  bool setRealtimePriority(int priority);
+
   bool faulted() const;
   std::string faultMessage() const;
   /// True while a call that missed its deadline is still running on the worker.
@@ -48,6 +56,7 @@ class DeviceGuard {
 
  private:
   struct Worker;
+  bool runJob(const std::string& what, std::function<void()> fn, bool despiteFault);
   std::string device_;
   hardware::Duration deadline_;
   std::shared_ptr<Worker> worker_;

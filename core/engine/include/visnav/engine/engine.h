@@ -22,13 +22,31 @@ namespace visnav::engine {
 using namespace std::chrono_literals;
 
 struct EngineConfig {
-  hardware::Duration period = 33'333'333ns;    ///< 30 Hz
-  hardware::Duration deadManTimeout = 250ms;   ///< teleop lapses after this without a command
-  hardware::Duration deviceDeadline = 250ms;   ///< per device call
-  hardware::Duration cameraPeriod = 0ns;       ///< 0 = grab every cycle
-  std::optional<hardware::Duration> stopAfter; ///< end the loop at this clock time
+  hardware::Duration period = 33'333'333ns;     ///< 30 Hz
+  hardware::Duration deadManTimeout = 250ms;    ///< teleop lapses after this without a command
+  hardware::Duration deviceDeadline = 250ms;    ///< per device call
+  hardware::Duration cameraPeriod = 0ns;        ///< 0 = grab every cycle
+  std::optional<hardware::Duration> stopAfter;  ///< end the loop at this clock time
   /// On the wall clock, run the engine thread with SCHED_FIFO when the OS allows it.
   bool realtimePriority = true;
+
+  // Watchdog and safety stage (docs/safety.md). A tripped check latches a safe stop.
+  /// Deadline of a camera's grab; 0 = deviceDeadline. A frozen camera stops the robot after it.
+  hardware::Duration cameraDeadline = 0ns;
+  /// A camera whose frames stop advancing (same stamp and sequence) for this long is silent;
+  /// 0 = not checked. Must exceed cameraPeriod.
+  hardware::Duration cameraSilence = 500ms;
+  /// Odometry whose stamp stops advancing for this long is silent; 0 = not checked.
+  hardware::Duration odometrySilence = 500ms;
+  /// Odometry that moves further than this between two reads has jumped; 0 = not checked.
+  double odometryJumpMetres = 0.5;
+  double odometryJumpRadians = 1.0;
+  /// On the wall clock, a cycle whose work before actuation exceeds overrunFactor x period is
+  /// stopped before it actuates; 0 = not checked. (Lock-step runs wait for the work.)
+  double overrunFactor = 10.0;
+  /// Acceleration limits of the safety stage (m/s^2, rad/s^2, pan-tilt rad/s^2); 0 = off (the
+  /// base then applies only its own wheel limits). Stopping is never limited.
+  double maxLinearAccel = 0.0, maxAngularAccel = 0.0, maxPanTiltAccel = 0.0;
 };
 
 /// What a scheduled task sees of the cycle: sensor data only, never ground truth.
@@ -46,9 +64,9 @@ struct CycleContext {
 struct EngineReport {
   std::uint64_t cycles = 0;
   double meanCycleMs = 0, medianCycleMs = 0, p99CycleMs = 0, maxCycleMs = 0;  ///< work per cycle
-  double meanPeriodMs = 0, p99PeriodErrorMs = 0;           ///< |period - nominal|, wall clock
+  double meanPeriodMs = 0, p99PeriodErrorMs = 0;  ///< |period - nominal|, wall clock
   std::uint64_t framesRendered = 0;
-  std::string stopReason;  ///< empty when no stop was latched
+  std::string stopReason;           ///< empty when no stop was latched
   bool realtimeScheduling = false;  ///< the wall-clock loop ran with SCHED_FIFO
 };
 
@@ -91,6 +109,8 @@ class Engine {
   void actuate(hardware::Time now);
   void publish(hardware::Time now, double cycleMs);
   void latchFault(const std::string& message);
+  /// Silence checks of the sensor watchdog; after a Resume, grab fresh frames first.
+  void checkSensors(hardware::Time now);
   void zeroActuators(hardware::Time now);
 
   EngineConfig config_;
