@@ -92,6 +92,7 @@ fuzz_stage() {
     [ -n "$t" ] || continue
     local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
     mkdir -p "$dir/corpus/$t"
+    [ -d "$seeds" ] || seeds=$dir/corpus/$t
     if compgen -G "$regressions/*" >/dev/null; then
       "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
         { cat "$dir/artifacts/$t.regressions.log"; echo "dev.sh: $t: a fixed crash is back" >&2; return 1; }

@@ -3,18 +3,32 @@
 #   ./dev.sh test        runs each for a few seconds
 #   ./dev.sh fuzz 600    runs each for 600 s (corpus growth goes to build-fuzz/corpus/<target>)
 # No hardware-profile format exists yet; when it does, it gets a target here.
-if(NOT VISNAV_FUZZ)
-  return()
-endif()
-
+# Without VISNAV_FUZZ each target is instead built with replay_main.cpp as the CTest
+# test_fuzz_<corpus>, which replays corpus/<corpus>/ and regressions/<corpus>/ (every kept crash).
 function(visnav_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  string(REGEX REPLACE "^fuzz_" "" corpus ${name})
+  if(NOT VISNAV_FUZZ)
+    set(name test_fuzz_${corpus})
+    list(APPEND F_SOURCES replay_main.cpp)
+  endif()
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE VISNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(VISNAV_FUZZ)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    file(GLOB inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}/*
+         ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${corpus}/*)
+    if(inputs)
+      add_test(NAME ${name} COMMAND ${name} ${inputs})
+      set_tests_properties(${name} PROPERTIES TIMEOUT 60 LABELS fuzz)
+    endif()
+  endif()
+  set(_target ${name})
   list(APPEND VISNAV_FUZZ_TARGETS ${name})
   set(VISNAV_FUZZ_TARGETS ${VISNAV_FUZZ_TARGETS} PARENT_SCOPE)
+  set(_target ${name} PARENT_SCOPE)
 endfunction()
 
 set(VISNAV_FUZZ_TARGETS "")
@@ -26,7 +40,10 @@ visnav_fuzz_target(fuzz_map_import SOURCES fuzz_map_import.cpp LIBS visnav::stor
 visnav_fuzz_target(fuzz_servo_scenario
   SOURCES fuzz_servo_scenario.cpp ${CMAKE_SOURCE_DIR}/bench/servo_bench_scenario.cpp
   LIBS visnav::servo visnav::sim nlohmann_json::nlohmann_json)
-target_include_directories(fuzz_servo_scenario PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+target_include_directories(${_target} PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+if(NOT VISNAV_FUZZ)
+  return()
+endif()
 
 add_executable(make_map_seed make_map_seed.cpp)
 target_link_libraries(make_map_seed PRIVATE visnav::store)

@@ -12,6 +12,9 @@ namespace visnav::vision {
 
 namespace {
 
+/// Largest image size or matrix dimension a calibration file may give.
+constexpr int kMaxDimension = 1 << 20;
+
 struct Reader {
   std::string file;
   cv::FileStorage fs;
@@ -30,7 +33,19 @@ struct Reader {
     const cv::FileNode n = require(field);
     if (!n.isInt() && !n.isReal()) fail(field, "not a number");
     const double v = n.real();
-    if (!std::isfinite(v) || v < 1 || v != std::floor(v)) fail(field, "must be a positive integer");
+    if (!std::isfinite(v) || v < 1 || v > kMaxDimension || v != std::floor(v))
+      fail(field, "must be a positive integer up to " + std::to_string(kMaxDimension));
+    return int(v);
+  }
+
+  /// rows / cols of a matrix node: a whole number in [0, kMaxDimension] (found by fuzzing:
+  /// int(1e308) was undefined behaviour).
+  int dimension(const cv::FileNode& n, const std::string& field, const char* what) const {
+    if (!n.isInt() && !n.isReal()) fail(field, std::string("'") + what + "' is not a number");
+    const double v = n.real();
+    if (!std::isfinite(v) || v < 0 || v > kMaxDimension || v != std::floor(v))
+      fail(field, std::string("'") + what + "' must be a whole number up to " +
+                      std::to_string(kMaxDimension));
     return int(v);
   }
 
@@ -42,8 +57,8 @@ struct Reader {
       const cv::FileNode r = n["rows"], c = n["cols"], d = n["data"];
       if (r.empty() || c.empty()) fail(field, "needs 'rows' and 'cols'");
       if (d.empty()) fail(field, "needs 'data'");
-      rows = int(r.real());
-      cols = int(c.real());
+      rows = dimension(r, field, "rows");
+      cols = dimension(c, field, "cols");
       if (d.isSeq()) {
         for (auto it = d.begin(); it != d.end(); ++it) {
           const cv::FileNode e = *it;

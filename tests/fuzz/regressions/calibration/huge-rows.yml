@@ -1,0 +1,17 @@
+%YAML:1.0
+---
+calibration_time: "Thu Jan  1 00:00:00 2025"
+nr_of_frames: 12
+image_width: 640
+image_height: 480
+flags: 0
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols:ÝÌõßßß›‹: d
+   data: [ 530., 0., 320.5, 0., 531., 239.5, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   aols: 1
+   dt: d
+   data: [ -0.2, 0.04, 0., 1.0000000000000000e-03, 0. ]
+avg_reprojection_error: 0.31
