@@ -122,6 +122,10 @@ CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
     throw CalibrationError(r.file, "", std::string("not a readable YAML/XML file: ") + e.err);
   }
   if (!r.fs.isOpened()) throw CalibrationError(r.file, "", "not a readable YAML/XML file");
+  // Found by fuzzing: a document whose top level is a list or a scalar made fs["..."] throw
+  // cv::Exception (isMap() assertion).
+  if (!r.fs.root().isMap())
+    throw CalibrationError(r.file, "", "the top level is not a map of fields");
 
   const cv::FileNode model = r.fs["distortion_model"];
   const bool ros =
