@@ -108,6 +108,10 @@ std::string asOpenCvYaml(std::string text) {
 CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
   const std::string text = readText(file);
   Reader r{file.string(), {}};
+  // Found by fuzzing: OpenCV 4.6's XML reader reads through a null pointer on some inputs with
+  // NUL bytes. A YAML or XML calibration file is text: refuse them before parsing.
+  if (text.find('\0') != std::string::npos)
+    throw CalibrationError(r.file, "", "contains NUL bytes: not a YAML/XML text file");
   CameraCalibration out;
   const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   const bool xml = first != std::string::npos && text[first] == '<';
@@ -120,6 +124,8 @@ CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
                 cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     throw CalibrationError(r.file, "", std::string("not a readable YAML/XML file: ") + e.err);
+  } catch (const std::exception& e) {  // fuzzing: OpenCV's reader can throw std::length_error
+    throw CalibrationError(r.file, "", std::string("not a readable YAML/XML file: ") + e.what());
   }
   if (!r.fs.isOpened()) throw CalibrationError(r.file, "", "not a readable YAML/XML file");
   // Found by fuzzing: a document whose top level is a list or a scalar made fs["..."] throw
