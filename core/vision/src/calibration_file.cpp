@@ -12,6 +12,9 @@ namespace visnav::vision {
 
 namespace {
 
+/// Largest image size or matrix dimension a calibration file may give.
+constexpr int kMaxDimension = 1 << 20;
+
 struct Reader {
   std::string file;
   cv::FileStorage fs;
@@ -30,7 +33,19 @@ struct Reader {
     const cv::FileNode n = require(field);
     if (!n.isInt() && !n.isReal()) fail(field, "not a number");
     const double v = n.real();
-    if (!std::isfinite(v) || v < 1 || v != std::floor(v)) fail(field, "must be a positive integer");
+    if (!std::isfinite(v) || v < 1 || v > kMaxDimension || v != std::floor(v))
+      fail(field, "must be a positive integer up to " + std::to_string(kMaxDimension));
+    return int(v);
+  }
+
+  /// rows / cols of a matrix node: a whole number in [0, kMaxDimension] (found by fuzzing:
+  /// int(1e308) was undefined behaviour).
+  int dimension(const cv::FileNode& n, const std::string& field, const char* what) const {
+    if (!n.isInt() && !n.isReal()) fail(field, std::string("'") + what + "' is not a number");
+    const double v = n.real();
+    if (!std::isfinite(v) || v < 0 || v > kMaxDimension || v != std::floor(v))
+      fail(field, std::string("'") + what + "' must be a whole number up to " +
+                      std::to_string(kMaxDimension));
     return int(v);
   }
 
@@ -42,8 +57,8 @@ struct Reader {
       const cv::FileNode r = n["rows"], c = n["cols"], d = n["data"];
       if (r.empty() || c.empty()) fail(field, "needs 'rows' and 'cols'");
       if (d.empty()) fail(field, "needs 'data'");
-      rows = int(r.real());
-      cols = int(c.real());
+      rows = dimension(r, field, "rows");
+      cols = dimension(c, field, "cols");
       if (d.isSeq()) {
         for (auto it = d.begin(); it != d.end(); ++it) {
           const cv::FileNode e = *it;
@@ -93,6 +108,10 @@ std::string asOpenCvYaml(std::string text) {
 CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
   const std::string text = readText(file);
   Reader r{file.string(), {}};
+  // Found by fuzzing: OpenCV 4.6's XML reader reads through a null pointer on some inputs with
+  // NUL bytes. A YAML or XML calibration file is text: refuse them before parsing.
+  if (text.find('\0') != std::string::npos)
+    throw CalibrationError(r.file, "", "contains NUL bytes: not a YAML/XML text file");
   CameraCalibration out;
   const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   const bool xml = first != std::string::npos && text[first] == '<';
@@ -105,8 +124,14 @@ CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
                 cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     throw CalibrationError(r.file, "", std::string("not a readable YAML/XML file: ") + e.err);
+  } catch (const std::exception& e) {  // fuzzing: OpenCV's reader can throw std::length_error
+    throw CalibrationError(r.file, "", std::string("not a readable YAML/XML file: ") + e.what());
   }
   if (!r.fs.isOpened()) throw CalibrationError(r.file, "", "not a readable YAML/XML file");
+  // Found by fuzzing: a document whose top level is a list or a scalar made fs["..."] throw
+  // cv::Exception (isMap() assertion).
+  if (!r.fs.root().isMap())
+    throw CalibrationError(r.file, "", "the top level is not a map of fields");
 
   const cv::FileNode model = r.fs["distortion_model"];
   const bool ros =
