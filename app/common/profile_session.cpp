@@ -24,8 +24,11 @@ ProfileSession openProfileSession(const std::filesystem::path& profileFile,
   if (devices.base) session.roles.push_back("base");
   if (devices.panTilt) session.roles.push_back("pantilt");
   for (const auto& c : devices.cameras) session.roles.push_back("camera:" + c->name());
+  const auto perception = perceptionConfigFor(devices);
   session.engine = std::make_unique<engine::Engine>(config, std::make_shared<hardware::WallClock>(),
                                                     std::move(devices));
+  session.perception = std::make_shared<PerceptionControl>(vision::PerceptionSettings{});
+  addPerceptionTasks(*session.engine, perception, session.perception);
   return session;
 }
 

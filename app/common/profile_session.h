@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "perception_task.h"
 #include "visnav/engine/engine.h"
 #include "visnav/hardware/hardware_profile.h"
 
@@ -17,6 +18,8 @@ struct ProfileSession {
   hardware::HardwareProfile profile;
   std::vector<std::string> roles;  ///< what the engine got: "base", "camera:pantilt", ...
   std::unique_ptr<engine::Engine> engine;
+  /// The same perception tasks as a simulator session (off until someone requires them).
+  std::shared_ptr<PerceptionControl> perception;
 };
 
 /// Throws hardware::ProfileError / hardware::PluginError naming the profile entry and the

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
     try {
       auto ps = app::openProfileSession(profile, {});
       session.engine = std::move(ps.engine);
+      session.perception = ps.perception;
       info.worldFile =
           QObject::tr("hardware profile %1").arg(QString::fromStdString(profile.string()));
       info.pluginFile = QString::fromStdString(ps.profile.name);
