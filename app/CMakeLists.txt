@@ -2,7 +2,7 @@
 add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp common/demo.cpp
   common/frame_digest.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::store nlohmann_json::nlohmann_json
+target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::store visnav::teach nlohmann_json::nlohmann_json
   PRIVATE opencv_imgcodecs)
 target_compile_definitions(visnav_appcommon PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 

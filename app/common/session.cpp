@@ -30,7 +30,14 @@ SimSession openSimSession(const SimSessionOptions& options) {
     clock = std::make_shared<hardware::WallClock>();
   else
     clock = std::make_shared<hardware::SimulatedClock>();
+  std::vector<teach::TeachCamera> cameras;
+  for (const auto& camera : devices.cameras) cameras.push_back(teach::describeCamera(*camera));
   session.engine = std::make_unique<engine::Engine>(options.engine, clock, std::move(devices));
+  if (!options.teachDatabase.empty()) {
+    session.teach = std::make_shared<teach::TeachSession>(
+        store::Database::open(options.teachDatabase), std::move(cameras), options.teach);
+    teach::TeachSession::addTask(session.teach, *session.engine);
+  }
   return session;
 }
 

@@ -1,5 +1,9 @@
 #include "visnav/teach/teach_session.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -184,6 +188,10 @@ TeachStatus TeachSession::status() const {
 }
 
 void TeachSession::run() {
+  // Background work: feature extraction must not starve the engine or the render service of
+  // the CPU (on Linux a thread's nice value is its own). Failing to lower it is harmless.
+  [[maybe_unused]] const int niced =
+      setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [this] { return stopping_ || !jobs_.empty() || qualityJob_; });
