@@ -17,6 +17,7 @@ add_library(visnav_ui STATIC
   scene_render_worker.cpp
   scene_view_3d.cpp
   shortcut_sheet.cpp
+  teach_panel.cpp
   teleop_panel.cpp
   themed_icon.cpp
   window_layout_store.cpp

@@ -128,4 +128,24 @@ void EngineBridge::resume() {
   engine_->post(engine::Resume{});
 }
 
+std::filesystem::path EngineBridge::teachDatabasePath() const {
+  return teach_ ? teach_->databasePath() : std::filesystem::path();
+}
+
+void EngineBridge::startTeaching(teach::TeachStart start) {
+  if (teach_) teach_->startTeaching(std::move(start));
+}
+
+void EngineBridge::stopTeaching() {
+  if (teach_) teach_->stopTeaching();
+}
+
+std::uint64_t EngineBridge::captureWaypoint(teach::CaptureRequest request) {
+  return teach_ ? teach_->requestCapture(std::move(request)) : 0;
+}
+
+void EngineBridge::setTeachThresholds(const teach::QualityThresholds& thresholds) {
+  if (teach_) teach_->setThresholds(thresholds);
+}
+
 }  // namespace visnav::ui

@@ -17,6 +17,7 @@
 
 #include "telemetry_ptr.h"
 #include "visnav/engine/engine.h"
+#include "visnav/teach/teach_session.h"
 
 namespace visnav::ui {
 
@@ -56,6 +57,18 @@ class EngineBridge : public QObject {
   /// dropped and new input ignored until the engine reports the stop cleared.
   bool stopped() const { return stopped_; }
 
+  // Teach mode: the session's TeachSession (its task runs in the engine). Its status arrives
+  // with telemetry (products "teach"); these forward the operator's requests to it.
+  void setTeachSession(std::shared_ptr<teach::TeachSession> teach) { teach_ = std::move(teach); }
+  bool canTeach() const { return teach_ != nullptr; }
+  /// The database teach mode writes (empty without teach mode).
+  std::filesystem::path teachDatabasePath() const;
+  void startTeaching(teach::TeachStart start);
+  void stopTeaching();
+  /// 0 without teach mode; else the request id TeachStatus::lastCapture will carry.
+  std::uint64_t captureWaypoint(teach::CaptureRequest request);
+  void setTeachThresholds(const teach::QualityThresholds& thresholds);
+
  public slots:
   void holdTwist(visnav::ui::TwistSource source, visnav::geometry::Twist2D twist);
   void releaseTwist(visnav::ui::TwistSource source);
@@ -80,6 +93,7 @@ class EngineBridge : public QObject {
   void dropHeldInput();
 
   std::unique_ptr<engine::Engine> engine_;
+  std::shared_ptr<teach::TeachSession> teach_;
   QTimer poll_, resend_;
   TelemetryPtr latest_;
   std::array<std::optional<geometry::Twist2D>, 2> twists_;

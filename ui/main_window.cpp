@@ -23,6 +23,7 @@
 #include "scene_view_3d.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
+#include "teach_panel.h"
 #include "teleop_panel.h"
 #include "themed_icon.h"
 
@@ -175,6 +176,12 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   addPanel(teleop_, tr("Teleoperation"), "teleopDock", Qt::BottomDockWidgetArea,
            ":/icons/joystick.svg");
 
+  if (bridge_.canTeach()) {
+    teach_ = new TeachPanel(bridge_, this);
+    addPanel(teach_, tr("Teach"), "teachDock", Qt::BottomDockWidgetArea, ":/icons/teach.svg");
+    connect(&bridge_, &EngineBridge::telemetryUpdated, teach_, &TeachPanel::showTelemetry);
+  }
+
   TeleopLimits limits = teleop_->limits();
   limits.maxV = settings_.value(kMaxVKey, limits.maxV).toDouble();
   limits.maxOmega =
@@ -211,6 +218,11 @@ void MainWindow::buildMenus() {
   auto* stop = robot->addAction(themedIcon(":/icons/estop.svg", true), tr("&Emergency stop\tSpace"),
                                 &bridge_, &EngineBridge::emergencyStop);
   stop->setToolTip(tr("Latch the emergency stop; only the Resume button clears it"));
+
+  if (teach_) {
+    auto* teachMenu = menuBar()->addMenu(tr("&Teach"));
+    teachMenu->addAction(teach_->captureAction());
+  }
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   auto* keysAction = help->addAction(themedIcon(":/icons/keyboard.svg"), tr("&Keyboard shortcuts"),
@@ -280,6 +292,10 @@ void MainWindow::applyDefaultLayout() {
   for (const auto& p : panels_) {
     addDockWidget(p.area, p.dock);
     p.dock->show();
+  }
+  if (teach_) {  // Teach shares the bottom with Teleoperation as a tab; teleop stays in front
+    tabifyDockWidget(dock("teleopDock"), dock("teachDock"));
+    dock("teleopDock")->raise();
   }
   operatorBar_->show();
   sizeDefaultDocks();

@@ -17,6 +17,7 @@ QList<QPair<QString, QString>> ShortcutSheet::rows() {
       {tr("Right / D"), tr("Turn right (while held)")},
       {tr("J / L"), tr("Pan the camera left / right (while held)")},
       {tr("I / K"), tr("Tilt the camera up / down (while held)")},
+      {tr("C"), tr("Capture a waypoint (Teach panel; press again to confirm a weak one)")},
       {tr("(release)"), tr("Releasing the keys or leaving the window stops the robot")},
       {tr("Mouse on 3D view"), tr("Drag: orbit · right-drag / Shift+drag: pan · wheel: zoom · "
                                   "double-click: reset view")},

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
     app::SimSessionOptions so;
     so.world = world;
     so.seed = options->seed;
-    so.realtime = true;  // the operator drives against the wall clock
+    so.realtime = true;         // the operator drives against the wall clock
+    so.teachDatabase = dbPath;  // teach mode writes the operator database (own connection)
     session = app::openSimSession(so);
   } catch (const std::exception& e) {
     return fail(QObject::tr("Cannot start the simulator"),
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   int code = 0;
   {
     auto bridge = std::make_unique<ui::EngineBridge>(std::move(session.engine));
+    bridge->setTeachSession(session.teach);
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);

@@ -3,3 +3,7 @@
 visnav_qtest(test_ui SOURCES test_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui TIMEOUT 120)
 add_dependencies(test_ui visnav-plugin-sim-osg)
 set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine's wall-clock rate
+# The Teach panel: three waypoints taught by pressing C, rows checked in the database.
+visnav_qtest(test_teach_ui SOURCES test_teach_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui teach
+             TIMEOUT 120)
+add_dependencies(test_teach_ui visnav-plugin-sim-osg)
