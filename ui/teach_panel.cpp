@@ -171,10 +171,6 @@ QWidget* TeachPanel::buildCaptureBox() {
   captureButton_->setFont(f);
   connect(captureButton_, &QPushButton::clicked, this, &TeachPanel::requestCapture);
   form->addRow(captureButton_);
-  result_ = new QLabel(box);
-  result_->setObjectName("teachResult");
-  result_->setWordWrap(true);
-  form->addRow(result_);
   connect(nodeType_, &QComboBox::currentIndexChanged, this, &TeachPanel::updateEdgeDefault);
   return box;
 }
@@ -185,23 +181,32 @@ QWidget* TeachPanel::buildQualityBox() {
   quality_ = new QTableWidget(0, 6, box);
   quality_->setObjectName("teachQualityTable");
   quality_->setHorizontalHeaderLabels(
-      {tr("Camera"), tr("Features"), tr("E_u"), tr("E_v"), tr("Spread u/v"), tr("Shared")});
+      {tr("Camera"), tr("Features"), tr("E_u"), tr("E_v"), tr("Spread"), tr("Shared")});
   quality_->verticalHeader()->hide();
   quality_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   quality_->setSelectionMode(QAbstractItemView::NoSelection);
   quality_->setFocusPolicy(Qt::NoFocus);
   quality_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  quality_->horizontalHeader()->setStretchLastSection(true);
+  quality_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  quality_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  quality_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  quality_->setMaximumHeight(quality_->horizontalHeader()->sizeHint().height() +
+                             3 * quality_->verticalHeader()->defaultSectionSize());
   quality_->setToolTip(
       tr("Features: count · E_u, E_v: entropy over 10 columns / rows (eq. 6.3, "
          "6.4; 1 = uniform) · Spread: variance relative to a uniform spread "
          "(eq. 6.6) · Shared: ratio-test matches with the previous waypoint"));
-  v->addWidget(quality_, 1);
+  v->addWidget(quality_);
   warning_ = new QLabel(box);
   warning_->setObjectName("teachWarnings");
   warning_->setWordWrap(true);
   warning_->setTextFormat(Qt::PlainText);
   v->addWidget(warning_);
+  result_ = new QLabel(box);  // the last capture's outcome
+  result_->setObjectName("teachResult");
+  result_->setWordWrap(true);
+  v->addWidget(result_);
+  v->addStretch(1);
   return box;
 }
 
@@ -348,6 +353,7 @@ void TeachPanel::requestCapture() {
   if (r.name.empty()) r.name = tr("waypoint %1").arg(list_->count() + 1).toStdString();
   if (const int e = edgeType_->currentData().toInt(); e >= 0) r.edgeType = static_cast<EdgeType>(e);
   bridge_.captureWaypoint(std::move(r));
+  edgeType_->setCurrentIndex(0);  // a chosen edge type applies to this one edge
   result_->setStyleSheet({});
   result_->setText(tr("Capturing \"%1\"…").arg(name_->text()));
   showingPending_ = true;
@@ -414,7 +420,7 @@ void TeachPanel::showQuality(const teach::TeachStatus& s) {
         QString::number(c.count),
         number(c.entropyU),
         number(c.entropyV),
-        number(c.spreadU) + " / " + number(c.spreadV),
+        number(c.spreadU) + "/" + number(c.spreadV),
         v.sharedWithPrevious ? QString::number(*v.sharedWithPrevious) : tr("—")};
     for (int col = 0; col < cells.size(); ++col) {
       auto* item = quality_->item(i, col);

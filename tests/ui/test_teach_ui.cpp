@@ -82,7 +82,7 @@ class TestTeachUi : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     window_->warmUpRendering();
     bridge_->start();
-    QTRY_VERIFY_WITH_TIMEOUT(bridge_->snapshot()->cycle > 30, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(bridge_->snapshot()->cycle > 30, 30000);  // running (loaded machine)
     QVERIFY(panel());
     window_->dock("teachDock")->raise();
   }
@@ -128,6 +128,7 @@ class TestTeachUi : public QObject {
       p->nameEdit()->setText(steps[i].name);
       window_->setFocus();
       QTest::keyClick(window_.get(), Qt::Key_C);
+      QCOMPARE(p->edgeTypeBox()->currentData().toInt(), -1);  // a choice is for one edge only
       QTRY_COMPARE_WITH_TIMEOUT(p->waypointList()->count(), i + 1, 30000);
       QVERIFY2(p->resultLabel()->text().startsWith("Captured"),
                qPrintable(p->resultLabel()->text()));
@@ -161,8 +162,8 @@ class TestTeachUi : public QObject {
 
     const QByteArray shot = qgetenv("VISNAV_TEACH_SCREENSHOT");
     if (!shot.isEmpty()) {
-      bridge_->setTeachThresholds({});  // show the default verdict in the picture
-      QTest::qWait(2500);
+      bridge_->setTeachThresholds({});  // the default verdict: E_v of the corridor view is low
+      QTRY_VERIFY_WITH_TIMEOUT(p->warningLabel()->text().contains("Weak waypoint"), 20000);
       QVERIFY(window_->grab().save(QString::fromLocal8Bit(shot), "PNG"));
     }
   }

@@ -8,7 +8,7 @@
 //   centroid deviation |ū|, |v̄| from the principal point            eq. 6.5 (see below)
 //   variances σ_u, σ_v of the positions                              eq. 6.6
 //
-// Conventions and normalisation (docs/perception.md, "Control criteria"):
+// Conventions and normalisation (deviations from the printed equations: docs/thesis-errata.md):
 // - positions are pixels with the origin at the centre of the top-left pixel (docs/frames.md),
 //   so the image spans [-0.5, width - 0.5] x [-0.5, height - 0.5]; column i of N covers
 //   [i, i+1) * width / N of that span. A position outside the image counts in the nearest
