@@ -36,6 +36,7 @@ class OperatorKeyFilter;
 class OperatorStatusBar;
 class PerceptionPanel;
 class SceneView3D;
+class TeachPanel;
 class TeleopPanel;
 
 class MainWindow : public QMainWindow {
@@ -64,6 +65,8 @@ class MainWindow : public QMainWindow {
   TeleopPanel* teleopPanel() const { return teleop_; }
   MapPanel* mapPanel() const { return map_; }
   PerceptionPanel* perceptionPanel() const { return perception_; }
+  /// The Teach panel, null when the session has no teach mode.
+  TeachPanel* teachPanel() const { return teach_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -117,6 +120,7 @@ class MainWindow : public QMainWindow {
   TeleopPanel* teleop_ = nullptr;
   MapPanel* map_ = nullptr;
   PerceptionPanel* perception_ = nullptr;
+  TeachPanel* teach_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

@@ -9,6 +9,7 @@
 #include "perception_task.h"
 #include "visnav/engine/engine.h"
 #include "visnav/sim/render_backend.h"
+#include "visnav/teach/teach_session.h"
 
 namespace visnav::sim {
 class Simulation;
@@ -27,6 +28,9 @@ struct SimSessionOptions {
   hardware::Duration perceptionPeriod = std::chrono::milliseconds(100);
   hardware::Duration featurePeriod = std::chrono::milliseconds(500);
   vision::PerceptionSettings perception;
+  /// Non-empty: teach mode on this database (its own writer connection; TeachSession).
+  std::filesystem::path teachDatabase;
+  teach::TeachSettings teach;
 };
 
 struct SimSession {
@@ -39,9 +43,13 @@ struct SimSession {
   std::unique_ptr<engine::Engine> engine;
   /// Switch and settings of the engine's perception tasks (off until someone requires it).
   std::shared_ptr<PerceptionControl> perception;
+  /// Teach mode, its task added to `engine` (null without SimSessionOptions::teachDatabase).
+  /// Destroy it after the engine has stopped.
+  std::shared_ptr<teach::TeachSession> teach;
 };
 
-/// Throws hardware::PluginError (plugin missing, ABI, world file errors) with a clear message.
+/// Throws hardware::PluginError (plugin missing, ABI, world file errors) with a clear message,
+/// store::StoreError when the teach database cannot be opened.
 SimSession openSimSession(const SimSessionOptions& options);
 
 }  // namespace visnav::app

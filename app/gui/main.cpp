@@ -55,9 +55,6 @@ int main(int argc, char** argv) {
                     .arg(QString::fromStdString(dbPath.string()), QString::fromUtf8(e.what())));
   }
 
-  const std::filesystem::path world = options->world.isEmpty()
-                                          ? app::defaultWorldFile()
-                                          : std::filesystem::path(options->world.toStdString());
   app::SimSession session;
   ui::SessionInfo info;
   if (!options->profile.isEmpty()) {
@@ -84,7 +81,8 @@ int main(int argc, char** argv) {
       app::SimSessionOptions so;
       so.world = world;
       so.seed = options->seed;
-      so.realtime = true;  // the operator drives against the wall clock
+      so.realtime = true;         // the operator drives against the wall clock
+      so.teachDatabase = dbPath;  // teach mode writes the operator database (own connection)
       session = app::openSimSession(so);
     } catch (const std::exception& e) {
       return fail(QObject::tr("Cannot start the simulator"),
@@ -102,6 +100,7 @@ int main(int argc, char** argv) {
   {
     auto bridge = std::make_unique<ui::EngineBridge>(std::move(session.engine));
     bridge->setPerception(session.perception);
+    bridge->setTeachSession(session.teach);
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);

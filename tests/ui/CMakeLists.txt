@@ -9,3 +9,7 @@ visnav_qtest(test_map_view SOURCES test_map_view.cpp map_test_fixtures.h
 # The perception panel, overlays and settings page against an engine with fake cameras.
 visnav_qtest(test_perception_ui SOURCES test_perception_ui.cpp
   LIBS visnav_ui Qt6::Widgets opencv_imgproc LABELS ui perception TIMEOUT 120)
+# The Teach panel: three waypoints taught by pressing C, rows checked in the database.
+visnav_qtest(test_teach_ui SOURCES test_teach_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui teach
+             TIMEOUT 120)
+add_dependencies(test_teach_ui visnav-plugin-sim-osg)
