@@ -134,13 +134,6 @@ void MapDocument::removeEdge(std::int64_t edgeId) {
   if (const auto* e = edge(edgeId)) undo_->push(new RemoveEdgeCommand(*this, *e));
 }
 
-store::EdgeType defaultEdgeType(store::NodeType from, store::NodeType to) {
-  using store::NodeType;
-  if (from == NodeType::Door || to == NodeType::Door) return store::EdgeType::Door;
-  if (from == NodeType::Room || to == NodeType::Room) return store::EdgeType::OpenSpace;
-  return store::EdgeType::Corridor;
-}
-
 QString nodeTypeLabel(store::NodeType type) {
   switch (type) {
     case store::NodeType::Room:

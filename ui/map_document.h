@@ -78,10 +78,6 @@ class MapDocument : public QObject {
   store::MapGraph graph_;
 };
 
-/// The edge type a new edge gets from its nodes' types: door if either end is a door, open
-/// space if either is a room, corridor otherwise (sec. 3.1: the edge selects the behaviours).
-store::EdgeType defaultEdgeType(store::NodeType from, store::NodeType to);
-
 /// "Room", "Door", "Corridor" / "Corridor", "Door", "Open space" for the UI.
 QString nodeTypeLabel(store::NodeType type);
 QString edgeTypeLabel(store::EdgeType type);

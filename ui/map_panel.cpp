@@ -15,6 +15,7 @@
 #include "map_document.h"
 #include "map_node_details.h"
 #include "map_view.h"
+#include "visnav/teach/edge_rules.h"
 
 namespace visnav::ui {
 
@@ -93,7 +94,7 @@ MapPanel::MapPanel(QWidget* parent) : QWidget(parent), doc_(new MapDocument(this
   connect(view_, &MapView::edgeRequested, this, [this](qint64 from, qint64 to) {
     const auto* a = doc_->node(from);
     const auto* b = doc_->node(to);
-    if (a && b) doc_->addEdge(from, to, defaultEdgeType(a->type, b->type));
+    if (a && b) doc_->addEdge(from, to, teach::defaultEdgeType(a->type, b->type));
   });
   connect(view_, &MapView::renameRequested, this, [this](qint64 id) {
     view_->selectNode(id);

@@ -25,10 +25,17 @@ ProfileSession openProfileSession(const std::filesystem::path& profileFile,
   if (devices.panTilt) session.roles.push_back("pantilt");
   for (const auto& c : devices.cameras) session.roles.push_back("camera:" + c->name());
   const auto perception = perceptionConfigFor(devices);
+  std::vector<teach::TeachCamera> cameras;
+  for (const auto& camera : devices.cameras) cameras.push_back(teach::describeCamera(*camera));
   session.engine = std::make_unique<engine::Engine>(config, std::make_shared<hardware::WallClock>(),
                                                     std::move(devices));
   session.perception = std::make_shared<PerceptionControl>(vision::PerceptionSettings{});
   addPerceptionTasks(*session.engine, perception, session.perception);
+  if (!teachDatabase.empty()) {
+    session.teach = std::make_shared<teach::TeachSession>(
+        store::Database::open(teachDatabase), std::move(cameras), teach::TeachSettings{});
+    teach::TeachSession::addTask(session.teach, *session.engine);
+  }
   return session;
 }
 

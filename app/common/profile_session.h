@@ -11,6 +11,7 @@
 #include "perception_task.h"
 #include "visnav/engine/engine.h"
 #include "visnav/hardware/hardware_profile.h"
+#include "visnav/teach/teach_session.h"
 
 namespace visnav::app {
 
@@ -20,6 +21,8 @@ struct ProfileSession {
   std::unique_ptr<engine::Engine> engine;
   /// The same perception tasks as a simulator session (off until someone requires them).
   std::shared_ptr<PerceptionControl> perception;
+  /// Teach mode (null without a teach database). Destroy it after the engine has stopped.
+  std::shared_ptr<teach::TeachSession> teach;
 };
 
 /// Throws hardware::ProfileError / hardware::PluginError naming the profile entry and the

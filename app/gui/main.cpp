@@ -61,9 +61,10 @@ int main(int argc, char** argv) {
     // Real (or mixed) hardware: the devices the profile names, on the wall clock.
     const std::filesystem::path profile = options->profile.toStdString();
     try {
-      auto ps = app::openProfileSession(profile, {});
+      auto ps = app::openProfileSession(profile, {}, dbPath);
       session.engine = std::move(ps.engine);
       session.perception = ps.perception;
+      session.teach = ps.teach;
       info.worldFile =
           QObject::tr("hardware profile %1").arg(QString::fromStdString(profile.string()));
       info.pluginFile = QString::fromStdString(ps.profile.name);
