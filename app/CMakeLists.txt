@@ -15,7 +15,7 @@ install(TARGETS visnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET visnav_ui)
   add_executable(visnav gui/main.cpp gui/gui_options.cpp)
   set_target_properties(visnav PROPERTIES AUTOMOC ON)
-  target_link_libraries(visnav PRIVATE visnav_ui)
+  target_link_libraries(visnav PRIVATE visnav_ui visnav_osg_render)  # servo panel's renderer
   target_compile_definitions(visnav PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
   # The simulator plugin is loaded at run time; build it with the GUI.
   add_dependencies(visnav visnav-plugin-sim-osg)

@@ -16,6 +16,14 @@ add_library(visnav_ui STATIC
   pan_tilt_goto.cpp
   scene_render_worker.cpp
   scene_view_3d.cpp
+  servo_error_chart.cpp
+  servo_loop.cpp
+  servo_match_view.cpp
+  servo_panel.cpp
+  servo_poster_world.cpp
+  servo_reference_store.cpp
+  servo_session.cpp
+  servo_worker.h
   shortcut_sheet.cpp
   teleop_panel.cpp
   themed_icon.cpp
@@ -24,5 +32,8 @@ add_library(visnav_ui STATIC
 set_target_properties(visnav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(visnav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
+# The servo panel: Qt Charts plots, the servo scenario files, Perception's features and selection.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
+target_link_libraries(visnav_ui PUBLIC Qt6::Charts visnav_servo_scenario visnav::vision)
 target_compile_options(visnav_ui PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(visnav_ui PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")

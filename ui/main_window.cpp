@@ -21,6 +21,7 @@
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
 #include "scene_view_3d.h"
+#include "servo_panel.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
 #include "teleop_panel.h"
@@ -114,6 +115,7 @@ void MainWindow::buildToolBars() {
           .arg(h / 3)
           .arg(h / 2));
   connect(estop_, &QToolButton::clicked, &bridge_, &EngineBridge::emergencyStop);
+  connect(estop_, &QToolButton::clicked, this, [this] { servo_->stop(); });
   operatorBar_->addWidget(estop_);
   operatorBar_->addSeparator();
 
@@ -174,6 +176,9 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   teleop_ = new TeleopPanel(this);
   addPanel(teleop_, tr("Teleoperation"), "teleopDock", Qt::BottomDockWidgetArea,
            ":/icons/joystick.svg");
+  servo_ = new ServoPanel(settings_, this);
+  addPanel(servo_, tr("Visual servoing"), "servoDock", Qt::LeftDockWidgetArea,
+           ":/icons/camera.svg");
 
   TeleopLimits limits = teleop_->limits();
   limits.maxV = settings_.value(kMaxVKey, limits.maxV).toDouble();
@@ -228,8 +233,10 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::wireInput() {
-  keyFilter_ =
-      std::make_unique<OperatorKeyFilter>(this, keys_, [this] { bridge_.emergencyStop(); });
+  keyFilter_ = std::make_unique<OperatorKeyFilter>(this, keys_, [this] {
+    bridge_.emergencyStop();
+    servo_->stop();  // the servo camera stops with everything else
+  });
   qApp->installEventFilter(keyFilter_.get());
 
   connect(&keys_, &KeyboardTeleop::twistHeld, &bridge_,
@@ -281,6 +288,8 @@ void MainWindow::applyDefaultLayout() {
     addDockWidget(p.area, p.dock);
     p.dock->show();
   }
+  tabifyDockWidget(dock("sceneDock"), dock("servoDock"));  // servo shares the large left area
+  dock("sceneDock")->raise();
   operatorBar_->show();
   sizeDefaultDocks();
 }

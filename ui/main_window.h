@@ -34,6 +34,7 @@ class EStopBanner;
 class OperatorKeyFilter;
 class OperatorStatusBar;
 class SceneView3D;
+class ServoPanel;
 class TeleopPanel;
 
 class MainWindow : public QMainWindow {
@@ -58,6 +59,8 @@ class MainWindow : public QMainWindow {
   CameraPanel* panTiltCamera() const { return panTiltCamera_; }
   CameraPanel* omniCamera() const { return omniCamera_; }
   TeleopPanel* teleopPanel() const { return teleop_; }
+  /// The visual-servoing panel; app/gui gives it the renderer factory and the map database.
+  ServoPanel* servoPanel() const { return servo_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -108,6 +111,7 @@ class MainWindow : public QMainWindow {
   SceneView3D* scene_ = nullptr;
   CameraPanel *panTiltCamera_ = nullptr, *omniCamera_ = nullptr;
   TeleopPanel* teleop_ = nullptr;
+  ServoPanel* servo_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

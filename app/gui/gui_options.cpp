@@ -24,13 +24,18 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                       "FILE");
   const QCommandLineOption delay("screenshot-delay", "Seconds before the screenshot (default 6).",
                                  "S", "6");
-  p.addOptions({world, database, seed, screenshot, delay});
+  const QCommandLineOption servo("servo",
+                                 "Show the visual-servoing panel, load this servo scenario "
+                                 "(resources/scenarios) and start it.",
+                                 "FILE");
+  p.addOptions({world, database, seed, screenshot, delay, servo});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
   o.world = p.value(world);
   o.database = p.value(database);
   o.screenshot = p.value(screenshot);
+  o.servoScenario = p.value(servo);
   bool ok = false;
   o.seed = p.value(seed).toULongLong(&ok);
   if (!ok) {

@@ -14,6 +14,7 @@ struct GuiOptions {
   std::uint64_t seed = 1;
   QString screenshot;  ///< grab the window into this PNG and quit
   double screenshotDelayS = 6.0;
+  QString servoScenario;  ///< open the servo panel on this scenario and start it
 };
 
 /// Parses QCoreApplication's arguments; prints help/version and exits for --help/--version.

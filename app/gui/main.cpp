@@ -3,6 +3,7 @@
 // a message box naming the file and the problem, and the exit code is non-zero.
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QMessageBox>
 #include <QSettings>
 #include <cstdio>
@@ -13,6 +14,8 @@
 #include "engine_bridge.h"
 #include "gui_options.h"
 #include "main_window.h"
+#include "osg_render_service.h"
+#include "servo_panel.h"
 #include "session.h"
 #include "visnav/store/database.h"
 
@@ -83,9 +86,20 @@ int main(int argc, char** argv) {
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);
+      // the servo panel renders its poster scenes with its own sim-osg render service
+      window.servoPanel()->setEnvironment(
+          [](const sim::World& w) {
+            return std::shared_ptr<sim::RenderBackend>(simosg::createOsgRenderService(w));
+          },
+          &*database);
       window.show();
       window.warmUpRendering();  // before the engine's camera grabs share the render thread
       bridge->start();
+      if (!options->servoScenario.isEmpty()) {
+        if (auto* d = window.dock("servoDock")) d->raise();
+        if (window.servoPanel()->loadScenarioFile(options->servoScenario))
+          window.servoPanel()->start();
+      }
       if (!options->screenshot.isEmpty())
         window.scheduleScreenshot(options->screenshot,
                                   static_cast<int>(options->screenshotDelayS * 1000));

@@ -3,3 +3,8 @@
 visnav_qtest(test_ui SOURCES test_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui TIMEOUT 120)
 add_dependencies(test_ui visnav-plugin-sim-osg)
 set_tests_properties(test_ui PROPERTIES RUN_SERIAL TRUE)  # measures the engine's wall-clock rate
+
+# The visual-servoing panel: a moments run to convergence, Stop mid-run, teaching an object
+# reference view into a temporary map database and servoing to it (rendered poster).
+visnav_qtest(test_servo_panel SOURCES test_servo_panel.cpp
+  LIBS visnav_ui visnav_osg_render Qt6::Widgets LABELS ui servo TIMEOUT 180)
