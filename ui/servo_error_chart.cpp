@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QLegend>
 #include <QLineSeries>
+#include <QPen>
 #include <QValueAxis>
 #include <cmath>
 
@@ -12,7 +13,7 @@ ServoErrorChart::ServoErrorChart(const QString& title, const QString& unit, QWid
     : QChartView(parent) {
   auto* c = new QChart;
   c->setTitle(title);
-  c->legend()->setAlignment(Qt::AlignRight);
+  c->legend()->setAlignment(Qt::AlignTop);
   c->setMargins(QMargins(2, 2, 2, 2));
   x_ = new QValueAxis;
   x_->setTitleText(tr("iteration"));
@@ -23,7 +24,7 @@ ServoErrorChart::ServoErrorChart(const QString& title, const QString& unit, QWid
   c->addAxis(y_, Qt::AlignLeft);
   setChart(c);
   setRenderHint(QPainter::Antialiasing);
-  setMinimumHeight(160);
+  setMinimumHeight(220);
   clear();
 }
 
@@ -37,9 +38,14 @@ void ServoErrorChart::setSeriesNames(const QStringList& names) {
     delete s;
   }
   series_.clear();
+  // six distinguishable colours (the chart theme's palette repeats after five)
+  static const QColor kColours[] = {QColor(31, 119, 180), QColor(44, 160, 44),
+                                    QColor(255, 127, 14), QColor(148, 103, 189),
+                                    QColor(214, 39, 40),  QColor(23, 190, 207)};
   for (const auto& n : names) {
     auto* s = new QLineSeries;
     s->setName(n);
+    s->setPen(QPen(kColours[series_.size() % 6], 2.0));
     chart()->addSeries(s);
     s->attachAxis(x_);
     s->attachAxis(y_);

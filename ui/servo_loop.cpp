@@ -1,6 +1,7 @@
 #include "servo_loop.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -38,6 +39,14 @@ sim::FeatureScene featureScene(const bench::ServoScenario& s) {
     return sim::texturedCuboid(s.cuboidSize, s.features, s.sceneSeed, wMo);
   }
   return sim::texturedPoster(s.posterWidth, s.posterHeight, s.features, s.sceneSeed, wMo);
+}
+
+/// Milliseconds since t0, and t0 moved to now.
+double lap(std::chrono::steady_clock::time_point& t0) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - t0).count();
+  t0 = now;
+  return ms;
 }
 
 double median(std::vector<double> v) {
@@ -200,18 +209,24 @@ void ServoLoop::setReference(const ReferenceCapture& views) {
   if (controller_) configure(scenario_);  // IBVS's desired depth follows the reference
 }
 
-ServoLoop::Observation ServoLoop::observe(bool forControl) {
+ServoLoop::Observation ServoLoop::observe(bool forControl, ServoFrame& f) {
   Observation o;
+  auto t0 = std::chrono::steady_clock::now();
   if (source_ == ServoImageSource::Rendered) {
     o.image = render(sMc_);
+    f.msImage = lap(t0);
     o.features = extractor_.extract(o.image);
+    f.msFeatures = lap(t0);
     o.matches = selection_.selectOnline(o.features, reference_.selected).matches;
+    f.msMatching = lap(t0);
     return o;
   }
   // previews never draw from the noise stream, so jogging does not change a later run
   auto view = forControl ? projected_->view(sMc_) : projected_->exactView(sMc_);
+  f.msImage = lap(t0);
   sim::ProjectedView ref{reference_.features, reference_.ids};
   o.matches = sim::matchByIdentity(view, ref);
+  f.msMatching = lap(t0);
   o.features = std::move(view.features);
   o.ids = std::move(view.ids);
   return o;
@@ -220,7 +235,7 @@ ServoLoop::Observation ServoLoop::observe(bool forControl) {
 ServoFrame ServoLoop::preview() {
   ServoFrame f;
   f.preview = true;
-  auto o = observe(false);
+  auto o = observe(false, f);
   f.current = std::move(o.features);
   f.matches = std::move(o.matches);
   f.image = std::move(o.image);
@@ -233,9 +248,11 @@ ServoFrame ServoLoop::preview() {
 ServoFrame ServoLoop::step() {
   if (summary_.finished) throw std::logic_error("the servo run has finished; restart it first");
   const auto& st = scenario_.episode;
-  auto o = observe(true);
-  const servo::ServoOutput out = controller_->compute(o.features, reference_.features, o.matches);
   ServoFrame f;
+  auto o = observe(true, f);
+  auto t0 = std::chrono::steady_clock::now();
+  const servo::ServoOutput out = controller_->compute(o.features, reference_.features, o.matches);
+  f.msLaw = lap(t0);
   auto& rec = f.record;
   const int i = summary_.iterationsRun;
   rec.iteration = i;

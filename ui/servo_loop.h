@@ -55,6 +55,9 @@ struct ServoFrame {
   std::vector<vision::FeatureMatch> matches;  ///< query: current, train: reference.features
   cv::Mat image;                              ///< BGR8, empty for the projected camera
   Eigen::Isometry3d sMc = Eigen::Isometry3d::Identity();
+  /// Wall time of this iteration's parts, ms: image (render or projection), features
+  /// (extraction; 0 projected), matching (selection stage 3 or identity), control law.
+  double msImage = 0, msFeatures = 0, msMatching = 0, msLaw = 0;
 };
 
 struct ServoSummary {
@@ -115,7 +118,7 @@ class ServoLoop {
 
  private:
   struct Observation;
-  Observation observe(bool forControl);
+  Observation observe(bool forControl, ServoFrame& timing);
   cv::Mat render(const Eigen::Isometry3d& sMc);
   void finishSummary();
 

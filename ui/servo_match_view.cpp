@@ -1,5 +1,6 @@
 #include "servo_match_view.h"
 
+#include <QFontMetrics>
 #include <QPainter>
 
 namespace visnav::ui {
@@ -62,13 +63,18 @@ void ServoMatchView::compose() {
   QPainter p(&both);
   if (!reference_.isNull()) p.drawImage(0, 0, reference_);
   if (!current_.isNull()) p.drawImage(s.width() + kGap, 0, current_);
-  p.setPen(Qt::white);
   QFont f = p.font();
   f.setPixelSize(std::max(12, s.height() / 24));
   f.setBold(true);
   p.setFont(f);
-  p.drawText(QPointF(8, f.pixelSize() + 4), tr("reference"));
-  p.drawText(QPointF(s.width() + kGap + 8, f.pixelSize() + 4), tr("current"));
+  const auto label = [&](int x, const QString& text) {  // white on a dark box: readable anywhere
+    const QRect box = QFontMetrics(f).boundingRect(text).adjusted(-6, -3, 6, 3);
+    p.fillRect(box.translated(x + 6 - box.left(), 4 - box.top()), QColor(0, 0, 0, 150));
+    p.setPen(Qt::white);
+    p.drawText(QPointF(x + 6 - box.left(), 4 - box.top()), text);
+  };
+  label(0, tr("reference"));
+  label(s.width() + kGap, tr("current"));
   p.end();
   setImage(both);
 }
@@ -91,7 +97,7 @@ void ServoMatchView::paintFeatures(QPainter& p) const {
   };
   circles(refPoints_, refRadii_, refMatched, 0.0);
   circles(curPoints_, curRadii_, curMatched, dx);
-  p.setPen(QPen(QColor(80, 200, 255, 150), 1.0));
+  p.setPen(QPen(QColor(80, 200, 255, 110), 1.0));
   for (const auto& [c, r] : matches_)
     p.drawLine(refPoints_[std::size_t(r)], curPoints_[std::size_t(c)] + QPointF(dx, 0));
 }

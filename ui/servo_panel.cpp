@@ -84,8 +84,8 @@ ServoPanel::ServoPanel(QSettings& settings, QWidget* parent)
   taskChart_ =
       new ServoErrorChart(tr("Task-space error (simulator ground truth)"), tr("mm / deg"), charts);
   taskChart_->setSeriesNames(taskNames());
-  right->setStretchFactor(0, 3);
-  right->setStretchFactor(1, 2);
+  right->setStretchFactor(0, 1);
+  right->setStretchFactor(1, 1);
   layout->addWidget(right, 1);
   wireShortcuts();
   updateEnabled();
@@ -485,7 +485,13 @@ void ServoPanel::showUpdate(const ServoUpdatePtr& u) {
                                     .arg(f.matches.size())
                               : tr(" · %1 matches, %2")
                                     .arg(f.record.matches)
-                                    .arg(QString::fromStdString(servo::toString(f.record.state)))));
+                                    .arg(QString::fromStdString(servo::toString(f.record.state)))) +
+                   tr(" · %1 ms: image %2, features %3, matching %4, law %5")
+                       .arg(f.msImage + f.msFeatures + f.msMatching + f.msLaw, 0, 'f', 0)
+                       .arg(f.msImage, 0, 'f', 0)
+                       .arg(f.msFeatures, 0, 'f', 0)
+                       .arg(f.msMatching, 0, 'f', 0)
+                       .arg(f.msLaw, 0, 'f', 1));
   if (!f.preview) emit frameShown(f.record.iteration);
   if (!f.preview && u->summary.finished) {
     updateEnabled();

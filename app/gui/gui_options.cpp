@@ -26,7 +26,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                  "S", "6");
   const QCommandLineOption servo("servo",
                                  "Show the visual-servoing panel, load this servo scenario "
-                                 "(resources/scenarios) and start it.",
+                                 "(resources/scenarios) and start it; with --screenshot the "
+                                 "panel is floated and grabbed alone.",
                                  "FILE");
   p.addOptions({world, database, seed, screenshot, delay, servo});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1

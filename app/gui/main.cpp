@@ -6,6 +6,7 @@
 #include <QDockWidget>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTimer>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -95,14 +96,27 @@ int main(int argc, char** argv) {
       window.show();
       window.warmUpRendering();  // before the engine's camera grabs share the render thread
       bridge->start();
+      QDockWidget* servoDock = nullptr;
       if (!options->servoScenario.isEmpty()) {
-        if (auto* d = window.dock("servoDock")) d->raise();
+        servoDock = window.dock("servoDock");
+        servoDock->raise();
+        if (!options->screenshot.isEmpty()) {  // a large floating panel, grabbed alone
+          servoDock->setFloating(true);
+          servoDock->resize(1500, 900);
+        }
         if (window.servoPanel()->loadScenarioFile(options->servoScenario))
           window.servoPanel()->start();
       }
-      if (!options->screenshot.isEmpty())
+      if (!options->screenshot.isEmpty() && servoDock) {
+        QTimer::singleShot(static_cast<int>(options->screenshotDelayS * 1000), servoDock,
+                           [servoDock, file = options->screenshot] {
+                             const bool saved = servoDock->grab().save(file, "PNG");
+                             QCoreApplication::exit(saved ? 0 : 1);
+                           });
+      } else if (!options->screenshot.isEmpty()) {
         window.scheduleScreenshot(options->screenshot,
                                   static_cast<int>(options->screenshotDelayS * 1000));
+      }
       code = QApplication::exec();
     }  // the window (and its 3D view render thread) goes before the renderer and the engine
     session.renderer.reset();

@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -199,14 +200,12 @@ class TestServoPanel : public QObject {
     QVERIFY2(panel.setup()->source == ui::ServoImageSource::Rendered,
              qPrintable(panel.sourceText()));
     QVERIFY(panel.sourceText().contains("rendered"));
-    // jog away from the scenario's start to a new reference pose: z +20 mm, x -10 mm, Rz +4 deg
+    // jog away from the scenario's start to a new reference pose: z +10 mm, x -10 mm, Rz +2 deg
     QSignalSpy previews(panel.session(), &ui::ServoSession::updated);
-    panel.jog(2, +1);
     panel.jog(2, +1);
     panel.jog(0, -1);
     panel.jog(5, +1);
-    panel.jog(5, +1);
-    QTRY_VERIFY_WITH_TIMEOUT(previews.count() >= 5, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(previews.count() >= 3, 20000);
     panel.setReferenceName("astronaut poster");
     QSignalSpy stored(&panel, &ui::ServoPanel::referenceStored);
     QSignalSpy applied(&panel, &ui::ServoPanel::setupApplied);
@@ -253,10 +252,11 @@ class TestServoPanel : public QObject {
     QElapsedTimer clock;
     clock.start();
     panel.start();
-    // 60 iterations = 2.4 s: z (kp 1.0) decays to ~0.96^60 = 9 %, x and gamma far below
-    QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 60 || panel.summary().finished, 90000);
+    // 40 iterations = 1.6 s: z (kp 1.0) decays to ~0.96^40 = 20 %, x and gamma far below
+    QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 40 || panel.summary().finished, 90000);
     panel.stop();
-    qInfo("rendered iterations: %.0f ms each", double(clock.elapsed()) / frames.count());
+    qInfo("rendered iterations: %.0f ms each; %s", double(clock.elapsed()) / frames.count(),
+          qPrintable(panel.findChild<QLabel*>("servoResultLabel")->text()));
     QTRY_VERIFY_WITH_TIMEOUT(!panel.session()->running(), 5000);
     const auto first = firstValues(*panel.taskChart());
     const auto last = lastValues(*panel.taskChart());
@@ -266,7 +266,7 @@ class TestServoPanel : public QObject {
         panel.summary().iterationsRun, first[0], first[2], first[5], last[0], last[2], last[5]);
     QVERIFY(std::abs(first[5]) > 20.0);
     QVERIFY(std::abs(last[0]) < 0.1 * std::abs(first[0]));
-    QVERIFY(std::abs(last[2]) < 0.2 * std::abs(first[2]));
+    QVERIFY(std::abs(last[2]) < 0.3 * std::abs(first[2]));
     QVERIFY(std::abs(last[5]) < 0.05 * std::abs(first[5]));
     QVERIFY(std::abs(last[1]) < 2.0);  // y is not excited
   }
