@@ -19,7 +19,10 @@ ServoWorker::ServoWorker(RendererFactory factory, std::filesystem::path textureD
 
 void ServoWorker::start(bool paced) {
   if (!loaded_) return emit failed(tr("Load a scenario first."));
-  if (loop_.finished()) loop_.restart();
+  if (loop_.finished()) {  // a new run from where the camera is: fresh plots
+    loop_.restart();
+    publishSetup();
+  }
   stopRequested_->store(false);
   timer_.setInterval(paced ? int(loop_.scenario().episode.dt * 1000.0) : 0);
   timer_.start();

@@ -122,6 +122,15 @@ class TestServoPanel : public QObject {
     QVERIFY(panel.resultText().contains("converged at iteration"));
     QVERIFY(panel.matchView()->matchCount() > 50);
 
+    // Start after the end: a new run from the converged pose, on fresh plots
+    QSignalSpy again(&panel, &ui::ServoPanel::runFinished);
+    panel.start();
+    QVERIFY(again.wait(60000));
+    QVERIFY(panel.summary().converged);
+    QCOMPARE(panel.summary().iterations, 0);  // already there
+    QCOMPARE(panel.featureChart()->pointCount(0), panel.summary().iterationsRun);
+    QCOMPARE(panel.taskChart()->pointCount(5), panel.summary().iterationsRun);
+
     // negative control: from the start again, zero proportional gains (edited in the table)
     // never converge
     QSignalSpy back(&panel, &ui::ServoPanel::setupApplied);
