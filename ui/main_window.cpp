@@ -23,6 +23,7 @@
 #include "operator_status_bar.h"
 #include "perception_panel.h"
 #include "scene_view_3d.h"
+#include "servo_panel.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
 #include "teach_panel.h"
@@ -117,6 +118,7 @@ void MainWindow::buildToolBars() {
           .arg(h / 3)
           .arg(h / 2));
   connect(estop_, &QToolButton::clicked, &bridge_, &EngineBridge::emergencyStop);
+  connect(estop_, &QToolButton::clicked, this, [this] { servo_->stop(); });
   operatorBar_->addWidget(estop_);
   operatorBar_->addSeparator();
 
@@ -184,6 +186,9 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   teleop_ = new TeleopPanel(this);
   addPanel(teleop_, tr("Teleoperation"), "teleopDock", Qt::BottomDockWidgetArea,
            ":/icons/joystick.svg");
+  servo_ = new ServoPanel(settings_, this);
+  addPanel(servo_, tr("Visual servoing"), "servoDock", Qt::LeftDockWidgetArea,
+           ":/icons/camera.svg");
 
   if (bridge_.canTeach()) {
     teach_ = new TeachPanel(bridge_, this);
@@ -267,8 +272,10 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::wireInput() {
-  keyFilter_ =
-      std::make_unique<OperatorKeyFilter>(this, keys_, [this] { bridge_.emergencyStop(); });
+  keyFilter_ = std::make_unique<OperatorKeyFilter>(this, keys_, [this] {
+    bridge_.emergencyStop();
+    servo_->stop();  // the servo camera stops with everything else
+  });
   qApp->installEventFilter(keyFilter_.get());
 
   connect(&keys_, &KeyboardTeleop::twistHeld, &bridge_,
@@ -327,6 +334,8 @@ void MainWindow::applyDefaultLayout() {
     tabifyDockWidget(dock("teleopDock"), dock("teachDock"));
     dock("teleopDock")->raise();
   }
+  tabifyDockWidget(dock("sceneDock"), dock("servoDock"));  // servo shares the large left area
+  dock("sceneDock")->raise();
   operatorBar_->show();
   sizeDefaultDocks();
 }

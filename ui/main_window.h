@@ -37,6 +37,7 @@ class OperatorStatusBar;
 class PerceptionPanel;
 class SceneView3D;
 class TeachPanel;
+class ServoPanel;
 class TeleopPanel;
 
 class MainWindow : public QMainWindow {
@@ -67,6 +68,8 @@ class MainWindow : public QMainWindow {
   PerceptionPanel* perceptionPanel() const { return perception_; }
   /// The Teach panel, null when the session has no teach mode.
   TeachPanel* teachPanel() const { return teach_; }
+  /// The visual-servoing panel; app/gui gives it the renderer factory and the map database.
+  ServoPanel* servoPanel() const { return servo_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
@@ -121,6 +124,7 @@ class MainWindow : public QMainWindow {
   MapPanel* map_ = nullptr;
   PerceptionPanel* perception_ = nullptr;
   TeachPanel* teach_ = nullptr;
+  ServoPanel* servo_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;

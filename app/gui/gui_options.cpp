@@ -28,7 +28,12 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                       "FILE");
   const QCommandLineOption delay("screenshot-delay", "Seconds before the screenshot (default 6).",
                                  "S", "6");
-  p.addOptions({world, profile, database, seed, screenshot, delay});
+  const QCommandLineOption servo("servo",
+                                 "Show the visual-servoing panel, load this servo scenario "
+                                 "(resources/scenarios) and start it; with --screenshot the "
+                                 "panel is floated and grabbed alone.",
+                                 "FILE");
+  p.addOptions({world, profile, database, seed, screenshot, delay, servo});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
@@ -41,6 +46,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
     return std::nullopt;
   }
   o.screenshot = p.value(screenshot);
+  o.servoScenario = p.value(servo);
   bool ok = false;
   o.seed = p.value(seed).toULongLong(&ok);
   if (!ok) {

@@ -3,8 +3,10 @@
 // a message box naming the file and the problem, and the exit code is non-zero.
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTimer>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -13,7 +15,9 @@
 #include "engine_bridge.h"
 #include "gui_options.h"
 #include "main_window.h"
+#include "osg_render_service.h"
 #include "profile_session.h"
+#include "servo_panel.h"
 #include "session.h"
 #include "visnav/store/database.h"
 
@@ -105,12 +109,36 @@ int main(int argc, char** argv) {
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);
+      // the servo panel renders its poster scenes with its own sim-osg render service
+      window.servoPanel()->setEnvironment(
+          [](const sim::World& w) {
+            return std::shared_ptr<sim::RenderBackend>(simosg::createOsgRenderService(w));
+          },
+          &*database);
       window.show();
       window.warmUpRendering();  // before the engine's camera grabs share the render thread
       bridge->start();
-      if (!options->screenshot.isEmpty())
+      QDockWidget* servoDock = nullptr;
+      if (!options->servoScenario.isEmpty()) {
+        servoDock = window.dock("servoDock");
+        servoDock->raise();
+        if (!options->screenshot.isEmpty()) {  // a large floating panel, grabbed alone
+          servoDock->setFloating(true);
+          servoDock->resize(1500, 900);
+        }
+        if (window.servoPanel()->loadScenarioFile(options->servoScenario))
+          window.servoPanel()->start();
+      }
+      if (!options->screenshot.isEmpty() && servoDock) {
+        QTimer::singleShot(static_cast<int>(options->screenshotDelayS * 1000), servoDock,
+                           [servoDock, file = options->screenshot] {
+                             const bool saved = servoDock->grab().save(file, "PNG");
+                             QCoreApplication::exit(saved ? 0 : 1);
+                           });
+      } else if (!options->screenshot.isEmpty()) {
         window.scheduleScreenshot(options->screenshot,
                                   static_cast<int>(options->screenshotDelayS * 1000));
+      }
       code = QApplication::exec();
     }  // the window (and its 3D view render thread) goes before the renderer and the engine
     session.renderer.reset();

@@ -13,3 +13,8 @@ visnav_qtest(test_perception_ui SOURCES test_perception_ui.cpp
 visnav_qtest(test_teach_ui SOURCES test_teach_ui.cpp LIBS visnav_ui Qt6::Widgets LABELS ui teach
              TIMEOUT 120)
 add_dependencies(test_teach_ui visnav-plugin-sim-osg)
+
+# The visual-servoing panel: a moments run to convergence, Stop mid-run, teaching an object
+# reference view into a temporary map database and servoing to it (rendered poster).
+visnav_qtest(test_servo_panel SOURCES test_servo_panel.cpp
+  LIBS visnav_ui visnav_osg_render Qt6::Widgets LABELS ui servo TIMEOUT 180)
