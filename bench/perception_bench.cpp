@@ -180,9 +180,24 @@ nlohmann::json runPerceptionBench(const PerceptionBenchOptions& o) {
                 {"omni_frontal_ttc", om.measuredTtc}};
   const auto left = obstacleAhead(o.textureDir, true, o.obstacleRuns);
   const auto right = obstacleAhead(o.textureDir, false, o.obstacleRuns, 101);
-  out["obstacle_ahead"] = {{"left_pillar_to_free_side", left.toFreeSide},
-                           {"right_pillar_to_free_side", right.toFreeSide},
-                           {"runs", o.obstacleRuns}};
+  // Negative controls on the same flows: no left/right choice (eq. 3.6 over all columns),
+  // receding cells clamped to maxTtc, and both (the session-1 rule).
+  vision::TimeToContactGridSettings noHalves, clamped, session1;
+  noHalves.hemisphereChoice = false;
+  clamped.recedingAsMaxTtc = true;
+  session1.hemisphereChoice = false;
+  session1.recedingAsMaxTtc = true;
+  out["obstacle_ahead"] = {
+      {"left_pillar_to_free_side", left.toFreeSide},
+      {"right_pillar_to_free_side", right.toFreeSide},
+      {"runs", o.obstacleRuns},
+      {"flow_baseline_frames", left.flows.empty() ? 0 : left.flows.front().baselineFrames},
+      {"negative_controls",
+       {{"no_left_right_choice",
+         {toFreeSide(left, true, noHalves), toFreeSide(right, false, noHalves)}},
+        {"receding_clamped", {toFreeSide(left, true, clamped), toFreeSide(right, false, clamped)}},
+        {"session1_rule",
+         {toFreeSide(left, true, session1), toFreeSide(right, false, session1)}}}}};
   return out;
 }
 

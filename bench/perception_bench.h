@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "visnav/vision/augmented_feature.h"
+#include "visnav/vision/time_to_contact_grid.h"
 
 namespace visnav::bench {
 
@@ -61,9 +62,16 @@ struct ObstacleResult {
   int runs = 0, toFreeSide = 0;
   std::vector<double> headingDeg;    ///< chosen heading per run, + = left
   std::vector<std::string> columns;  ///< per run: "ttc*conf" of each column, for diagnosis
+  std::vector<vision::TimeToContactField> fields;  ///< per run, for diagnosis
+  std::vector<vision::FlowField> flows;  ///< per run: the frontal view's flow (for other grids)
+  geometry::CameraIntrinsics view;       ///< the frontal view's intrinsics
 };
+/// How many of `r`'s runs choose the free side with grid settings `grid` (same flows).
+int toFreeSide(const ObstacleResult& r, bool pillarLeft,
+               const vision::TimeToContactGridSettings& grid);
 ObstacleResult obstacleAhead(const std::filesystem::path& textureDir, bool pillarLeft, int runs,
-                             unsigned firstSeed = 1);
+                             unsigned firstSeed = 1,
+                             const vision::TimeToContactGridSettings& grid = {});
 
 struct PerceptionBenchOptions {
   std::filesystem::path textureDir;  ///< resources/textures

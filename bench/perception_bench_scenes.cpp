@@ -22,7 +22,11 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSpeed = 0.4, kFrameDt = 1.0 / 30.0;
-constexpr int kBaseline = 5;  // flow baseline k (frames) for the ttc scenarios
+constexpr int kBaseline = 5;  // flow baseline k (frames) for the ttc-vs-ground-truth scenarios
+// The obstacle scenario needs the far wall (5 m, ttc 12.5 s) resolved in the frontal view's
+// 20x18 px cells: with k = 5 (6.7 cm of travel) its cells read 3..50 s, with k = 10 8..15 s
+// (docs/perception.md, "Obstacle ahead").
+constexpr int kObstacleBaseline = 10;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -302,9 +306,9 @@ TtcApproachResult ttcApproach(const std::filesystem::path& textureDir, TtcCamera
 }
 
 ObstacleResult obstacleAhead(const std::filesystem::path& textureDir, bool pillarLeft, int runs,
-                             unsigned firstSeed) {
+                             unsigned firstSeed, const vision::TimeToContactGridSettings& grid) {
   ObstacleResult r;
-  const double dt = kBaseline * kFrameDt;
+  const double dt = kObstacleBaseline * kFrameDt;
   for (int run = 0; run < runs; ++run) {
     std::mt19937 rng(firstSeed + unsigned(run));
     std::uniform_real_distribution<double> lateral(0.3, 0.5), ahead(1.2, 1.6), radius(0.15, 0.25);
@@ -331,8 +335,10 @@ ObstacleResult obstacleAhead(const std::filesystem::path& textureDir, bool pilla
     const cv::Mat a = frontal.reconstruct(renderer->renderOmni(omniAt(0, 0.0), world.robot.omni));
     const cv::Mat b =
         frontal.reconstruct(renderer->renderOmni(omniAt(0, kSpeed * dt), world.robot.omni));
-    const auto field = vision::TimeToContactGrid().compute(
-        vision::pyramidalLucasKanade(a, b, dt, fs), frontal.intrinsics());
+    auto flow = vision::pyramidalLucasKanade(a, b, dt, fs);  // straight drive: nothing to purge
+    flow.baselineFrames = kObstacleBaseline;
+    const auto field = vision::TimeToContactGrid(grid).compute(flow, frontal.intrinsics());
+    r.view = frontal.intrinsics();
     ++r.runs;
     r.headingDeg.push_back(field.headingRad / kDeg);
     std::string cols;
@@ -341,9 +347,22 @@ ObstacleResult obstacleAhead(const std::filesystem::path& textureDir, bool pilla
               std::to_string(field.columnConfidence[std::size_t(c)]).substr(0, 4) +
               (field.excluded[std::size_t(c)] ? "x " : " ");
     r.columns.push_back(cols);
+    r.fields.push_back(field);
+    r.flows.push_back(std::move(flow));
     r.toFreeSide += pillarLeft ? field.headingRad < 0 : field.headingRad > 0;
   }
   return r;
+}
+
+int toFreeSide(const ObstacleResult& r, bool pillarLeft,
+               const vision::TimeToContactGridSettings& grid) {
+  const vision::TimeToContactGrid g(grid);
+  int n = 0;
+  for (const auto& flow : r.flows) {
+    const double heading = g.compute(flow, r.view).headingRad;
+    n += pillarLeft ? heading < 0 : heading > 0;
+  }
+  return n;
 }
 
 }  // namespace visnav::bench

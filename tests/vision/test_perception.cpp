@@ -65,18 +65,35 @@ class PerceptionTests : public QObject {
   }
 
   void headingToTheFreeSide() {
+    // Pillar ahead-left (seeds 1..5) and ahead-right (seeds 101..105); the bench runs 10 each.
+    // Negative controls on the same flows: eq. 3.6 over all columns (no left/right choice of
+    // sec. 3.3.3) and receding cells clamped to maxTtc with full confidence (session 1).
+    vision::TimeToContactGridSettings noHalves, clamped, session1;
+    noHalves.hemisphereChoice = false;
+    clamped.recedingAsMaxTtc = true;
+    session1.hemisphereChoice = false;
+    session1.recedingAsMaxTtc = true;
+    int runs = 0, free = 0, freeNoHalves = 0, freeClamped = 0, freeSession1 = 0;
     for (bool left : {true, false}) {
-      const auto r = bench::obstacleAhead(kTextures, left, 2);
+      const auto r = bench::obstacleAhead(kTextures, left, 5, left ? 1 : 101);
       for (int i = 0; i < r.runs; ++i)
-        qInfo() << "heading" << r.headingDeg[std::size_t(i)] << r.columns[std::size_t(i)].c_str();
-      // Open (issue 4): with per-cell corner quotas the far wall now has flow (before: no
-      // tracks on the free side, side-wall rule excluded it; 1 of 10 runs). Measured 5 of 10
-      // per side: eq. 3.6 picks the equally free gap on the pillar's outer side about as often
-      // as the free side; the heading rule needs a decision, see docs/thesis-errata.md.
-      QEXPECT_FAIL("", "heading to the free side in about 5 of 10 runs (open, issue 4)", Continue);
-      QVERIFY2(r.toFreeSide == r.runs,
-               qPrintable(QString("%1 of %2").arg(r.toFreeSide).arg(r.runs)));
+        qInfo() << (left ? "pillar left" : "pillar right") << "heading"
+                << r.headingDeg[std::size_t(i)] << "gains L" << r.fields[std::size_t(i)].leftGain
+                << "R" << r.fields[std::size_t(i)].rightGain << r.columns[std::size_t(i)].c_str();
+      QVERIFY2(r.toFreeSide == r.runs, qPrintable(QString("pillar %1: %2 of %3 to the free side")
+                                                      .arg(left ? "left" : "right")
+                                                      .arg(r.toFreeSide)
+                                                      .arg(r.runs)));
+      runs += r.runs;
+      free += r.toFreeSide;
+      freeNoHalves += bench::toFreeSide(r, left, noHalves);
+      freeClamped += bench::toFreeSide(r, left, clamped);
+      freeSession1 += bench::toFreeSide(r, left, session1);
     }
+    qInfo() << "to the free side of" << runs << ": fixed" << free << "no left/right choice"
+            << freeNoHalves << "receding clamped" << freeClamped << "both (session 1)"
+            << freeSession1;
+    QVERIFY2(runs - freeSession1 >= 2, qPrintable(QString::number(freeSession1)));
   }
 };
 

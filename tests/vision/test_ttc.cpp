@@ -183,6 +183,37 @@ class TimeToContactTests : public QObject {
     }
   }
 
+  void recedingCellsHaveNoTimeToContact() {
+    // A near obstacle (1 m) on u in [70, 100) before a far wall (4 m): pairs across its outer
+    // edge (away from the focus of expansion) diverge negatively. Such a cell has no ttc value
+    // (ttc 0, confidence 0); clamped to maxTtc (session 1) it looked perfectly consistent.
+    const auto k = frontal();
+    vision::TimeToContactGridSettings clamped;
+    clamped.recedingAsMaxTtc = true;
+    int receding = 0, clampedConfident = 0;
+    for (int seed = 1; seed <= 5; ++seed) {
+      std::mt19937 rng(seed);
+      const auto pts = scene(k, 500, rng, [](double u) { return u >= 70 && u < 100 ? 1.0 : 4.0; });
+      const auto flow =
+          testing::projectedFlow(pts, k, testing::forwardAndYaw(kV * kDt, 0), kDt, 0.1, rng);
+      const auto f = vision::TimeToContactGrid().compute(flow, k);
+      const auto g = vision::TimeToContactGrid(clamped).compute(flow, k);
+      QVERIFY(allFinite(f) && allFinite(g));
+      for (int r = 0; r < f.rows; ++r) {
+        const auto& c = f.at(r, 3);  // u in [60, 80): the obstacle's outer edge at u = 70
+        if (!c.receding) continue;
+        ++receding;
+        QVERIFY(c.divergence <= 0 && c.ttc == 0.0 && c.confidence == 0.0 && c.pairs > 0);
+        clampedConfident += g.at(r, 3).ttc == clamped.maxTtc && g.at(r, 3).confidence > 0.5;
+      }
+      for (const auto& c : f.cells) QVERIFY(c.receding ? c.divergence <= 0 : c.ttc >= 0);
+    }
+    qInfo() << "receding edge cells" << receding << "clamped with confidence > 0.5"
+            << clampedConfident;
+    QVERIFY(receding >= 5);
+    QVERIFY(clampedConfident >= receding / 2);  // negative control
+  }
+
   void literalEq36RewardsOneTurnDirection() {
     // A wall straight ahead: the fixed rule keeps the heading near straight on; the literal
     // argmax(ttc * conf - dTheta) (signed, dTheta in degrees) always turns to one side.

@@ -11,7 +11,8 @@ namespace {
 
 struct CellData {
   std::vector<cv::Point2f> position, velocity;
-  std::vector<double> pairTtc;  // per-pair estimates ttc_nv for eq. 3.5
+  std::vector<double> pairTtc;  // per-pair estimates ttc_nv for eq. 3.5 (approaching ones)
+  int receding = 0;             // per-pair estimates with divergence <= 0 (no finite ttc)
 };
 
 }  // namespace
@@ -76,19 +77,40 @@ TimeToContactField TimeToContactGrid::compute(const FlowField& flow,
       // Per-pair estimates for eq. 3.5: each u-term paired with the cell's mean v-term and
       // vice versa, so that every estimate is a full divergence.
       const double meanU = pairsU ? sumU / pairsU : 0.0, meanV = pairsV ? sumV / pairsV : 0.0;
-      for (double t : termU)
-        d.pairTtc.push_back(t + meanV > 0 ? std::min(2.0 / (t + meanV), s.maxTtc) : s.maxTtc);
-      for (double t : termV)
-        d.pairTtc.push_back(t + meanU > 0 ? std::min(2.0 / (t + meanU), s.maxTtc) : s.maxTtc);
+      // An estimate whose divergence is <= 0 has no finite, positive ttc: it lies farther than
+      // any sigma from the cell's mean and adds 0 to eq. 3.5 (but counts in m). Clamping it to
+      // maxTtc instead would make every receding estimate of a cell equal, i.e. perfectly
+      // consistent (confidence 1) - that is what occlusion edges produce (errata, eq. 3.5).
+      auto estimate = [&](double divergence) {
+        if (divergence > 0)
+          d.pairTtc.push_back(std::min(2.0 / divergence, s.maxTtc));
+        else if (s.recedingAsMaxTtc)
+          d.pairTtc.push_back(s.maxTtc);
+        else
+          ++d.receding;
+      };
+      for (double t : termU) estimate(t + meanV);
+      for (double t : termV) estimate(t + meanU);
       sum = meanU + meanV;
     }
     if (cell.pairs < s.minPairs) {
       d.pairTtc.clear();
+      d.receding = 0;
       cell.pairs = 0;
       continue;
     }
     // eq. 3.3 as printed normalises by 1/n (n = vectors); fixed: by the number of pairs used.
     cell.divergence = s.literalDivergence ? sumLiteral / double(n) : sum;
+    if (!s.literalDivergence && !s.recedingAsMaxTtc && !(cell.divergence > 0)) {
+      // The cell does not approach: under forward motion with the rotation purged a static
+      // scene only does that at occlusion edges (near object before a far one) or within the
+      // noise. It has no time to contact value: ttc 0, confidence 0, as an empty cell (sec.
+      // 3.3.2 "if there are no time to contact values ... assigned to zero"; errata eq. 3.5).
+      cell.receding = true;
+      d.pairTtc.clear();
+      d.receding = 0;
+      continue;
+    }
     cell.ttc = cell.divergence > 0 ? std::min(2.0 / cell.divergence, s.maxTtc) : s.maxTtc;
     allTtc.insert(allTtc.end(), d.pairTtc.begin(), d.pairTtc.end());
   }
@@ -105,7 +127,8 @@ TimeToContactField TimeToContactGrid::compute(const FlowField& flow,
   for (std::size_t i = 0; i < data.size(); ++i) {
     const auto& est = data[i].pairTtc;
     auto& cell = out.cells[i];
-    if (est.empty()) continue;
+    const int m = int(est.size()) + data[i].receding;  // all estimates of the cell
+    if (est.empty()) continue;  // none approaching (or an empty cell): confidence 0
     double mu = 0.0;
     for (double t : est) mu += t;
     mu /= double(est.size());
@@ -119,8 +142,7 @@ TimeToContactField TimeToContactGrid::compute(const FlowField& flow,
       }
     }
     // Literal eq. 3.5 divides by n (flow vectors) a sum over m pair estimates; fixed: by m.
-    cell.confidence =
-        s.literalConfidence ? conf / std::max(1, cell.vectors) : conf / double(est.size());
+    cell.confidence = s.literalConfidence ? conf / std::max(1, cell.vectors) : conf / double(m);
   }
 
   // Column aggregation, side-wall rule (sec. 3.3.3 fixed) and heading choice (eq. 3.6 fixed).
@@ -149,16 +171,39 @@ TimeToContactField TimeToContactGrid::compute(const FlowField& flow,
   };
   out.sideWallLeft = sideWall(0, s.cols / 2);
   out.sideWallRight = sideWall(s.cols - s.cols / 2, s.cols);
-  double best = -1e300;
+  // Gain of a column (eq. 3.6: ttc_avg * conf_avg); excluded columns have none. Sec. 3.3.3:
+  // "the gains of the two lateral planes on the left and the right contribute towards the final
+  // gain ... The robot turns in the direction of the region with the highest overall gain": the
+  // half with the larger summed gain is chosen first, then the column within it (errata).
+  std::vector<double> gain(std::size_t(s.cols), 0.0);
+  double leftGain = 0.0, rightGain = 0.0;
+  const int half = s.cols / 2;  // left half: columns [0, cols - half), right: [half, cols)
   for (int c = 0; c < s.cols; ++c) {
     const auto j = std::size_t(c);
-    if (out.excluded[j] || out.columnConfidence[j] <= 0.0) continue;
-    const double score = out.columnTtc[j] * out.columnConfidence[j] -
-                         s.turnWeight * std::abs(out.columnDirectionRad[j]);  // eq. 3.6 fixed
-    if (score > best) {
-      best = score;
-      out.headingColumn = c;
+    if (!out.excluded[j]) gain[j] = out.columnTtc[j] * out.columnConfidence[j];
+    if (c < s.cols - half) leftGain += gain[j];
+    if (c >= half) rightGain += gain[j];
+  }
+  out.leftGain = leftGain;
+  out.rightGain = rightGain;
+  auto choose = [&](int from, int to) {
+    double best = -1e300;
+    int column = -1;
+    for (int c = from; c < to; ++c) {
+      const auto j = std::size_t(c);
+      if (out.excluded[j] || out.columnConfidence[j] <= 0.0) continue;
+      const double score = gain[j] - s.turnWeight * std::abs(out.columnDirectionRad[j]);  // eq. 3.6
+      if (score > best) best = score, column = c;
     }
+    return column;
+  };
+  if (!s.hemisphereChoice) {
+    out.headingColumn = choose(0, s.cols);
+  } else {
+    const bool left = leftGain >= rightGain;
+    out.headingColumn = left ? choose(0, s.cols - half) : choose(half, s.cols);
+    if (out.headingColumn < 0)  // the better half has no usable column: try the other one
+      out.headingColumn = left ? choose(half, s.cols) : choose(0, s.cols - half);
   }
   out.turnAround = out.headingColumn < 0;
   if (!out.turnAround) out.headingRad = out.columnDirectionRad[std::size_t(out.headingColumn)];

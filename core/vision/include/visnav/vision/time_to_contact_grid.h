@@ -17,6 +17,9 @@ struct TimeToContactCell {
   double divergence = 0.0;  ///< 1/s, the pairing-window divergence (eq. 3.3)
   int vectors = 0;          ///< flow vectors in the cell
   int pairs = 0;            ///< pairs used by eq. 3.3
+  /// Enough pairs, but divergence <= 0 (does not approach: occlusion edge or noise); such a
+  /// cell has ttc 0 and confidence 0 unless TimeToContactGridSettings::recedingAsMaxTtc.
+  bool receding = false;
 };
 
 struct TimeToContactField {
@@ -28,6 +31,9 @@ struct TimeToContactField {
       columnDirectionRad;      ///< direction of column j from the optical axis, + = left
   std::vector<char> excluded;  ///< columns excluded by the side-wall rule
   bool sideWallLeft = false, sideWallRight = false;
+  /// Summed gains ttc_avg * conf_avg of the left / right half (sec. 3.3.3); the middle column of
+  /// an odd grid counts in both.
+  double leftGain = 0.0, rightGain = 0.0;
   int headingColumn = -1;   ///< eq. 3.6 choice; -1 when no column is usable
   double headingRad = 0.0;  ///< its direction (+ = left); 0 when none
   /// No usable column (dead end, or a textureless field filling the whole view): the
@@ -47,7 +53,7 @@ struct TimeToContactGridSettings {
   /// the 200x90 frontal view's 20x18 px cells).
   double minSeparationFraction = 0.4;
   int minPairs = 3;      ///< fewer pairs in a cell = empty cell
-  double maxTtc = 60.0;  ///< s; a cell that does not approach (divergence <= 0) gets this
+  double maxTtc = 60.0;  ///< s; upper clamp of ttc = 2 / divergence (divergence > 0)
   /// eq. 3.6 fixed: score_j = ttc_avg_j * conf_avg_j - turnWeight * |direction_j| (s per rad).
   double turnWeight = 4.0;
   /// Side wall (sec. 3.3.3): more than this many zero-confidence columns on one side.
@@ -55,6 +61,14 @@ struct TimeToContactGridSettings {
   /// Negative controls only: evaluate eq. 3.3 / eq. 3.5 as printed in the thesis.
   bool literalDivergence = false;
   bool literalConfidence = false;
+  /// Negative control only (session-1 behaviour): a cell whose divergence is <= 0 gets maxTtc
+  /// and its receding per-pair estimates enter eq. 3.5 as maxTtc, so a cell of receding pairs
+  /// (an occlusion edge) looks perfectly consistent. Default: such a cell has no ttc value
+  /// (ttc 0, confidence 0, `receding` set) and receding estimates add 0 to eq. 3.5.
+  bool recedingAsMaxTtc = false;
+  /// Sec. 3.3.3: choose the half (left / right) with the larger summed gain ttc_avg * conf_avg
+  /// first, then eq. 3.6 within it. false = eq. 3.6 over all columns (negative control).
+  bool hemisphereChoice = true;
 };
 
 class TimeToContactGrid {
