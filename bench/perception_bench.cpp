@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -21,6 +23,20 @@ double medianOf(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
   return v[v.size() / 2];
+}
+
+/// Process CPU time (all threads), ms: the work, which a loaded machine does not inflate.
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+double loadAverage1() {
+  std::ifstream f("/proc/loadavg");
+  double l = -1.0;
+  f >> l;
+  return l;
 }
 
 template <class F>
@@ -76,6 +92,8 @@ nlohmann::json runPerceptionBench(const PerceptionBenchOptions& o) {
   out["opencv_threads"] = cv::getNumThreads();
   out["max_features"] = o.maxFeatures;
   out["image"] = "640x480 rendered (photographs on walls, brick, gravel floor)";
+  out["sift_first_octave"] = vision::FeatureExtractorSettings{}.siftFirstOctave;
+  out["load_average_1min_at_start"] = loadAverage1();
 
   const auto world = naturalScene(o.textureDir);
   auto renderer = simosg::createOsgRenderService(world);
@@ -88,21 +106,37 @@ nlohmann::json runPerceptionBench(const PerceptionBenchOptions& o) {
   wMc.translation().z() += 0.05;
   const cv::Mat b = renderer->renderPerspective(wMc, k);
 
+  // "sift" uses the default first octave (0); "sift_first_octave_-1" is OpenCV's x2-upsampled
+  // first octave, for comparison. cpu_ms: process CPU time (both threads) of extract + match.
+  struct Variant {
+    std::string name;
+    vision::FeatureExtractorSettings settings;
+  };
+  std::vector<Variant> variants;
   for (auto kind :
-       {vision::ExtractorKind::Sift, vision::ExtractorKind::Orb, vision::ExtractorKind::Akaze}) {
-    const vision::FeatureExtractor ex({kind, o.maxFeatures});
+       {vision::ExtractorKind::Sift, vision::ExtractorKind::Orb, vision::ExtractorKind::Akaze})
+    variants.push_back({vision::toString(kind), {kind, o.maxFeatures}});
+  variants.push_back({"sift_first_octave_-1", {vision::ExtractorKind::Sift, o.maxFeatures}});
+  variants.back().settings.siftFirstOctave = -1;
+  for (const auto& variant : variants) {
+    const vision::FeatureExtractor ex(variant.settings);
     const vision::Matcher matcher;
-    std::vector<double> detect, match;
+    std::vector<double> detect, match, cpu;
     vision::FeatureSet fa, fb;
     std::size_t matches = 0;
     for (int i = 0; i < o.repetitions; ++i) {
+      const double c0 = cpuMs();
       detect.push_back(timeMs([&] { fa = ex.extract(a); }));
+      const double c1 = cpuMs();
       fb = ex.extract(b);
+      const double c2 = cpuMs();
       match.push_back(timeMs([&] { matches = matcher.match(fa, fb).size(); }));
+      cpu.push_back(c1 - c0 + cpuMs() - c2);
     }
-    auto& j = out["extractors"][vision::toString(kind)];
+    auto& j = out["extractors"][variant.name];
     j["detect_ms"] = medianOf(detect);
     j["match_ms"] = medianOf(match);
+    j["cpu_ms"] = medianOf(cpu);
     j["features"] = fa.size();
     j["matches"] = matches;
   }

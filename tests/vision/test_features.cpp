@@ -87,6 +87,42 @@ class FeatureTests : public QObject {
     }
   }
 
+  void siftFirstOctaveZeroKeepsGeometry() {
+    // First octave 0 (default) against OpenCV's x2-upsampled first octave (-1) on the same
+    // image: features matched between the two sets lie at the same place, with the same scale
+    // and orientation (the mapping u = 2u' + 0.5, size x2 is right); a wrong mapping (no +0.5,
+    // no x2) is visibly off. -1 finds more, finer features.
+    const cv::Mat img = poster();
+    vision::FeatureExtractorSettings fine{vision::ExtractorKind::Sift, 1000};
+    fine.siftFirstOctave = -1;
+    const auto a = vision::FeatureExtractor({vision::ExtractorKind::Sift, 1000}).extract(img);
+    const auto b = vision::FeatureExtractor(fine).extract(img);
+    QVERIFY2(a.size() > 100 && b.size() > a.size(), qPrintable(QString::number(a.size())));
+    const auto m = vision::Matcher().match(a, b);
+    QVERIFY(m.size() > 50);
+    std::vector<double> dist, scale, angle, distUnmapped;
+    for (const auto& mm : m) {
+      const auto& fa = a.features[std::size_t(mm.query)];
+      const auto& fb = b.features[std::size_t(mm.train)];
+      dist.push_back(std::hypot(fa.u - fb.u, fa.v - fb.v));
+      distUnmapped.push_back(std::hypot((fa.u - 0.5) / 2 - fb.u, (fa.v - 0.5) / 2 - fb.v));
+      scale.push_back(std::abs(fa.sigma / fb.sigma - 1.0));
+      angle.push_back(std::abs(vision::wrapDegrees(fa.phi - fb.phi)));
+    }
+    auto med = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    qInfo() << "first octave 0:" << a.size() << "features, -1:" << b.size() << "; matched"
+            << m.size() << "median |du| px" << med(dist) << "|scale-1|" << med(scale)
+            << "|dphi| deg" << med(angle);
+    QVERIFY(med(dist) < 0.5 && med(scale) < 0.05 && med(angle) < 2.0);
+    QVERIFY(med(distUnmapped) > 20.0);  // negative control: unmapped keypoints are far off
+    vision::FeatureExtractorSettings bad;
+    bad.siftFirstOctave = 1;
+    QVERIFY_THROWS_EXCEPTION(vision::VisionError, vision::FeatureExtractor{bad});
+  }
+
   void badImagesAreRefused() {
     const vision::FeatureExtractor ex({vision::ExtractorKind::Orb, 100, {640, 480}});
     auto expectError = [&](const cv::Mat& m, const char* text) {

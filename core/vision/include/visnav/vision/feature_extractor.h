@@ -16,6 +16,14 @@ struct FeatureExtractorSettings {
   int maxFeatures = 1000;
   /// When width and height are > 0, images of another size are refused (ImageError).
   cv::Size expectedSize{};
+  /// SIFT only: first octave of the scale space. -1 = OpenCV's default (Lowe's): the image is
+  /// upsampled x2 and the finest octave lives at twice the resolution (about 4x the pyramid
+  /// work). 0 (default) = the pyramid starts at the image's own resolution (VLFeat's default);
+  /// OpenCV 4.6 has no such option, so SIFT runs on the image reduced 2x by area averaging
+  /// (its internal x2 upsampling brings it back to the image's resolution) and keypoints are
+  /// mapped back (u = 2u' + 0.5, size x2). docs/perception.md gives the measured cost and
+  /// accuracy of both.
+  int siftFirstOctave = 0;
 };
 
 class FeatureExtractor {
