@@ -130,41 +130,57 @@ OnlineSelection ReferenceFeatureSelection::selectOnline(const FeatureSet& curren
     if (r < selectedOf.size()) selectedOf[r] = int(i);
   }
   std::vector<FeatureMatch> matches;
-  for (auto m : Matcher(settings_.matcher).match(current, selected.reference)) {
+  const auto all = Matcher(settings_.matcher).match(current, selected.reference);
+  for (auto m : all) {
     m.train = selectedOf[std::size_t(m.train)];
     if (m.train >= 0) matches.push_back(m);
   }
-  return finishOnline(current, selected.features, matches);
+  // The epipolar geometry comes from all matches against the reference view: far from the
+  // auxiliary views few selected features match (7 at 28 deg), fewer than the 8 a fundamental
+  // matrix needs, and the check would silently be skipped (errata, sec. 5.1 stage 3).
+  return finishOnline(current, selected.features, matches, &selected.reference, &all);
 }
 
-OnlineSelection ReferenceFeatureSelection::finishOnline(const FeatureSet& current,
-                                                        const FeatureSet& selected,
-                                                        std::vector<FeatureMatch> matches) const {
+OnlineSelection ReferenceFeatureSelection::finishOnline(
+    const FeatureSet& current, const FeatureSet& selected, std::vector<FeatureMatch> matches,
+    const FeatureSet* estimationTrain, const std::vector<FeatureMatch>* estimation) const {
   OnlineSelection out;
   out.matched = int(matches.size());
   const auto kept = angularCriterion(current, selected, matches, settings_.angularToleranceDeg,
                                      &out.medianChangeDeg);
   for (auto i : kept) out.matches.push_back(matches[i]);
-  if (settings_.onlineEpipolar) out.matches = epipolarInliers(current, selected, out.matches);
+  if (settings_.onlineEpipolar) {
+    if (estimationTrain && estimation) {
+      std::vector<FeatureMatch> consistent;
+      for (auto i :
+           angularCriterion(current, *estimationTrain, *estimation, settings_.angularToleranceDeg))
+        consistent.push_back((*estimation)[i]);
+      out.matches = epipolarInliers(current, selected, out.matches, *estimationTrain, consistent);
+    } else {
+      out.matches = epipolarInliers(current, selected, out.matches, selected, out.matches);
+    }
+  }
   out.survivors = int(out.matches.size());
   return out;
 }
 
 std::vector<FeatureMatch> ReferenceFeatureSelection::epipolarInliers(
-    const FeatureSet& query, const FeatureSet& train,
-    const std::vector<FeatureMatch>& matches) const {
-  if (matches.size() < 8) return matches;
-  std::vector<cv::Point2f> p1, p2;
-  for (const auto& m : matches) {
-    p1.push_back(train.features[std::size_t(m.train)].point());
-    p2.push_back(query.features[std::size_t(m.query)].point());
+    const FeatureSet& query, const FeatureSet& train, const std::vector<FeatureMatch>& matches,
+    const FeatureSet& estimationTrain, const std::vector<FeatureMatch>& estimation) const {
+  if (estimation.size() < 8) return matches;
+  std::vector<cv::Point2f> e1, e2;
+  for (const auto& m : estimation) {
+    e1.push_back(estimationTrain.features[std::size_t(m.train)].point());
+    e2.push_back(query.features[std::size_t(m.query)].point());
   }
-  const cv::Mat F = cv::findFundamentalMat(p1, p2, cv::FM_RANSAC, settings_.maxSampsonPx, 0.999);
+  const cv::Mat F = cv::findFundamentalMat(e1, e2, cv::FM_RANSAC, settings_.maxSampsonPx, 0.999);
   if (F.rows != 3 || F.cols != 3) return matches;
   const cv::Matx33d Fm(F);
   std::vector<FeatureMatch> out;
-  for (std::size_t i = 0; i < matches.size(); ++i)
-    if (sampsonDistance(Fm, p1[i], p2[i]) <= settings_.maxSampsonPx) out.push_back(matches[i]);
+  for (const auto& m : matches)
+    if (sampsonDistance(Fm, train.features[std::size_t(m.train)].point(),
+                        query.features[std::size_t(m.query)].point()) <= settings_.maxSampsonPx)
+      out.push_back(m);
   return out;
 }
 

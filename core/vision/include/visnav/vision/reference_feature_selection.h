@@ -80,10 +80,16 @@ class ReferenceFeatureSelection {
 
  private:
   /// Angular criterion, then (onlineEpipolar) the epipolar constraint, on matches into `selected`.
+  /// The fundamental matrix is estimated from `estimation` (matches into `estimationTrain`, the
+  /// whole reference view) when given, else from the angularly consistent `matches`.
   OnlineSelection finishOnline(const FeatureSet& current, const FeatureSet& selected,
-                               std::vector<FeatureMatch> matches) const;
+                               std::vector<FeatureMatch> matches,
+                               const FeatureSet* estimationTrain = nullptr,
+                               const std::vector<FeatureMatch>* estimation = nullptr) const;
   std::vector<FeatureMatch> epipolarInliers(const FeatureSet& query, const FeatureSet& train,
-                                            const std::vector<FeatureMatch>& matches) const;
+                                            const std::vector<FeatureMatch>& matches,
+                                            const FeatureSet& estimationTrain,
+                                            const std::vector<FeatureMatch>& estimation) const;
   ReferenceFeatureSelectionSettings settings_;
 };
 
