@@ -2,7 +2,7 @@
 # structure (eq. 5.21 / B.14) with negative controls, and closed-loop runs of the controllers
 # under the issue's iteration protocol (moments, IBVS, virtual camera plane).
 visnav_qtest(test_servo SOURCES test_moments.cpp test_sensitivity.cpp test_closed_loop.cpp
-  test_virtual_plane.cpp servo_test_main.cpp
+  test_virtual_plane.cpp test_arms.cpp servo_test_main.cpp
   LIBS visnav::servo visnav::sim LABELS servo TIMEOUT 120)
 
 # `visnav-cli servo` on the shipped scenarios, JSON numbers checked.

@@ -23,10 +23,19 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
                                    const Eigen::Isometry3d& wMcDesired,
                                    const Eigen::Isometry3d& wMcStart,
                                    const ServoEpisodeSettings& s) {
+  FreeCameraCarrier body(wMcStart);
+  return runServoEpisode(camera, controller, wMcDesired, body, s);
+}
+
+ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
+                                   servo::VisualServoController& controller,
+                                   const Eigen::Isometry3d& wMcDesired, CameraCarrier& body,
+                                   const ServoEpisodeSettings& s) {
   ServoEpisodeResult r;
+  r.carrier = body.name();
   controller.reset();
   const ProjectedView reference = camera.view(wMcDesired);
-  FreeFlyingCamera body(wMcStart);
+  const Eigen::Isometry3d wMcStart = body.pose();
   const Eigen::Vector3d centre = camera.scene().centre;
   const double d0 = (wMcStart.translation() - centre).norm();
   std::vector<double> mm, deg;
@@ -69,9 +78,20 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
     } else {
       convergedFor = 0;
     }
+    const CarrierStep step = body.apply(out.twist, s.dt);
+    rec.nonExecutable = step.nonExecutable;
+    rec.nonExecutableAxes = step.nonExecutableAxes;
+    rec.jointLimitHit = step.jointLimitHit;
+    rec.speedLimitHit = step.speedLimitHit;
+    r.maxNonExecutableLinear = std::max(r.maxNonExecutableLinear, step.nonExecutableLinear);
+    r.maxNonExecutableAngular = std::max(r.maxNonExecutableAngular, step.nonExecutableAngular);
+    r.meanNonExecutableLinear += step.nonExecutableLinear;
+    r.meanNonExecutableAngular += step.nonExecutableAngular;
+    r.iterationsWithNonExecutable += step.nonExecutableAxes.empty() ? 0 : 1;
+    r.jointLimitIterations += step.jointLimitHit ? 1 : 0;
+    r.speedLimitIterations += step.speedLimitHit ? 1 : 0;
     if (s.keepTrace) r.trace.push_back(std::move(rec));
     r.iterationsRun = i + 1;
-    body.apply(out.twist.v, out.twist.w, s.dt);
     if (s.stopAfterConverged > 0 && convergedFor >= s.stopAfterConverged) break;
   }
   const std::size_t w =
@@ -79,6 +99,10 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
   r.residualMm = median({mm.end() - std::ptrdiff_t(w), mm.end()});
   r.residualDeg = median({deg.end() - std::ptrdiff_t(w), deg.end()});
   r.msPerIteration = r.iterationsRun > 0 ? computeMs / r.iterationsRun : 0.0;
+  if (r.iterationsRun > 0) {
+    r.meanNonExecutableLinear /= r.iterationsRun;
+    r.meanNonExecutableAngular /= r.iterationsRun;
+  }
   if (!r.converged) {
     r.failure = "not converged in " + std::to_string(r.iterationsRun) + " iterations (residual " +
                 std::to_string(r.residualMm) + " mm, " + std::to_string(r.residualDeg) + " deg)";

@@ -1,12 +1,14 @@
 #pragma once
-// One closed-loop servo run on the projected-feature camera and the free-flying camera, with the
-// issue's iteration protocol: one image and one twist per iteration, dt = 40 ms; the oracle's
-// task-space error recorded beside what the controller sees. The controller never sees the pose.
+// One closed-loop servo run on the projected-feature camera carried by the free-flying camera or
+// an eye-in-hand arm (camera_carrier.h), with the iteration protocol: one image and one
+// twist per iteration, dt = 40 ms; the oracle's task-space error recorded beside what the
+// controller sees. The controller never sees the pose.
 
 #include <string>
 #include <vector>
 
 #include "visnav/servo/visual_servo_controller.h"
+#include "visnav/sim/camera_carrier.h"
 #include "visnav/sim/free_flying_camera.h"
 #include "visnav/sim/projected_feature_camera.h"
 
@@ -35,6 +37,10 @@ struct ServoIterationRecord {
   servo::ServoState state = servo::ServoState::HoldingStill;
   std::string reason;
   double distance = 0.0;  ///< m, camera centre to the scene centre
+  /// What the carrier could not execute of `twist` (zero for the free camera).
+  Twist6 nonExecutable = Twist6::Zero();
+  std::string nonExecutableAxes;
+  bool jointLimitHit = false, speedLimitHit = false;
 };
 
 struct ServoEpisodeResult {
@@ -50,12 +56,25 @@ struct ServoEpisodeResult {
   double msPerIteration = 0.0;  ///< controller compute time
   std::string failure;          ///< why it did not converge
   std::vector<ServoIterationRecord> trace;
+  std::string carrier = "free";          ///< CameraCarrier::name()
+  double maxNonExecutableLinear = 0.0;   ///< m/s, over the run
+  double maxNonExecutableAngular = 0.0;  ///< rad/s
+  double meanNonExecutableLinear = 0.0;
+  double meanNonExecutableAngular = 0.0;
+  int iterationsWithNonExecutable = 0;  ///< iterations with a non-empty nonExecutableAxes
+  int jointLimitIterations = 0, speedLimitIterations = 0;
 };
 
 ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
                                    servo::VisualServoController& controller,
                                    const Eigen::Isometry3d& wMcDesired,
                                    const Eigen::Isometry3d& wMcStart,
+                                   const ServoEpisodeSettings& settings = {});
+
+/// The same with the camera carried by `carrier` (its current pose is the start).
+ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
+                                   servo::VisualServoController& controller,
+                                   const Eigen::Isometry3d& wMcDesired, CameraCarrier& carrier,
                                    const ServoEpisodeSettings& settings = {});
 
 }  // namespace visnav::sim
