@@ -14,6 +14,7 @@
 #include "visnav/servo/generic_moments.h"
 #include "visnav/servo/ibvs_controller.h"
 #include "visnav/servo/virtual_plane_controller.h"
+#include "visnav/sim/arm_models.h"
 
 namespace visnav::bench {
 
@@ -193,7 +194,10 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     s.sceneSeed = std::uint64_t(sc->integer("seed", 7, 0, 2147483647));
     sc->finish();
   }
-  if (auto c = top.object("camera")) {
+  if (const Json* cv = top.get("camera"); cv && cv->is_string()) {
+    s.mount = top.choice("camera", "free", {"free", "arm6", "katana5"});
+  } else if (auto c = top.object("camera")) {
+    s.mount = c->choice("mount", "free", {"free", "arm6", "katana5"});
     s.camera.width = c->integer("width", 640, 16, 16384);
     s.camera.height = c->integer("height", 480, 16, 16384);
     s.camera.fx = c->number("fx", 600.0, 1.0, 1e5);
@@ -207,6 +211,15 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     s.noise.orientationStdDeg = n->number("orientation_std_deg", s.noise.orientationStdDeg, 0, 180);
     s.noise.scaleStdRelative = n->number("scale_std_relative", s.noise.scaleStdRelative, 0, 1);
     n->finish();
+  }
+  if (auto a = top.object("arm")) {
+    const bool ms = a->get("latency_ms") != nullptr, it = a->get("latency_iterations") != nullptr;
+    if (ms && it) a->fail(a->at("latency_ms"), "give latency_ms or latency_iterations, not both");
+    s.arm.latency = a->number("latency_ms", 0.0, 0.0, 10000.0) * 1e-3;
+    if (it) s.arm.latency = a->integer("latency_iterations", 0, 0, 1000) * s.episode.dt;
+    s.arm.lambdaMax = a->number("damping", s.arm.lambdaMax, 0.0, 10.0);
+    s.arm.singularThreshold = a->number("singular_threshold", s.arm.singularThreshold, 0.0, 10.0);
+    a->finish();
   }
   s.seed = std::uint64_t(top.integer("seed", 1, 0, 2147483647));
   s.controller = top.choice("controller", "moments", {"moments", "ibvs", "virtual-plane"});
@@ -301,8 +314,19 @@ ServoScenarioRun runServoScenario(const ServoScenario& s) {
   run.scenario = s.name;
   run.controller = controller->name();
   run.errorNames = controller->errorNames();
+  run.mount = s.mount;
+  std::unique_ptr<sim::CameraCarrier> carrier;
+  if (s.mount == "free") {
+    carrier = std::make_unique<sim::FreeCameraCarrier>(start);
+  } else {
+    auto arm = std::make_unique<sim::EyeInHandArm>(sim::mountedArm(s.mount, wMcd, s.arm));
+    const auto e = arm->moveTowards(start);
+    run.startErrorMm = e.translationNorm() * 1e3;
+    run.startErrorDeg = e.angle() / kDeg;
+    carrier = std::move(arm);
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  run.result = sim::runServoEpisode(cam, *controller, wMcd, start, s.episode);
+  run.result = sim::runServoEpisode(cam, *controller, wMcd, *carrier, s.episode);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.msPerIteration = run.result.iterationsRun > 0 ? ms / run.result.iterationsRun : 0.0;
@@ -327,7 +351,18 @@ Json servoRunJson(const ServoScenarioRun& run, bool trace) {
          {"ms_split",
           {{"law", run.lawMsPerIteration},
            {"projection_and_matching", run.msPerIteration - run.lawMsPerIteration}}},
-         {"failure", r.failure}};
+         {"failure", r.failure},
+         {"mount", run.mount},
+         {"start_pose_error_mm", run.startErrorMm},
+         {"start_pose_error_deg", run.startErrorDeg},
+         {"non_executable",
+          {{"max_linear", r.maxNonExecutableLinear},
+           {"max_angular", r.maxNonExecutableAngular},
+           {"mean_linear", r.meanNonExecutableLinear},
+           {"mean_angular", r.meanNonExecutableAngular},
+           {"iterations", r.iterationsWithNonExecutable},
+           {"joint_limit_iterations", r.jointLimitIterations},
+           {"speed_limit_iterations", r.speedLimitIterations}}}};
   if (!trace) return j;
   j["feature_error_names"] = run.errorNames;
   Json t = Json::array();
@@ -345,6 +380,13 @@ Json servoRunJson(const ServoScenarioRun& run, bool trace) {
            {"state", servo::toString(it.state)},
            {"distance", it.distance}};
     if (!it.reason.empty()) e["reason"] = it.reason;
+    if (!it.nonExecutableAxes.empty()) {
+      const auto& n = it.nonExecutable;
+      e["non_executable"] = {n(0), n(1), n(2), n(3), n(4), n(5)};
+      e["non_executable_axes"] = it.nonExecutableAxes;
+    }
+    if (it.jointLimitHit) e["joint_limit"] = true;
+    if (it.speedLimitHit) e["speed_limit"] = true;
     t.push_back(std::move(e));
   }
   j["trace"] = std::move(t);

@@ -15,6 +15,7 @@
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/servo/moments_controller.h"
 #include "visnav/servo/visual_servo_controller.h"
+#include "visnav/sim/eye_in_hand_arm.h"
 #include "visnav/sim/servo_episode.h"
 
 namespace visnav::bench {
@@ -42,6 +43,10 @@ struct ServoScenario {
   double ibvsGain = 2.0;
   servo::VelocityLimits limits;
   sim::ServoEpisodeSettings episode;
+  /// What carries the camera: free | arm6 | katana5 (sim/arm_models.h); an arm is mounted so that
+  /// its home configuration is the desired pose and moved to the start pose by position IK.
+  std::string mount = "free";
+  sim::ArmSettings arm;
 };
 
 /// The scenario with the defaults (camera, noise, saturation, protocol).
@@ -60,6 +65,9 @@ struct ServoScenarioRun {
   sim::ServoEpisodeResult result;
   double msPerIteration = 0.0;  ///< whole simulated cycle: projection, matching, law
   double lawMsPerIteration = 0.0;
+  std::string mount = "free";
+  /// The start pose the carrier reached vs the scenario's (an arm may not reach it exactly).
+  double startErrorMm = 0.0, startErrorDeg = 0.0;
 };
 
 ServoScenarioRun runServoScenario(const ServoScenario& s);
