@@ -5,6 +5,7 @@ add_subdirectory(hardware)
 # Controller-side modules (never link sim or engine: cmake/VisNavLayering.cmake).
 add_subdirectory(vision)
 add_subdirectory(servo)
+add_subdirectory(tuning)  # gain tuning (CMA-ES), pure Eigen
 add_subdirectory(store)
 foreach(m navigation viewgraph)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
