@@ -222,6 +222,38 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     a->finish();
   }
   s.seed = std::uint64_t(top.integer("seed", 1, 0, 2147483647));
+  // default tuning starts: the scenario's start mirrored in x, y and the rotations
+  for (const Eigen::Vector3d sign : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(-1, 1, -1),
+                                     Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(-1, -1, 1)}) {
+    ServoStart st;
+    st.offset = Eigen::Vector3d(sign.x() * s.startOffset.x(), sign.y() * s.startOffset.y(),
+                                s.startOffset.z());
+    st.rotationDeg = s.startRotationDeg * sign.z();
+    s.tuning.starts.push_back(st);
+  }
+  if (auto t = top.object("tuning")) {
+    auto& tu = s.tuning;
+    if (const Json* arr = t->get("starts")) {
+      if (!arr->is_array() || arr->empty())
+        t->fail(t->at("starts"), "expected a non-empty array of {offset, rotation_deg}");
+      tu.starts.clear();
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        Fields f((*arr)[i], t->at("starts") + "[" + std::to_string(i) + "]", file);
+        ServoStart st;
+        st.offset = f.vec<3>("offset", st.offset);
+        st.rotationDeg = f.vec<3>("rotation_deg", st.rotationDeg);
+        f.finish();
+        tu.starts.push_back(st);
+      }
+    }
+    tu.heldOut = t->integer("held_out", tu.heldOut, 0, 10000);
+    tu.heldOutSeed = std::uint64_t(t->integer("held_out_seed", 2, 0, 2147483647));
+    tu.heldOutOffset = t->vec<3>("held_out_offset", tu.heldOutOffset);
+    tu.heldOutRotationDeg = t->vec<3>("held_out_rotation_deg", tu.heldOutRotationDeg);
+    tu.horizon = t->number("horizon_s", tu.horizon, 0.04, 3600.0);
+    tu.tuneKd = t->choice("parameters", tu.tuneKd ? "kp+kd" : "kp", {"kp", "kp+kd"}) == "kp+kd";
+    t->finish();
+  }
   s.controller = top.choice("controller", "moments", {"moments", "ibvs", "virtual-plane"});
   if (auto m = top.object("moments")) {
     s.momentDofs = m->integer("dofs", 6, 4, 6);
@@ -291,6 +323,10 @@ std::unique_ptr<servo::VisualServoController> makeServoController(const ServoSce
 }
 
 ServoScenarioRun runServoScenario(const ServoScenario& s) {
+  return runServoScenario(s, ServoStart{s.startOffset, s.startRotationDeg});
+}
+
+ServoScenarioRun runServoScenario(const ServoScenario& s, const ServoStart& from) {
   Eigen::Isometry3d wMcd = Eigen::Isometry3d::Identity();
   wMcd.translation() = Eigen::Vector3d(0, 0, -s.desiredDistance);
   Eigen::Isometry3d wMo = Eigen::Isometry3d::Identity();
@@ -302,12 +338,12 @@ ServoScenarioRun runServoScenario(const ServoScenario& s) {
   } else {
     scene = sim::texturedPoster(s.posterWidth, s.posterHeight, s.features, s.sceneSeed, wMo);
   }
-  const Eigen::Vector3d r = s.startRotationDeg * kDeg;
+  const Eigen::Vector3d r = from.rotationDeg * kDeg;
   const Eigen::Matrix3d rot = (Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()) *
                                Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()))
                                   .toRotationMatrix();
-  const auto start = sim::displacedCamera(wMcd, s.startOffset, rot);
+  const auto start = sim::displacedCamera(wMcd, from.offset, rot);
   sim::ProjectedFeatureCamera cam(s.camera, std::move(scene), s.noise, s.seed);
   auto controller = makeServoController(s);
   ServoScenarioRun run;

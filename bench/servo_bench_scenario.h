@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/servo/moments_controller.h"
@@ -19,6 +20,23 @@
 #include "visnav/sim/servo_episode.h"
 
 namespace visnav::bench {
+
+/// A start displacement of the desired camera (the scenario's `start` block).
+struct ServoStart {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();       ///< m, desired camera's axes
+  Eigen::Vector3d rotationDeg = Eigen::Vector3d::Zero();  ///< Rx(a) Ry(b) Rz(c)
+};
+
+/// The `tuning` block (docs/servo-scenarios.md): what `visnav-cli tune` optimises and on what.
+struct ServoTuningSpec {
+  std::vector<ServoStart> starts;  ///< the four tuning starts (default: derived from `start`)
+  int heldOut = 10;                ///< held-out starts, uniform in the box below
+  std::uint64_t heldOutSeed = 2;
+  Eigen::Vector3d heldOutOffset{0.025, 0.025, 0.025};  ///< m, half-widths of the box
+  Eigen::Vector3d heldOutRotationDeg{4, 4, 4};
+  double horizon = 4.0;  ///< s, T of eq. 5.24
+  bool tuneKd = true;    ///< kp and kd of every active DOF, else kp only
+};
 
 struct ServoScenario {
   std::string name;
@@ -47,6 +65,7 @@ struct ServoScenario {
   /// its home configuration is the desired pose and moved to the start pose by position IK.
   std::string mount = "free";
   sim::ArmSettings arm;
+  ServoTuningSpec tuning;
 };
 
 /// The scenario with the defaults (camera, noise, saturation, protocol).
@@ -71,6 +90,8 @@ struct ServoScenarioRun {
 };
 
 ServoScenarioRun runServoScenario(const ServoScenario& s);
+/// The same from another start than the scenario's.
+ServoScenarioRun runServoScenario(const ServoScenario& s, const ServoStart& start);
 /// converged, iterations, residual_mm, residual_deg, max_distance_growth, ..., and with
 /// `trace` the per-iteration record (docs/servo-scenarios.md).
 nlohmann::json servoRunJson(const ServoScenarioRun& run, bool trace);

@@ -7,13 +7,17 @@
 #include "map_bench.h"
 #include "perception_bench.h"
 #include "servo_bench.h"
+#include "tune_bench.h"
 
 namespace visnav::cli {
 
 int benchCommand(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo)");
+  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo, tune)");
   const std::string suite = args[0];
-  const CliArgs a({args.begin() + 1, args.end()}, {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes", "starts"}, {"check"});
+  const CliArgs a({args.begin() + 1, args.end()},
+                  {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes",
+                   "starts", "budget"},
+                  {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
   if (suite == "engine") {
@@ -44,8 +48,15 @@ int benchCommand(const std::vector<std::string>& args) {
     o.starts = static_cast<int>(a.unsignedValue("starts", 100));
     out = bench::runServoBench(o);
     failed = bench::checkServoBench(out);
+  } else if (suite == "tune") {
+    bench::TuneBenchOptions o;
+    o.scenario = app::resourceDir() / "scenarios" / "tune-6dof.json";
+    o.budget = long(a.unsignedValue("budget", 300));
+    out = bench::runTuneBench(o);
+    failed = bench::checkTuneBench(out);
   } else {
-    throw UsageError("bench: unknown suite '" + suite + "' (known: engine, perception, map, servo)");
+    throw UsageError("bench: unknown suite '" + suite +
+                     "' (known: engine, perception, map, servo, tune)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

@@ -13,6 +13,8 @@ int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& i
 int benchCommand(const std::vector<std::string>& args);
 /// One servo scenario run (docs/servo-scenarios.md); 0 converged, 3 not converged.
 int servoCommand(const std::vector<std::string>& args);
+/// Gain tuning by (model-assisted) CMA-ES on a scenario's tuning starts (docs/cli.md).
+int tuneCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);

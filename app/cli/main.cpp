@@ -34,6 +34,12 @@ commands:
         [--json OUT] [--no-trace]
                             one closed-loop servo run on the projected-feature camera
                             (docs/servo-scenarios.md); exits 3 when it does not converge
+  tune --scenario FILE [--json OUT] [--resume STATE] [--budget N] [--seed S] [--plain] [--sigma X]
+                            gain tuning of the moments controller by model-assisted CMA-ES, cost of
+                            eq. 5.24 over the scenario's tuning starts; progress on stderr, state
+                            written after every generation (docs/cli.md)
+  bench tune [--json OUT] [--check] [--budget N]
+                            hand-tuned vs tuned gains, plain vs model-assisted CMA-ES
   plugins                   list the hardware plugins found
 
 Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
@@ -83,6 +89,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::benchCommand(rest);
     } else if (cmd == "servo") {
       rc = visnav::cli::servoCommand(rest);
+    } else if (cmd == "tune") {
+      rc = visnav::cli::tuneCommand(rest);
     } else if (cmd == "plugins") {
       rc = visnav::cli::pluginsCommand(rest);
     } else {

@@ -1,0 +1,158 @@
+#include "tune_bench.h"
+
+#include <chrono>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "bench_machine.h"
+#include "tune_problem.h"
+
+namespace visnav::bench {
+
+namespace {
+
+using Json = nlohmann::json;
+
+struct OptimiserRun {
+  std::vector<TuningGeneration> history;
+  Eigen::VectorXd best;
+  double bestCost = 0;
+  double seconds = 0;
+};
+
+OptimiserRun optimise(const ServoTuningProblem& p, bool preselection, std::uint64_t seed,
+                      long budget) {
+  tuning::CmaEsSettings s;
+  s.seed = seed;
+  s.preselection = preselection;
+  tuning::CmaEs es(p.encode(p.scenario().gains), s);
+  OptimiserRun r;
+  const auto t0 = std::chrono::steady_clock::now();
+  runTuning(p, es, budget, r.history);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.best = es.best();
+  r.bestCost = es.bestCost();
+  return r;
+}
+
+/// Real evaluations until the best cost first reached `target` (infinity: never).
+double evaluationsTo(const std::vector<TuningGeneration>& h, double target) {
+  for (const auto& g : h)
+    if (g.best <= target) return double(g.evaluations);
+  return std::numeric_limits<double>::infinity();
+}
+
+Json perStart(const ServoTuningProblem& p, const servo::MomentGains& g,
+              const std::vector<ServoStart>& starts, double& mean) {
+  Json a = Json::array();
+  mean = 0;
+  for (const auto& s : starts) {
+    const double c = p.cost(g, {s});
+    mean += c;
+    a.push_back(c);
+  }
+  mean /= double(std::max<std::size_t>(1, starts.size()));
+  return a;
+}
+
+}  // namespace
+
+Json runTuneBench(const TuneBenchOptions& o) {
+  Json out;
+  out["bench"] = "tune";
+  addProvenance(out);
+  const ServoScenario scenario = loadServoScenario(o.scenario);
+  const ServoTuningProblem problem(scenario);
+  out["scenario"] = scenario.name;
+  out["camera"] = "projected-feature camera, free-flying";
+  out["parameters"] = problem.dimension();
+  out["budget"] = o.budget;
+  out["cost"] = "eq. 5.24: sum over the controlled DOFs of int_0^T Delta f_i^2 dt, T = " +
+                std::to_string(scenario.tuning.horizon) + " s, mean over the starts";
+  const servo::MomentGains hand = scenario.gains;
+  const servo::MomentGains frozen{};  // servo::MomentGains defaults
+  out["hand_tuned_gains"] = gainsJson(hand);
+  out["hand_tuned_is_frozen_default"] = hand.kp == frozen.kp && hand.kd == frozen.kd;
+  const double handCost = problem.cost(hand, scenario.tuning.starts);
+  out["hand_tuned_cost"] = handCost;
+
+  Json runs = Json::array();
+  double bestCost = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best;
+  double plainEvals = 0, assistedEvals = 0;
+  for (std::uint64_t seed : o.seeds) {
+    const auto plain = optimise(problem, false, seed, o.budget);
+    const auto assisted = optimise(problem, true, seed, o.budget);
+    const double target = plain.bestCost;
+    const double pe = evaluationsTo(plain.history, target);
+    const double ae = evaluationsTo(assisted.history, target);
+    plainEvals += pe;
+    assistedEvals += ae;
+    for (const auto* r : {&plain, &assisted})
+      if (r->bestCost < bestCost) {
+        bestCost = r->bestCost;
+        best = r->best;
+      }
+    runs.push_back(
+        {{"seed", seed},
+         {"plain_best_cost", plain.bestCost},
+         {"plain_evaluations_to_its_best", pe},
+         {"assisted_best_cost", assisted.bestCost},
+         {"assisted_evaluations_to_plain_best", std::isfinite(ae) ? Json(ae) : Json("never")},
+         {"plain_seconds", plain.seconds},
+         {"assisted_seconds", assisted.seconds},
+         {"plain_history", historyJson(plain.history)},
+         {"assisted_history", historyJson(assisted.history)}});
+  }
+  out["optimiser_runs"] = runs;
+  out["plain_evaluations_total"] = plainEvals;
+  out["assisted_evaluations_total"] =
+      std::isfinite(assistedEvals) ? Json(assistedEvals) : Json("never");
+  out["evaluation_saving"] =
+      std::isfinite(assistedEvals) && plainEvals > 0 ? 1.0 - assistedEvals / plainEvals : -1.0;
+
+  const auto tuned = problem.decode(best);
+  out["tuned_gains"] = gainsJson(tuned);
+  out["tuned_cost"] = bestCost;
+  out["cost_ratio_tuning_starts"] = bestCost > 0 ? handCost / bestCost : 0.0;
+  const auto held = problem.heldOutStarts();
+  double hMean = 0, tMean = 0;
+  out["held_out"] = {{"starts", held.size()},
+                     {"hand_tuned_costs", perStart(problem, hand, held, hMean)},
+                     {"tuned_costs", perStart(problem, tuned, held, tMean)}};
+  out["held_out"]["hand_tuned_mean"] = hMean;
+  out["held_out"]["tuned_mean"] = tMean;
+  int notWorse = 0;
+  for (std::size_t i = 0; i < held.size(); ++i)
+    notWorse += out["held_out"]["tuned_costs"][i].get<double>() <=
+                        out["held_out"]["hand_tuned_costs"][i].get<double>()
+                    ? 1
+                    : 0;
+  out["held_out"]["tuned_not_worse_count"] = notWorse;
+  out["held_out"]["hand_tuned_converged"] = problem.convergedCount(hand, held);
+  out["held_out"]["tuned_converged"] = problem.convergedCount(tuned, held);
+  return out;
+}
+
+std::vector<std::string> checkTuneBench(Json& out) {
+  std::vector<std::string> failed;
+  Json checks = Json::object();
+  const auto check = [&](const std::string& name, bool ok, const std::string& what) {
+    checks[name] = ok;
+    if (!ok) failed.push_back(name + ": " + what);
+  };
+  check("hand_tuned_gains_are_the_frozen_defaults", out["hand_tuned_is_frozen_default"].get<bool>(),
+        out["hand_tuned_gains"].dump());
+  const double ratio = out["cost_ratio_tuning_starts"].get<double>();
+  check("tuned_cost_cut_ge_2x", ratio >= 2.0, std::to_string(ratio));
+  const auto& h = out["held_out"];
+  check("held_out_mean_not_worse",
+        h["tuned_mean"].get<double>() <= h["hand_tuned_mean"].get<double>(), h.dump());
+  check("held_out_tuned_converge_all", h["tuned_converged"] == h["starts"], h.dump());
+  const double saving = out["evaluation_saving"].get<double>();
+  check("assisted_ge_15pct_fewer_evaluations", saving >= 0.15, std::to_string(saving));
+  out["checks"] = checks;
+  return failed;
+}
+
+}  // namespace visnav::bench

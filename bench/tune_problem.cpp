@@ -1,0 +1,163 @@
+#include "tune_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "visnav/servo/generic_moments.h"
+
+namespace visnav::bench {
+
+double integratedSquaredError(const sim::ServoEpisodeResult& run, const std::vector<int>& dofs,
+                              double dt) {
+  double f = 0.0;
+  std::vector<double> last;
+  for (const auto& it : run.trace) {
+    if (it.featureErrors.size() >= 6) last = it.featureErrors;
+    if (last.empty()) continue;
+    for (int d : dofs) f += last[std::size_t(d)] * last[std::size_t(d)] * dt;  // eq. 5.24
+  }
+  return f;
+}
+
+ServoTuningProblem::ServoTuningProblem(ServoScenario s) : scenario_(std::move(s)) {
+  scenario_.controller = "moments";
+  dofs_ = scenario_.momentDofs == 4
+              ? std::vector<int>{servo::kX, servo::kY, servo::kZ, servo::kGamma}
+              : std::vector<int>{servo::kX,     servo::kY,    servo::kZ,
+                                 servo::kAlpha, servo::kBeta, servo::kGamma};
+  if (scenario_.tuning.starts.empty())
+    throw std::runtime_error("tuning: the scenario names no tuning starts");
+}
+
+int ServoTuningProblem::dimension() const {
+  return int(dofs_.size()) * (scenario_.tuning.tuneKd ? 2 : 1);
+}
+
+Eigen::VectorXd ServoTuningProblem::encode(const servo::MomentGains& g) const {
+  const int n = int(dofs_.size());
+  Eigen::VectorXd x(dimension());
+  const double dt = scenario_.episode.dt;
+  for (int i = 0; i < n; ++i) {
+    const double kp = std::max(1e-6, g.kp[std::size_t(dofs_[std::size_t(i)])]);
+    x(i) = std::log(kp);
+    if (scenario_.tuning.tuneKd) x(n + i) = g.kd[std::size_t(dofs_[std::size_t(i)])] / (kp * dt);
+  }
+  return x;
+}
+
+servo::MomentGains ServoTuningProblem::decode(const Eigen::VectorXd& x) const {
+  servo::MomentGains g = scenario_.gains;  // DOFs not tuned keep the scenario's gains
+  const int n = int(dofs_.size());
+  const double dt = scenario_.episode.dt;
+  for (int i = 0; i < n; ++i) {
+    const auto d = std::size_t(dofs_[std::size_t(i)]);
+    g.kp[d] = std::exp(std::clamp(x(i), -7.0, 7.0));
+    if (scenario_.tuning.tuneKd) g.kd[d] = g.kp[d] * dt * std::clamp(x(n + i), 0.0, 100.0);
+  }
+  return g;
+}
+
+double ServoTuningProblem::cost(const servo::MomentGains& gains,
+                                const std::vector<ServoStart>& starts) const {
+  ServoScenario s = scenario_;
+  s.gains = gains;
+  s.episode.keepTrace = true;
+  s.episode.stopAfterConverged = 0;
+  s.episode.maxIterations = std::max(1, int(std::lround(s.tuning.horizon / s.episode.dt)));
+  double sum = 0.0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    s.seed = scenario_.seed + 101 * i;  // the same noise stream per start for every candidate
+    const auto run = runServoScenario(s, starts[i]);
+    sum += integratedSquaredError(run.result, dofs_, s.episode.dt);
+  }
+  return starts.empty() ? 0.0 : sum / double(starts.size());
+}
+
+int ServoTuningProblem::convergedCount(const servo::MomentGains& gains,
+                                       const std::vector<ServoStart>& starts) const {
+  ServoScenario s = scenario_;
+  s.gains = gains;
+  s.episode.keepTrace = false;
+  int n = 0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    s.seed = scenario_.seed + 101 * i;
+    n += runServoScenario(s, starts[i]).result.converged ? 1 : 0;
+  }
+  return n;
+}
+
+std::vector<ServoStart> ServoTuningProblem::heldOutStarts() const {
+  const auto& t = scenario_.tuning;
+  std::mt19937_64 rng(t.heldOutSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<ServoStart> out;
+  for (int i = 0; i < t.heldOut; ++i) {
+    ServoStart s;
+    for (int k = 0; k < 3; ++k) s.offset(k) = t.heldOutOffset(k) * u(rng);
+    for (int k = 0; k < 3; ++k) s.rotationDeg(k) = t.heldOutRotationDeg(k) * u(rng);
+    if (scenario_.momentDofs == 4) s.rotationDeg.head<2>().setZero();  // 4 DOF: no tilt
+    out.push_back(s);
+  }
+  return out;
+}
+
+void runTuning(const ServoTuningProblem& problem, tuning::CmaEs& es, long budget,
+               std::vector<TuningGeneration>& history,
+               const std::function<bool(const tuning::CmaEs&, const TuningGeneration&)>& after) {
+  while (es.evaluations() < budget) {
+    const auto& xs = es.ask();
+    std::vector<double> costs;
+    for (const auto& x : xs) costs.push_back(problem.cost(x));
+    es.tell(costs);
+    TuningGeneration g;
+    g.generation = es.generation();
+    g.evaluations = es.evaluations();
+    g.best = es.bestCost();
+    g.generationBest = *std::min_element(costs.begin(), costs.end());
+    double mean = 0;
+    for (double c : costs) mean += c;
+    g.generationMean = mean / double(costs.size());
+    g.evaluated = int(costs.size());
+    g.sigma = es.sigma();
+    history.push_back(g);
+    if (after && !after(es, g)) break;
+  }
+}
+
+nlohmann::json gainsJson(const servo::MomentGains& g) {
+  return {{"kp", std::vector<double>(g.kp.begin(), g.kp.end())},
+          {"kd", std::vector<double>(g.kd.begin(), g.kd.end())}};
+}
+
+nlohmann::json historyJson(const std::vector<TuningGeneration>& h) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& g : h)
+    a.push_back({{"generation", g.generation},
+                 {"evaluations", g.evaluations},
+                 {"best", g.best},
+                 {"generation_best", g.generationBest},
+                 {"generation_mean", g.generationMean},
+                 {"evaluated", g.evaluated},
+                 {"sigma", g.sigma}});
+  return a;
+}
+
+std::vector<TuningGeneration> historyFromJson(const nlohmann::json& j) {
+  std::vector<TuningGeneration> h;
+  for (const auto& e : j) {
+    TuningGeneration g;
+    g.generation = e.at("generation").get<int>();
+    g.evaluations = e.at("evaluations").get<long>();
+    g.best = e.at("best").get<double>();
+    g.generationBest = e.at("generation_best").get<double>();
+    g.generationMean = e.at("generation_mean").get<double>();
+    g.evaluated = e.at("evaluated").get<int>();
+    g.sigma = e.at("sigma").get<double>();
+    h.push_back(g);
+  }
+  return h;
+}
+
+}  // namespace visnav::bench

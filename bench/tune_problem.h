@@ -1,0 +1,70 @@
+#pragma once
+// Gain tuning of the moments controller (thesis sec. 5.3.1) on the projected-feature camera: the
+// cost of eq. 5.24, F = sum_i int_0^T Delta f_i^2 dt over the controlled moment errors, averaged
+// over the tuning starts of a scenario (four by default), the encoding of the PD gains as a CMA-ES
+// search vector, and the generation loop shared by `visnav-cli tune` and `bench tune`.
+
+#include <Eigen/Core>
+#include <functional>
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+#include "servo_bench_scenario.h"
+#include "visnav/tuning/cma_es.h"
+
+namespace visnav::bench {
+
+/// eq. 5.24 of one run: sum over `dofs` of the integrated squared normalised moment error over
+/// the trace (an iteration without errors, e.g. no matches, repeats the last known ones).
+double integratedSquaredError(const sim::ServoEpisodeResult& run, const std::vector<int>& dofs,
+                              double dt);
+
+class ServoTuningProblem {
+ public:
+  /// The scenario's moments controller (controller is forced to "moments").
+  explicit ServoTuningProblem(ServoScenario scenario);
+
+  /// ln kp of every controlled DOF, then (with kd) kd / (kp dt), the derivative time in
+  /// iterations (clamped at 0 when decoded).
+  int dimension() const;
+  Eigen::VectorXd encode(const servo::MomentGains& gains) const;
+  servo::MomentGains decode(const Eigen::VectorXd& x) const;
+
+  /// Mean of eq. 5.24 over `starts` (fixed horizon, no early stop; seeded noise per start).
+  double cost(const servo::MomentGains& gains, const std::vector<ServoStart>& starts) const;
+  double cost(const Eigen::VectorXd& x) const { return cost(decode(x), scenario_.tuning.starts); }
+  /// The held-out starts: uniform in the tuning block's box, seeded.
+  std::vector<ServoStart> heldOutStarts() const;
+  /// Oracle check of one gain set on `starts`: how many converge.
+  int convergedCount(const servo::MomentGains& gains, const std::vector<ServoStart>& starts) const;
+
+  const ServoScenario& scenario() const { return scenario_; }
+  const std::vector<int>& dofs() const { return dofs_; }
+
+ private:
+  ServoScenario scenario_;
+  std::vector<int> dofs_;
+};
+
+struct TuningGeneration {
+  int generation = 0;
+  long evaluations = 0;  ///< real cost evaluations so far
+  double best = 0.0;     ///< best cost so far
+  double generationBest = 0.0, generationMean = 0.0;
+  int evaluated = 0;  ///< evaluated in this generation (lambda_e with pre-selection)
+  double sigma = 0.0;
+};
+
+/// Generations until `budget` real evaluations are spent (the last generation may overshoot by
+/// less than lambda); afterGeneration runs after each (state file, progress bar) and may return
+/// false to stop.
+void runTuning(
+    const ServoTuningProblem& problem, tuning::CmaEs& es, long budget,
+    std::vector<TuningGeneration>& history,
+    const std::function<bool(const tuning::CmaEs&, const TuningGeneration&)>& afterGeneration = {});
+
+nlohmann::json gainsJson(const servo::MomentGains& g);
+nlohmann::json historyJson(const std::vector<TuningGeneration>& h);
+std::vector<TuningGeneration> historyFromJson(const nlohmann::json& j);
+
+}  // namespace visnav::bench
