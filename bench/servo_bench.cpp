@@ -6,6 +6,7 @@
 #include <set>
 
 #include "bench_machine.h"
+#include "servo_bench_rendered.h"
 #include "servo_bench_scenario.h"
 
 namespace visnav::bench {
@@ -141,8 +142,15 @@ Json runServoBench(const ServoBenchOptions& o) {
   out["random_success_rate"] = full;
   out["partial_view_success_rate"] = partial;
   out["ms_per_iteration_note"] =
-      "whole simulated cycle (projection, identity matching, law) and the law alone (ms_split); "
-      "extraction and descriptor matching are not part of the projected-feature camera";
+      "runs[]: whole simulated cycle (projection, identity matching, law) and the law alone "
+      "(ms_split); rendered_timing: extraction, descriptor matching and moments/law on rendered "
+      "640x480 images with ORB and SIFT";
+  if (!o.textureDir.empty()) {
+    Json rt = Json::object();
+    for (const char* kind : {"orb", "sift"})
+      rt[kind] = renderedServoTiming(o.textureDir, kind, o.renderedIterations);
+    out["rendered_timing"] = rt;
+  }
   return out;
 }
 
@@ -181,6 +189,14 @@ std::vector<std::string> checkServoBench(Json& out) {
   const double part = out["partial_view_success_rate"].get<double>();
   check("full_view_success_ge_98pct", full >= 0.98, std::to_string(full));
   check("partial_view_success_ge_90pct", part >= 0.90, std::to_string(part));
+  if (out.contains("rendered_timing")) {
+    for (const char* kind : {"orb", "sift"}) {
+      const Json& t = out["rendered_timing"][kind];
+      const bool ok = t.contains("ms_per_iteration") &&
+                      t["ms_per_iteration"]["cycle"].get<double>() <= t["target_ms"].get<double>();
+      check(std::string("rendered_cycle_") + kind + "_within_target", ok, t.dump());
+    }
+  }
   out["checks"] = checks;
   return failed;
 }

@@ -15,6 +15,9 @@ struct ServoBenchOptions {
   std::filesystem::path scenarioDir;  ///< resources/scenarios
   int starts = 100;                   ///< per robustness set
   std::uint64_t seed = 1;
+  /// resources/textures: rendered-image timing with ORB and SIFT (empty: skipped)
+  std::filesystem::path textureDir;
+  int renderedIterations = 60;
 };
 
 /// {"runs": [...], "random_success_rate", "partial_view_success_rate", "robustness": {...}}

@@ -46,6 +46,7 @@ int benchCommand(const std::vector<std::string>& args) {
     o.scenarioDir = app::resourceDir() / "scenarios";
     o.seed = a.unsignedValue("seed", 1);
     o.starts = static_cast<int>(a.unsignedValue("starts", 100));
+    o.textureDir = app::resourceDir() / "textures";
     out = bench::runServoBench(o);
     failed = bench::checkServoBench(out);
   } else if (suite == "tune") {

@@ -101,7 +101,7 @@ CmaEs::CmaEs(const Eigen::VectorXd& x0, CmaEsSettings s) : settings_(s) {
 }
 
 void CmaEs::decompose() {
-  c_ = 0.5 * (c_ + c_.transpose());
+  c_ = (0.5 * (c_ + c_.transpose())).eval();  // eval: the transpose aliases c_
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c_);
   b_ = es.eigenvectors();
   d_ = es.eigenvalues().cwiseMax(1e-300).cwiseSqrt();

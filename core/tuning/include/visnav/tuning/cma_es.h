@@ -24,8 +24,8 @@ struct CmaEsSettings {
   bool preselection = false;
   int pool = 0;          ///< lambda_p candidates sampled per generation; 0 = 3 lambda
   int minLambdaE = 0;    ///< 0 = max(4, lambda / 2); the maximum is lambda
-  double tauHigh = 0.7;  ///< Kendall tau above: one evaluation fewer next generation
-  double tauLow = 0.4;   ///< below: two more
+  double tauHigh = 0.5;  ///< Kendall tau above: one evaluation fewer next generation
+  double tauLow = 0.2;   ///< below: two more
 };
 
 class CmaEs {
