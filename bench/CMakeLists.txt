@@ -8,9 +8,10 @@ target_include_directories(visnav_servo_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(visnav_servo_scenario PUBLIC visnav::servo visnav::sim
                       nlohmann_json::nlohmann_json)
 add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_bench.cpp
-            perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp)
+            perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp
+            tune_problem.cpp tune_bench.cpp servo_bench_rendered.cpp)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_bench PUBLIC visnav_servo_scenario visnav_appcommon nlohmann_json::nlohmann_json
-                      visnav::vision visnav::navigation visnav_osg_render)
+                      visnav::vision visnav::navigation visnav::tuning visnav_osg_render)
 target_compile_definitions(visnav_bench PRIVATE VISNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            VISNAV_GIT_COMMIT="${_visnav_commit}")

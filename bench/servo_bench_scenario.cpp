@@ -14,6 +14,7 @@
 #include "visnav/servo/generic_moments.h"
 #include "visnav/servo/ibvs_controller.h"
 #include "visnav/servo/virtual_plane_controller.h"
+#include "visnav/sim/arm_models.h"
 
 namespace visnav::bench {
 
@@ -193,7 +194,10 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     s.sceneSeed = std::uint64_t(sc->integer("seed", 7, 0, 2147483647));
     sc->finish();
   }
-  if (auto c = top.object("camera")) {
+  if (const Json* cv = top.get("camera"); cv && cv->is_string()) {
+    s.mount = top.choice("camera", "free", {"free", "arm6", "katana5"});
+  } else if (auto c = top.object("camera")) {
+    s.mount = c->choice("mount", "free", {"free", "arm6", "katana5"});
     s.camera.width = c->integer("width", 640, 16, 16384);
     s.camera.height = c->integer("height", 480, 16, 16384);
     s.camera.fx = c->number("fx", 600.0, 1.0, 1e5);
@@ -208,7 +212,48 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     s.noise.scaleStdRelative = n->number("scale_std_relative", s.noise.scaleStdRelative, 0, 1);
     n->finish();
   }
+  if (auto a = top.object("arm")) {
+    const bool ms = a->get("latency_ms") != nullptr, it = a->get("latency_iterations") != nullptr;
+    if (ms && it) a->fail(a->at("latency_ms"), "give latency_ms or latency_iterations, not both");
+    s.arm.latency = a->number("latency_ms", 0.0, 0.0, 10000.0) * 1e-3;
+    if (it) s.arm.latency = a->integer("latency_iterations", 0, 0, 1000) * s.episode.dt;
+    s.arm.lambdaMax = a->number("damping", s.arm.lambdaMax, 0.0, 10.0);
+    s.arm.singularThreshold = a->number("singular_threshold", s.arm.singularThreshold, 0.0, 10.0);
+    a->finish();
+  }
   s.seed = std::uint64_t(top.integer("seed", 1, 0, 2147483647));
+  // default tuning starts: the scenario's start mirrored in x, y and the rotations
+  for (const Eigen::Vector3d sign : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(-1, 1, -1),
+                                     Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(-1, -1, 1)}) {
+    ServoStart st;
+    st.offset = Eigen::Vector3d(sign.x() * s.startOffset.x(), sign.y() * s.startOffset.y(),
+                                s.startOffset.z());
+    st.rotationDeg = s.startRotationDeg * sign.z();
+    s.tuning.starts.push_back(st);
+  }
+  if (auto t = top.object("tuning")) {
+    auto& tu = s.tuning;
+    if (const Json* arr = t->get("starts")) {
+      if (!arr->is_array() || arr->empty())
+        t->fail(t->at("starts"), "expected a non-empty array of {offset, rotation_deg}");
+      tu.starts.clear();
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        Fields f((*arr)[i], t->at("starts") + "[" + std::to_string(i) + "]", file);
+        ServoStart st;
+        st.offset = f.vec<3>("offset", st.offset);
+        st.rotationDeg = f.vec<3>("rotation_deg", st.rotationDeg);
+        f.finish();
+        tu.starts.push_back(st);
+      }
+    }
+    tu.heldOut = t->integer("held_out", tu.heldOut, 0, 10000);
+    tu.heldOutSeed = std::uint64_t(t->integer("held_out_seed", 2, 0, 2147483647));
+    tu.heldOutOffset = t->vec<3>("held_out_offset", tu.heldOutOffset);
+    tu.heldOutRotationDeg = t->vec<3>("held_out_rotation_deg", tu.heldOutRotationDeg);
+    tu.horizon = t->number("horizon_s", tu.horizon, 0.04, 3600.0);
+    tu.tuneKd = t->choice("parameters", tu.tuneKd ? "kp+kd" : "kp", {"kp", "kp+kd"}) == "kp+kd";
+    t->finish();
+  }
   s.controller = top.choice("controller", "moments", {"moments", "ibvs", "virtual-plane"});
   if (auto m = top.object("moments")) {
     s.momentDofs = m->integer("dofs", 6, 4, 6);
@@ -278,6 +323,10 @@ std::unique_ptr<servo::VisualServoController> makeServoController(const ServoSce
 }
 
 ServoScenarioRun runServoScenario(const ServoScenario& s) {
+  return runServoScenario(s, ServoStart{s.startOffset, s.startRotationDeg});
+}
+
+ServoScenarioRun runServoScenario(const ServoScenario& s, const ServoStart& from) {
   Eigen::Isometry3d wMcd = Eigen::Isometry3d::Identity();
   wMcd.translation() = Eigen::Vector3d(0, 0, -s.desiredDistance);
   Eigen::Isometry3d wMo = Eigen::Isometry3d::Identity();
@@ -289,20 +338,31 @@ ServoScenarioRun runServoScenario(const ServoScenario& s) {
   } else {
     scene = sim::texturedPoster(s.posterWidth, s.posterHeight, s.features, s.sceneSeed, wMo);
   }
-  const Eigen::Vector3d r = s.startRotationDeg * kDeg;
+  const Eigen::Vector3d r = from.rotationDeg * kDeg;
   const Eigen::Matrix3d rot = (Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()) *
                                Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()))
                                   .toRotationMatrix();
-  const auto start = sim::displacedCamera(wMcd, s.startOffset, rot);
+  const auto start = sim::displacedCamera(wMcd, from.offset, rot);
   sim::ProjectedFeatureCamera cam(s.camera, std::move(scene), s.noise, s.seed);
   auto controller = makeServoController(s);
   ServoScenarioRun run;
   run.scenario = s.name;
   run.controller = controller->name();
   run.errorNames = controller->errorNames();
+  run.mount = s.mount;
+  std::unique_ptr<sim::CameraCarrier> carrier;
+  if (s.mount == "free") {
+    carrier = std::make_unique<sim::FreeCameraCarrier>(start);
+  } else {
+    auto arm = std::make_unique<sim::EyeInHandArm>(sim::mountedArm(s.mount, wMcd, s.arm));
+    const auto e = arm->moveTowards(start);
+    run.startErrorMm = e.translationNorm() * 1e3;
+    run.startErrorDeg = e.angle() / kDeg;
+    carrier = std::move(arm);
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  run.result = sim::runServoEpisode(cam, *controller, wMcd, start, s.episode);
+  run.result = sim::runServoEpisode(cam, *controller, wMcd, *carrier, s.episode);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   run.msPerIteration = run.result.iterationsRun > 0 ? ms / run.result.iterationsRun : 0.0;
@@ -327,7 +387,18 @@ Json servoRunJson(const ServoScenarioRun& run, bool trace) {
          {"ms_split",
           {{"law", run.lawMsPerIteration},
            {"projection_and_matching", run.msPerIteration - run.lawMsPerIteration}}},
-         {"failure", r.failure}};
+         {"failure", r.failure},
+         {"mount", run.mount},
+         {"start_pose_error_mm", run.startErrorMm},
+         {"start_pose_error_deg", run.startErrorDeg},
+         {"non_executable",
+          {{"max_linear", r.maxNonExecutableLinear},
+           {"max_angular", r.maxNonExecutableAngular},
+           {"mean_linear", r.meanNonExecutableLinear},
+           {"mean_angular", r.meanNonExecutableAngular},
+           {"iterations", r.iterationsWithNonExecutable},
+           {"joint_limit_iterations", r.jointLimitIterations},
+           {"speed_limit_iterations", r.speedLimitIterations}}}};
   if (!trace) return j;
   j["feature_error_names"] = run.errorNames;
   Json t = Json::array();
@@ -345,6 +416,13 @@ Json servoRunJson(const ServoScenarioRun& run, bool trace) {
            {"state", servo::toString(it.state)},
            {"distance", it.distance}};
     if (!it.reason.empty()) e["reason"] = it.reason;
+    if (!it.nonExecutableAxes.empty()) {
+      const auto& n = it.nonExecutable;
+      e["non_executable"] = {n(0), n(1), n(2), n(3), n(4), n(5)};
+      e["non_executable_axes"] = it.nonExecutableAxes;
+    }
+    if (it.jointLimitHit) e["joint_limit"] = true;
+    if (it.speedLimitHit) e["speed_limit"] = true;
     t.push_back(std::move(e));
   }
   j["trace"] = std::move(t);

@@ -13,6 +13,8 @@ int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& i
 int benchCommand(const std::vector<std::string>& args);
 /// One servo scenario run (docs/servo-scenarios.md); 0 converged, 3 not converged.
 int servoCommand(const std::vector<std::string>& args);
+/// Gain tuning by (model-assisted) CMA-ES on a scenario's tuning starts (docs/cli.md).
+int tuneCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 /// hardware check PROFILE (docs/hardware.md); 0 healthy, 5 a device faulted.
 int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
