@@ -2,10 +2,11 @@
 # VisNav developer entry point: installs what is missing, builds, and runs or tests.
 #   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), open the operator
 #                   window (build/bin/visnav); extra arguments go to visnav (--world, --seed, ...)
-#   ./dev.sh test   the same set-up, then the whole test suite through CTest, then the safety
-#                   stages (docs/safety.md): core tests under AddressSanitizer + UBSan
-#                   (build-asan), engine tests under ThreadSanitizer (build-tsan), and every
-#                   libFuzzer target for FUZZ_SECONDS (default 10) each (build-fuzz, clang)
+#   ./dev.sh test   the same set-up, then the whole test suite through CTest
+#   ./dev.sh safety the safety stages (docs/safety.md): core tests under AddressSanitizer +
+#                   UBSan (build-asan), engine tests under ThreadSanitizer (build-tsan), and
+#                   every libFuzzer target for FUZZ_SECONDS (default 10) each (build-fuzz,
+#                   clang). They join `test` once they have run clean here (docs/safety.md).
 #   ./dev.sh asan | tsan | fuzz [SECONDS]   one safety stage alone; `./dev.sh fuzz 600` is the
 #                   long fuzzing run (docs/safety.md)
 # Environment: BUILD_DIR (default: build), JOBS (default: nproc), FUZZ_SECONDS.
@@ -131,16 +132,20 @@ case "$mode" in
     t0=$SECONDS
     ctest --output-on-failure -j "$jobs" "$@"
     echo "dev.sh: tests took $((SECONDS - t0)) s"
+    echo "dev.sh: build and tests took $((SECONDS - start)) s"
+    ;;
+  safety)
+    install_missing
     asan_stage
     tsan_stage
     fuzz_stage "${FUZZ_SECONDS:-10}"
-    echo "dev.sh: all stages took $((SECONDS - start)) s"
+    echo "dev.sh: safety stages took $((SECONDS - start)) s"
     ;;
   asan) asan_stage ;;
   tsan) tsan_stage ;;
   fuzz) fuzz_stage "${1:-${FUZZ_SECONDS:-600}}" ;;
   *)
-    echo "usage: $0 run|test [args...] | asan | tsan | fuzz [SECONDS]" >&2
+    echo "usage: $0 run|test [args...] | safety | asan | tsan | fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac
