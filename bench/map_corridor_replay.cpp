@@ -13,6 +13,7 @@
 #include "map_localization.h"
 #include "osg_render_service.h"
 #include "visnav/navigation/localizer.h"
+#include "visnav/navigation/place_features.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/world_loader.h"
 #include "visnav/store/capture_writer.h"
@@ -86,9 +87,7 @@ CorridorReplay corridorReplay(const CorridorReplayOptions& o,
                              " corridor doors, the replay needs " + std::to_string(o.waypoints));
   doors.resize(static_cast<std::size_t>(o.waypoints));
   const double h = world.robot.omniHeight;
-  vision::FeatureExtractorSettings fs;
-  fs.maxFeatures = o.maxFeatures;
-  const vision::FeatureExtractor extractor(fs);
+  const vision::FeatureExtractor extractor(navigation::placeFeatureSettings(o.maxFeatures));
 
   CorridorReplay result;
   result.waypointZ = doors;

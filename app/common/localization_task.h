@@ -17,6 +17,7 @@
 
 #include "visnav/engine/engine.h"
 #include "visnav/navigation/localizer.h"
+#include "visnav/navigation/place_features.h"
 #include "visnav/vision/feature_extractor.h"
 
 namespace visnav::app {
@@ -25,9 +26,10 @@ class LocalizationTask {
  public:
   static constexpr const char* kProductKey = "localization";
 
-  explicit LocalizationTask(navigation::Localizer localizer,
-                            vision::FeatureExtractorSettings extractor = {},
-                            std::string camera = "omni");
+  explicit LocalizationTask(
+      navigation::Localizer localizer,
+      vision::FeatureExtractorSettings extractor = navigation::placeFeatureSettings(),
+      std::string camera = "omni");
 
   /// One step on the engine thread: localize the camera's newest frame if it is new.
   void operator()(const engine::CycleContext& c);

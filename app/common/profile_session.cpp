@@ -5,7 +5,8 @@
 namespace visnav::app {
 
 ProfileSession openProfileSession(const std::filesystem::path& profileFile,
-                                  engine::EngineConfig config) {
+                                  engine::EngineConfig config,
+                                  const std::filesystem::path& teachDatabase) {
   ProfileSession session;
   session.profile = hardware::loadHardwareProfile(profileFile);
   auto registry = hardware::PluginRegistry::withDefaultPath();

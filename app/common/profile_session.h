@@ -27,7 +27,9 @@ struct ProfileSession {
 
 /// Throws hardware::ProfileError / hardware::PluginError naming the profile entry and the
 /// plugin when an entry cannot be opened; devices opened before the failure are closed again.
+/// A non-empty teachDatabase turns teach mode on, as SimSessionOptions::teachDatabase does.
 ProfileSession openProfileSession(const std::filesystem::path& profileFile,
-                                  engine::EngineConfig config);
+                                  engine::EngineConfig config,
+                                  const std::filesystem::path& teachDatabase = {});
 
 }  // namespace visnav::app

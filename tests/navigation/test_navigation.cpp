@@ -9,6 +9,7 @@
 
 #include "localization_task.h"
 #include "synthetic_places.h"
+#include "visnav/navigation/place_features.h"
 #include "visnav/navigation/localizer.h"
 #include "visnav/navigation/navigation_error.h"
 #include "visnav/navigation/place_loader.h"
@@ -150,13 +151,14 @@ void TestNavigation::relocalizeActions() {
 }
 
 void TestNavigation::indexIsNotBruteForce() {
+  // 1000 places: the index's cost grows with the candidates it ranks, brute force with the map.
   cv::RNG rng(5);
-  const auto places = synthetic::places(300, 100, rng);
-  Localizer loc(TopologicalGraph(synthetic::chain(300)), places);
+  const auto places = synthetic::places(1000, 100, rng);
+  Localizer loc(TopologicalGraph(synthetic::chain(1000)), places);
   int agree = 0;
   double globalMs = 0, exhaustiveMs = 0;
   for (int q = 0; q < 6; ++q) {
-    const auto cur = synthetic::seenAgain(places[(q * 37) % 300].views[0].features, 0.3, 100, rng);
+    const auto cur = synthetic::seenAgain(places[(q * 137) % 1000].views[0].features, 0.3, 100, rng);
     auto t0 = std::chrono::steady_clock::now();
     const auto g = loc.global(cur);
     globalMs +=
@@ -165,7 +167,7 @@ void TestNavigation::indexIsNotBruteForce() {
     const auto e = loc.exhaustive(cur);
     exhaustiveMs +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    QCOMPARE(e.size(), std::size_t(300));
+    QCOMPARE(e.size(), std::size_t(1000));
     QVERIFY(g.size() <= 10);
     agree += !g.empty() && g.front().nodeId == e.front().nodeId;
   }
@@ -257,7 +259,7 @@ void TestNavigation::taskPublishesStatus() {
   cv::Mat image(240, 320, CV_8UC3);
   rng.fill(image, cv::RNG::UNIFORM, 0, 255);
   cv::GaussianBlur(image, image, {5, 5}, 1.5);
-  vision::FeatureExtractor ex;
+  vision::FeatureExtractor ex(placeFeatureSettings());  // what the task extracts with
   std::vector<Place> places{
       {1, {{store::CameraKind::Omni, 0, 0, ex.extract(image)}}},
       {2, {{store::CameraKind::Omni, 0, 0, synthetic::randomFeatures(200, rng)}}}};

@@ -81,9 +81,11 @@ class TestPlugins : public QObject {
   }
 
   void wrongAbiIsRefusedNamingFileAndVersions() {
-    const QString msg = errorOf([] { hardware::PluginRegistry::createFromFile(testPlugin("wrong-abi"), "{}"); });
+    const QString msg =
+        errorOf([] { hardware::PluginRegistry::createFromFile(testPlugin("wrong-abi"), "{}"); });
     QVERIFY2(msg.contains("libvisnav-plugin-fault-wrong-abi.so"), qPrintable(msg));
-    QVERIFY2(msg.contains(QString("ABI version %1").arg(VISNAV_PLUGIN_ABI_VERSION + 41)), qPrintable(msg));
+    QVERIFY2(msg.contains(QString("ABI version %1").arg(VISNAV_PLUGIN_ABI_VERSION + 41)),
+             qPrintable(msg));
     QVERIFY(msg.contains(QString::number(VISNAV_PLUGIN_ABI_VERSION)));
   }
 
@@ -98,12 +100,15 @@ class TestPlugins : public QObject {
   void missingPluginAndNonPluginFiles() {
     hardware::PluginRegistry reg({VISNAV_TEST_PLUGIN_DIR});
     QString msg = errorOf([&] { reg.create("no-such-plugin", "{}"); });
-    QVERIFY2(msg.contains("'no-such-plugin' not found") && msg.contains(VISNAV_TEST_PLUGIN_DIR), qPrintable(msg));
+    QVERIFY2(msg.contains("'no-such-plugin' not found") && msg.contains(VISNAV_TEST_PLUGIN_DIR),
+             qPrintable(msg));
     QTemporaryDir dir;
-    const auto bogus = std::filesystem::path(dir.path().toStdString()) / "libvisnav-plugin-bogus.so";
+    const auto bogus =
+        std::filesystem::path(dir.path().toStdString()) / "libvisnav-plugin-bogus.so";
     { std::ofstream(bogus) << "not an ELF file"; }
     msg = errorOf([&] { hardware::PluginRegistry::createFromFile(bogus, "{}"); });
-    QVERIFY2(msg.contains("libvisnav-plugin-bogus.so") && msg.contains("cannot be loaded"), qPrintable(msg));
+    QVERIFY2(msg.contains("libvisnav-plugin-bogus.so") && msg.contains("cannot be loaded"),
+             qPrintable(msg));
   }
 
   void throwingDeviceLatchesSafeStop() {
@@ -111,7 +116,8 @@ class TestPlugins : public QObject {
     QCOMPARE(r.report.cycles, std::uint64_t(30));  // kept cycling after the fault
     QVERIFY(r.telemetry->safeStop);
     const auto msg = QString::fromStdString(r.telemetry->stopReason);
-    QVERIFY2(msg.contains("faulty-base") && msg.contains("readOdometry threw: encoder bus error"), qPrintable(msg));
+    QVERIFY2(msg.contains("faulty-base") && msg.contains("readOdometry threw: encoder bus error"),
+             qPrintable(msg));
     QCOMPARE(r.telemetry->devices.at(0).state, engine::DeviceState::Fault);
     QCOMPARE(r.telemetry->commandedTwist.v, 0.0);
   }
@@ -121,7 +127,8 @@ class TestPlugins : public QObject {
     QCOMPARE(r.report.cycles, std::uint64_t(30));
     QVERIFY(r.telemetry->safeStop);
     const auto msg = QString::fromStdString(r.telemetry->stopReason);
-    QVERIFY2(msg.contains("faulty-base: readOdometry missed its deadline of 200 ms"), qPrintable(msg));
+    QVERIFY2(msg.contains("faulty-base: readOdometry missed its deadline of 200 ms"),
+             qPrintable(msg));
     // One 200 ms deadline, not the plugin's 1.5 s block.
     QVERIFY2(r.wallSeconds < 1.0, qPrintable(QString::number(r.wallSeconds)));
   }
@@ -137,14 +144,17 @@ class TestPlugins : public QObject {
   void simPluginLoadsThroughRegistry() {
     hardware::PluginRegistry reg({VISNAV_PLUGIN_DIR});
     const auto found = reg.discover();
-    QVERIFY2(!found.empty(), "sim-osg not found");
-    QCOMPARE(QString::fromStdString(found.front().name), QString("sim-osg"));
-    const std::string settings = simSettings(std::string(VISNAV_SOURCE_DIR) + "/resources/worlds/default.json");
+    const auto sim =
+        std::find_if(found.begin(), found.end(), [](const auto& p) { return p.name == "sim-osg"; });
+    QVERIFY2(sim != found.end(), "sim-osg not found");
+    const std::string settings =
+        simSettings(std::string(VISNAV_SOURCE_DIR) + "/resources/worlds/default.json");
     auto provider = reg.create("sim-osg", settings);
     QVERIFY(provider->mobileBase());
     QVERIFY(provider->simulation());
     QVERIFY(provider->cameras().empty());
-    const QString msg = errorOf([&] { reg.create("sim-osg", simSettings("/nonexistent/w.json", true)); });
+    const QString msg =
+        errorOf([&] { reg.create("sim-osg", simSettings("/nonexistent/w.json", true)); });
     QVERIFY2(msg.contains("/nonexistent/w.json"), qPrintable(msg));
     const QString typo = errorOf([&] { reg.create("sim-osg", "{\"wrold\": \"x\"}"); });
     QVERIFY2(typo.contains("settings.wrold: unknown setting"), qPrintable(typo));

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "visnav/engine/engine.h"
+#include "visnav/navigation/place_features.h"
 #include "visnav/store/capture_writer.h"
 #include "visnav/teach/teach_camera.h"
 #include "visnav/teach/teach_status.h"
@@ -36,8 +37,9 @@
 namespace visnav::teach {
 
 struct TeachSettings {
-  vision::FeatureExtractorSettings extractor{};  ///< SIFT, at most 1000 features
-  vision::MatcherSettings matcher{};             ///< ratio 0.8 for "shared with the previous"
+  /// SIFT, at most 1000 features, the settings localization uses (place_features.h)
+  vision::FeatureExtractorSettings extractor = navigation::placeFeatureSettings();
+  vision::MatcherSettings matcher{};  ///< ratio 0.8 for "shared with the previous"
   QualityThresholds thresholds{};
   hardware::Duration qualityPeriod = std::chrono::milliseconds(500);  ///< live quality, 2 Hz
   bool storeImages = true;  ///< store each view's image (PNG, encoded by the writer thread)
