@@ -49,15 +49,6 @@ double lap(std::chrono::steady_clock::time_point& t0) {
   return ms;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  double m = *mid;
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), mid));
-  return m;
-}
-
 /// Distance along the optical axis from the camera to the scene plane z = 0 of S (the point the
 /// auxiliary views orbit), or `fallback` when the axis does not meet it in front.
 double axisDistance(const Eigen::Isometry3d& sMc, double fallback) {
@@ -139,9 +130,7 @@ void ServoLoop::configure(const bench::ServoScenario& f) {
 void ServoLoop::restart() {
   if (controller_) controller_->reset();
   summary_ = {};
-  mm_.clear();
-  deg_.clear();
-  within_ = convergedFor_ = 0;
+  tally_ = sim::ConvergenceTally(scenario_.episode);
   lastReason_.clear();
 }
 
@@ -264,20 +253,11 @@ ServoFrame ServoLoop::step() {
   rec.reason = out.reason;
   rec.distance = (sMc_.translation() - scenario_.sceneCentre).norm();
   if (!out.reason.empty()) lastReason_ = out.reason;
-  mm_.push_back(rec.task.translationNorm() * 1e3);
-  deg_.push_back(rec.task.angle() / kDeg);
-  within_ = (mm_.back() < st.convergedMm && deg_.back() < st.convergedDeg) ? within_ + 1 : 0;
-  if (within_ >= st.hold && !summary_.converged) {
-    summary_.converged = true;
-    summary_.iterations = i - st.hold + 1;
-  }
-  if (out.state == servo::ServoState::Converged) {
-    if (!summary_.controllerConverged) summary_.controllerIterations = i;
-    summary_.controllerConverged = true;
-    ++convergedFor_;
-  } else {
-    convergedFor_ = 0;
-  }
+  tally_.record(i, rec.task, out.state);
+  summary_.converged = tally_.converged();
+  summary_.iterations = tally_.iterations();
+  summary_.controllerConverged = tally_.controllerConverged();
+  summary_.controllerIterations = tally_.controllerIterations();
   summary_.iterationsRun = i + 1;
   f.current = std::move(o.features);
   f.matches = std::move(o.matches);
@@ -286,25 +266,17 @@ ServoFrame ServoLoop::step() {
   sim::FreeFlyingCamera body(sMc_);
   body.apply(out.twist.v, out.twist.w, st.dt);
   sMc_ = body.pose();
-  summary_.finished = summary_.iterationsRun >= st.maxIterations ||
-                      (st.stopAfterConverged > 0 && convergedFor_ >= st.stopAfterConverged);
+  summary_.finished = summary_.iterationsRun >= st.maxIterations || tally_.stopRequested();
   finishSummary();
   return f;
 }
 
 void ServoLoop::finishSummary() {
-  const auto& st = scenario_.episode;
-  const std::size_t w =
-      std::min<std::size_t>(std::size_t(std::max(1, st.residualWindow)), mm_.size());
-  summary_.residualMm = median({mm_.end() - std::ptrdiff_t(w), mm_.end()});
-  summary_.residualDeg = median({deg_.end() - std::ptrdiff_t(w), deg_.end()});
+  summary_.residualMm = tally_.residualMm();
+  summary_.residualDeg = tally_.residualDeg();
   summary_.failure.clear();
-  if (summary_.finished && !summary_.converged) {
-    summary_.failure = "not converged in " + std::to_string(summary_.iterationsRun) +
-                       " iterations (residual " + std::to_string(summary_.residualMm) + " mm, " +
-                       std::to_string(summary_.residualDeg) + " deg)";
-    if (!lastReason_.empty()) summary_.failure += "; last controller note: " + lastReason_;
-  }
+  if (summary_.finished && !summary_.converged)
+    summary_.failure = tally_.failure(summary_.iterationsRun, lastReason_);
 }
 
 std::vector<std::string> ServoLoop::errorNames() const {

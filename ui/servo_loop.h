@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "servo_bench_scenario.h"
+#include "visnav/sim/convergence_tally.h"
 #include "visnav/sim/render_backend.h"
 #include "visnav/vision/feature_extractor.h"
 #include "visnav/vision/reference_feature_selection.h"
@@ -136,8 +137,7 @@ class ServoLoop {
   ServoReference reference_;
   Eigen::Isometry3d sMc_ = Eigen::Isometry3d::Identity();
   ServoSummary summary_;
-  std::vector<double> mm_, deg_;
-  int within_ = 0, convergedFor_ = 0;
+  sim::ConvergenceTally tally_{sim::ServoEpisodeSettings{}};  ///< oracle convergence, residual
   std::string lastReason_;
 };
 

@@ -1,22 +1,13 @@
 #include "visnav/sim/servo_episode.h"
 
+#include "visnav/sim/convergence_tally.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
 namespace visnav::sim {
-
-namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  double m = *mid;
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), mid));
-  return m;
-}
-}  // namespace
 
 ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
                                    servo::VisualServoController& controller,
@@ -38,11 +29,9 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
   const Eigen::Isometry3d wMcStart = body.pose();
   const Eigen::Vector3d centre = camera.scene().centre;
   const double d0 = (wMcStart.translation() - centre).norm();
-  std::vector<double> mm, deg;
-  int within = 0, convergedFor = 0;
+  ConvergenceTally tally(s);
   double computeMs = 0;
   std::string lastReason;
-  constexpr double kDeg = 180.0 / std::numbers::pi;
   for (int i = 0; i < s.maxIterations; ++i) {
     const ProjectedView current = camera.view(body.pose());
     const auto matches = matchByIdentity(current, reference);
@@ -63,21 +52,7 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
     if (i == 0) r.initialMatches = out.matches;
     if (!out.reason.empty()) lastReason = out.reason;
     r.maxDistanceGrowth = std::max(r.maxDistanceGrowth, d0 > 0 ? rec.distance / d0 - 1.0 : 0.0);
-    mm.push_back(rec.task.translationNorm() * 1e3);
-    deg.push_back(rec.task.angle() * kDeg);
-    // oracle convergence for reporting: within tolerance for `hold` iterations
-    within = (mm.back() < s.convergedMm && deg.back() < s.convergedDeg) ? within + 1 : 0;
-    if (within >= s.hold && !r.converged) {
-      r.converged = true;
-      r.iterations = i - s.hold + 1;
-    }
-    if (out.state == servo::ServoState::Converged) {
-      if (!r.controllerConverged) r.controllerIterations = i;
-      r.controllerConverged = true;
-      ++convergedFor;
-    } else {
-      convergedFor = 0;
-    }
+    tally.record(i, rec.task, out.state);  // oracle convergence for reporting
     const CarrierStep step = body.apply(out.twist, s.dt);
     rec.nonExecutable = step.nonExecutable;
     rec.nonExecutableAxes = step.nonExecutableAxes;
@@ -92,22 +67,20 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
     r.speedLimitIterations += step.speedLimitHit ? 1 : 0;
     if (s.keepTrace) r.trace.push_back(std::move(rec));
     r.iterationsRun = i + 1;
-    if (s.stopAfterConverged > 0 && convergedFor >= s.stopAfterConverged) break;
+    if (tally.stopRequested()) break;
   }
-  const std::size_t w =
-      std::min<std::size_t>(std::size_t(std::max(1, s.residualWindow)), mm.size());
-  r.residualMm = median({mm.end() - std::ptrdiff_t(w), mm.end()});
-  r.residualDeg = median({deg.end() - std::ptrdiff_t(w), deg.end()});
+  r.converged = tally.converged();
+  r.iterations = tally.iterations();
+  r.controllerConverged = tally.controllerConverged();
+  r.controllerIterations = tally.controllerIterations();
+  r.residualMm = tally.residualMm();
+  r.residualDeg = tally.residualDeg();
   r.msPerIteration = r.iterationsRun > 0 ? computeMs / r.iterationsRun : 0.0;
   if (r.iterationsRun > 0) {
     r.meanNonExecutableLinear /= r.iterationsRun;
     r.meanNonExecutableAngular /= r.iterationsRun;
   }
-  if (!r.converged) {
-    r.failure = "not converged in " + std::to_string(r.iterationsRun) + " iterations (residual " +
-                std::to_string(r.residualMm) + " mm, " + std::to_string(r.residualDeg) + " deg)";
-    if (!lastReason.empty()) r.failure += "; last controller note: " + lastReason;
-  }
+  if (!r.converged) r.failure = tally.failure(r.iterationsRun, lastReason);
   return r;
 }
 
