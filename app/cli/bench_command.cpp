@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "engine_bench.h"
 #include "map_bench.h"
+#include "navigation_bench.h"
 #include "perception_bench.h"
 #include "servo_bench.h"
 #include "tune_bench.h"
@@ -12,7 +13,7 @@
 namespace visnav::cli {
 
 int benchCommand(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo, tune)");
+  if (args.empty()) throw UsageError("bench: name a suite (engine, perception, map, servo, navigation, tune)");
   const std::string suite = args[0];
   const CliArgs a({args.begin() + 1, args.end()},
                   {"json", "cycles", "seed", "repetitions", "features", "kills", "max-nodes",
@@ -61,6 +62,29 @@ int benchCommand(const std::vector<std::string>& args) {
     o.textureDir = app::resourceDir() / "textures";
     out = bench::runServoBench(o);
     failed = bench::checkServoBench(out);
+  } else if (suite == "navigation") {
+    bench::NavigationBenchOptions o;
+    o.seed = a.unsignedValue("seed", 1);
+    o.starts = static_cast<int>(a.unsignedValue("starts", 0));
+    o.worldFile = app::defaultWorldFile();
+    o.textureDir = app::resourceDir() / "textures";
+    std::vector<std::string> parts;
+    if (const auto p = a.value("parts")) {
+      std::string item;
+      for (char ch : *p + ",") {
+        if (ch != ',') {
+          item += ch;
+        } else if (!item.empty()) {
+          parts.push_back(item);
+          item.clear();
+        }
+      }
+    }
+    try {
+      out = bench::runNavigationBench(o, parts, failed);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   } else if (suite == "tune") {
     bench::TuneBenchOptions o;
     o.scenario = app::resourceDir() / "scenarios" / "tune-6dof.json";
@@ -69,7 +93,7 @@ int benchCommand(const std::vector<std::string>& args) {
     failed = bench::checkTuneBench(out);
   } else {
     throw UsageError("bench: unknown suite '" + suite +
-                     "' (known: engine, perception, map, servo, tune)");
+                     "' (known: engine, perception, map, servo, navigation, tune)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

@@ -38,6 +38,8 @@ commands:
                             gain tuning of the moments controller by model-assisted CMA-ES, cost of
                             eq. 5.24 over the scenario's tuning starts; progress on stderr, state
                             written after every generation (docs/cli.md)
+  bench navigation [--parts LIST] [--seed S] [--starts N] [--json OUT] [--check]
+                            visual navigation and missions: docking, homing, obstacles, doors, cycle
   bench tune [--json OUT] [--check] [--budget N]
                             hand-tuned vs tuned gains, plain vs model-assisted CMA-ES
   plugins                   list the hardware plugins found

@@ -131,6 +131,42 @@ class TestEngine : public QObject {
     QVERIFY(!eng.telemetry()->emergencyStop);
   }
 
+  void autonomousMotionYieldsToTeleopAndLapses() {
+    // A controller's AutonomousMotion drives the base; the operator's teleop overrides it while
+    // held; it lapses after the dead-man; an e-stop zeroes it and held commands do not restart.
+    Rig rig(lockStep(4.0));
+    auto& eng = *rig.engine;
+    eng.addTask("controller", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle < 60 || (c.cycle >= 90 && c.cycle < 110))
+        eng.post(engine::AutonomousMotion{{0.3, 0.1}, false, 0, 0, "mission: homing"});
+      if (c.cycle >= 20 && c.cycle < 30) eng.post(engine::TeleopTwist{{-0.1, 0.0}});
+      if (c.cycle == 100) eng.emergencyStop();
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    const double period = hardware::toSeconds(eng.config().period);
+    const int deadManCycles =
+        static_cast<int>(std::ceil(hardware::toSeconds(eng.config().deadManTimeout) / period));
+    int autonomous = 0, teleop = 0;
+    for (const auto& e : rig.base->entries()) {
+      const int cycle = static_cast<int>(std::lround(hardware::toSeconds(e.t) / period));
+      if (cycle >= 2 && cycle < 20) {
+        QCOMPARE(e.cmd.v, 0.3);
+        ++autonomous;
+      }
+      if (cycle >= 21 && cycle < 30) {
+        QCOMPARE(e.cmd.v, -0.1);  // the operator overrides
+        ++teleop;
+      }
+      if (cycle >= 30 + deadManCycles + 1 && cycle < 60) QCOMPARE(e.cmd.v, 0.3);
+      if (cycle >= 61 + deadManCycles && cycle < 90) QCOMPARE(e.cmd.v, 0.0);  // lapsed
+      if (cycle >= 100) QCOMPARE(e.cmd.v, 0.0);  // e-stop, still posted commands ignored
+    }
+    QVERIFY(autonomous >= 15);
+    QVERIFY(teleop >= 8);
+    QVERIFY(!eng.telemetry()->autonomyActive);
+  }
+
   void taskSafeStopLatchesUntilResume() {
     // A task that finds a sensor fault posts SafeStop: the base gets zero from that very cycle
     // on, telemetry names the reason, held keys do not restart it, and only Resume clears it.

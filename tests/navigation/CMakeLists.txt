@@ -9,3 +9,5 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_localization_render SOURCES test_localization_render.cpp
     LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 600)
 endif()
+visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigation
+  LABELS navigation TIMEOUT 30)

@@ -55,6 +55,8 @@ struct Engine::State {
   std::optional<Time> teleopTime;
   PanTiltRates panTiltRates;
   std::optional<Time> panTiltTime;
+  AutonomousMotion autonomous;
+  std::optional<Time> autonomousTime;
   geometry::Twist2D commanded;
   double commandedPan = 0, commandedTilt = 0;
   bool estop = false, safeStop = false;
@@ -226,6 +228,10 @@ void Engine::handleCommands(Time now) {
       if (s.estop || s.safeStop) continue;
       s.panTiltRates = *p;
       s.panTiltTime = now;
+    } else if (auto* m = std::get_if<AutonomousMotion>(&c)) {
+      if (s.estop || s.safeStop) continue;
+      s.autonomous = std::move(*m);
+      s.autonomousTime = now;
     } else if (std::holds_alternative<Resume>(c)) {
       guards_->clearFaults();  // a device still blocked in a call stays faulted
       s.watchdog->resume();
@@ -234,6 +240,7 @@ void Engine::handleCommands(Time now) {
       s.estop = false;
       s.teleopTime.reset();
       s.panTiltTime.reset();
+      s.autonomousTime.reset();
       if (fault.empty()) {
         s.safeStop = false;
         s.stopReason.clear();
@@ -245,6 +252,7 @@ void Engine::handleCommands(Time now) {
       latchFault(f->reason);
       s.teleopTime.reset();  // resuming needs fresh input
       s.panTiltTime.reset();
+      s.autonomousTime.reset();
     } else if (std::holds_alternative<Shutdown>(c)) {
       s.shutdown = true;
     }
@@ -325,11 +333,20 @@ void Engine::grabCameras(Time now) {
 void Engine::actuate(Time now) {
   auto& s = *state_;
   const bool stopped = s.estop || s.safeStop;
+  const auto live = [&](const std::optional<Time>& t) {
+    return !stopped && t && now - *t <= config_.deadManTimeout;
+  };
+  // The operator's teleop overrides an autonomous controller while it is within its dead-man.
   geometry::Twist2D twist;
-  if (!stopped && s.teleopTime && now - *s.teleopTime <= config_.deadManTimeout) twist = s.teleop;
+  if (live(s.teleopTime))
+    twist = s.teleop;
+  else if (live(s.autonomousTime))
+    twist = s.autonomous.twist;
   PanTiltRates rates;
-  if (!stopped && s.panTiltTime && now - *s.panTiltTime <= config_.deadManTimeout)
+  if (live(s.panTiltTime))
     rates = s.panTiltRates;
+  else if (live(s.autonomousTime) && s.autonomous.drivesPanTilt)
+    rates = {s.autonomous.pan, s.autonomous.tilt};
   const double dt = hardware::toSeconds(s.lastActuation ? now - *s.lastActuation : config_.period);
   s.lastActuation = now;
 
@@ -392,6 +409,9 @@ void Engine::publish(Time now, double cycleMs) {
   t->safeStop = s.safeStop;
   t->stopReason = s.stopReason;
   t->teleopActive = s.teleopTime && now - *s.teleopTime <= config_.deadManTimeout;
+  t->autonomyActive = !t->teleopActive && !s.estop && !s.safeStop && s.autonomousTime &&
+                      now - *s.autonomousTime <= config_.deadManTimeout;
+  if (t->autonomyActive) t->autonomySource = s.autonomous.source;
   auto status = [](const DeviceGuard& g) {
     DeviceStatus d;
     d.name = g.device();

@@ -20,6 +20,17 @@ struct PanTiltRates {
   double tilt = 0.0;
 };
 
+/// Command of an autonomous controller (a mission's behaviour arbiter, a homing or servo task):
+/// base twist and optionally pan-tilt rates, with the same dead-man as teleoperation (it lapses
+/// after EngineConfig::deadManTimeout without a new one). The operator's teleoperation, while
+/// within its dead-man, takes precedence over it. Passes the same safety stage.
+struct AutonomousMotion {
+  geometry::Twist2D twist;
+  bool drivesPanTilt = false;  ///< pan/tilt below are commanded (else the pan-tilt is left alone)
+  double pan = 0.0, tilt = 0.0;
+  std::string source;  ///< who commands, for telemetry ("mission: obstacle avoidance")
+};
+
 /// Explicit operator action that clears a latched emergency stop or safe stop. Device faults
 /// are cleared too, except for a device still blocked inside a call: then the stop stays
 /// latched with "cannot resume: ...".
@@ -35,6 +46,7 @@ struct SafeStop {
 /// Ends the engine loop after the current cycle; actuators are commanded to zero first.
 struct Shutdown {};
 
-using Command = std::variant<TeleopTwist, PanTiltRates, Resume, SafeStop, Shutdown>;
+using Command =
+    std::variant<TeleopTwist, PanTiltRates, AutonomousMotion, Resume, SafeStop, Shutdown>;
 
 }  // namespace visnav::engine

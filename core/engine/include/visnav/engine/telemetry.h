@@ -41,6 +41,9 @@ struct Telemetry {
   bool safeStop = false;       ///< latched stop after a fault
   std::string stopReason;
   bool teleopActive = false;   ///< a teleop command is within its dead-man timeout
+  /// An AutonomousMotion command is within its dead-man and drives (teleop is not overriding).
+  bool autonomyActive = false;
+  std::string autonomySource;  ///< its source while autonomyActive
   std::vector<DeviceStatus> devices;
   std::vector<NamedFrame> frames;  ///< newest frame of each camera
   std::uint64_t framesRendered = 0;
