@@ -11,3 +11,5 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
 endif()
 visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigation
   LABELS navigation TIMEOUT 30)
+visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_appcommon
+  LABELS navigation engine TIMEOUT 30)
