@@ -26,6 +26,7 @@
 #include "servo_panel.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
+#include "map_document.h"
 #include "teach_panel.h"
 #include "teleop_panel.h"
 #include "themed_icon.h"
@@ -210,6 +211,11 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   sceneDock->raise();
   connect(map_, &MapPanel::message, status_, &QStatusBar::showMessage);
   if (!info_.databasePath.isEmpty()) map_->openDatabase(info_.databasePath);
+  if (teach_)  // a taught waypoint appears in the map view at once, on the map being taught
+    connect(teach_, &TeachPanel::waypointCaptured, map_, [this](qint64 mapId, qint64) {
+      map_->reloadMap();
+      if (map_->document().mapId() != mapId) map_->openMap(mapId);
+    });
   connect(&bridge_, &EngineBridge::telemetryUpdated, map_, &MapPanel::showTelemetry);
 
   connect(&bridge_, &EngineBridge::telemetryUpdated, scene_, &SceneView3D::showTelemetry);

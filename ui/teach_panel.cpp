@@ -394,6 +394,7 @@ void TeachPanel::showTelemetry(const TelemetryPtr& t) {
     else
       outcomeText_ = tr("Not captured: %1").arg(QString::fromStdString(o.error));
     reloadWaypoints();
+    if (o.ok) emit waypointCaptured(s->mapId, o.nodeId);
   }
   if (s->capturesPending > 0) {
     result_->setStyleSheet({});

@@ -64,6 +64,10 @@ class TeachPanel : public QWidget {
   /// The button / key C: capture now, or ask for confirmation first when the view is weak.
   void requestCapture();
 
+ signals:
+  /// A waypoint was committed to the database (the map view reloads to show it).
+  void waypointCaptured(qint64 mapId, qint64 nodeId);
+
  private:
   QWidget* buildMapBox();
   QWidget* buildCaptureBox();

@@ -2,7 +2,9 @@
 // start teaching, drive with the keys and capture three waypoints by pressing C; the rows
 // (nodes, views with features, edges with the default and an edited type) are checked in the
 // database. C typed into the name field is text, not a capture; a weak waypoint takes a second
-// press. With VISNAV_TEACH_SCREENSHOT=FILE the window is saved after teaching (docs/screenshots).
+// press. The map view shows the taught waypoints at once; one is renamed there and the edit
+// undone, rows checked (issue 6's GUI acceptance). With VISNAV_TEACH_SCREENSHOT=FILE the window is
+// saved after teaching (docs/screenshots).
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -15,6 +17,9 @@
 
 #include "engine_bridge.h"
 #include "main_window.h"
+#include "map_document.h"
+#include "map_panel.h"
+#include "map_view.h"
 #include "session.h"
 #include "teach_panel.h"
 #include "visnav/store/map_repository.h"
@@ -48,9 +53,12 @@ class TestTeachUi : public QObject {
     QVERIFY(at >= 0);
     box->setCurrentIndex(at);
   }
-  void driveForward(int ms) {
+  /// Hold the Up key until odometry has advanced `metres` (a loaded machine runs the wall-clock
+  /// engine slower, so a fixed key time would not say how far it drove).
+  void driveForward(double metres) {
+    const double z0 = bridge_->snapshot()->odometry.pose.z;
     QTest::keyPress(window_.get(), Qt::Key_Up);
-    QTest::qWait(ms);
+    QTRY_VERIFY_WITH_TIMEOUT(bridge_->snapshot()->odometry.pose.z - z0 > metres, 15000);
     QTest::keyRelease(window_.get(), Qt::Key_Up);
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(bridge_->snapshot()->groundTruth->twist.v) < 1e-3, 3000);
   }
@@ -122,7 +130,7 @@ class TestTeachUi : public QObject {
                           {NodeType::Door, "lab door", -1},
                           {NodeType::Room, "lab", int(EdgeType::OpenSpace)}};
     for (int i = 0; i < 3; ++i) {
-      if (i > 0) driveForward(800);
+      if (i > 0) driveForward(0.3);
       selectData(p->nodeTypeBox(), int(steps[i].type));
       selectData(p->edgeTypeBox(), steps[i].edge);
       p->nameEdit()->setText(steps[i].name);
@@ -165,6 +173,47 @@ class TestTeachUi : public QObject {
       bridge_->setTeachThresholds({});  // the default verdict: E_v of the corridor view is low
       QTRY_VERIFY_WITH_TIMEOUT(p->warningLabel()->text().contains("Weak waypoint"), 20000);
       QVERIFY(window_->grab().save(QString::fromLocal8Bit(shot), "PNG"));
+    }
+  }
+
+  void editAndUndoTaughtWaypoint() {
+    // The issue's GUI acceptance continued: the three waypoints just taught by key presses are
+    // in the map view without a manual reload; one is renamed there, the edit undone, and the
+    // rows checked after each step.
+    auto* map = window_->mapPanel();
+    const std::int64_t mapId = panel()->teachingMap();
+    QTRY_COMPARE_WITH_TIMEOUT(map->document().mapId(), mapId, 5000);
+    QCOMPARE(map->document().graph().nodes.size(), std::size_t(3));
+    auto db = store::Database::open(db_, store::OpenMode::MustExist);
+    const auto before = store::MapRepository(db).graph(mapId);
+    const auto door = before.nodes[1].id;
+    QCOMPARE(QString::fromStdString(before.nodes[1].name), QString("lab door"));
+    auto nameOf = [&] {
+      auto d = store::Database::open(db_, store::OpenMode::MustExist);
+      for (const auto& n : store::MapRepository(d).nodes(mapId))
+        if (n.id == door) return QString::fromStdString(n.name);
+      return QString();
+    };
+    map->view()->selectNode(door);
+    QCOMPARE(map->nameEdit()->text(), QString("lab door"));
+    map->nameEdit()->setFocus();
+    map->nameEdit()->setText("lab door A");  // typed Space would latch the e-stop, by design
+    QTest::keyClick(map->nameEdit(), Qt::Key_Return);
+    QCOMPARE(nameOf(), QString("lab door A"));  // persisted at once
+    QVERIFY(map->undoAction()->isEnabled());
+    map->undoAction()->trigger();
+    QCOMPARE(nameOf(), QString("lab door"));
+    map->redoAction()->trigger();
+    QCOMPARE(nameOf(), QString("lab door A"));
+    map->undoAction()->trigger();
+    QCOMPARE(nameOf(), QString("lab door"));
+    // Nothing else changed: same nodes, edges and types as taught.
+    const auto after = store::MapRepository(db).graph(mapId);
+    QCOMPARE(after.nodes.size(), before.nodes.size());
+    QCOMPARE(after.edges.size(), before.edges.size());
+    for (std::size_t i = 0; i < after.nodes.size(); ++i) {
+      QCOMPARE(after.nodes[i].name, before.nodes[i].name);
+      QCOMPARE(after.nodes[i].type, before.nodes[i].type);
     }
   }
 
