@@ -34,6 +34,8 @@ add_library(visnav_ui STATIC
   servo_session.cpp
   servo_worker.h
   shortcut_sheet.cpp
+  gamepad_input.cpp
+  gamepad_teleop.cpp
   teach_panel.cpp
   teleop_panel.cpp
   themed_icon.cpp
@@ -45,5 +47,8 @@ target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
 # The servo panel: Qt Charts plots, the servo scenario files, Perception's features and selection.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 target_link_libraries(visnav_ui PUBLIC Qt6::Charts visnav_servo_scenario visnav::vision)
+# Gamepad teleoperation: SDL2's game-controller API (Qt 6 has no gamepad module).
+find_package(SDL2 REQUIRED)
+target_link_libraries(visnav_ui PRIVATE SDL2::SDL2)
 target_compile_options(visnav_ui PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(visnav_ui PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")

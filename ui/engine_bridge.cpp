@@ -1,5 +1,7 @@
 #include "engine_bridge.h"
 
+#include <algorithm>
+
 namespace visnav::ui {
 
 EngineBridge::EngineBridge(std::unique_ptr<engine::Engine> engine, QObject* parent)
@@ -38,11 +40,17 @@ void EngineBridge::pollTelemetry() {
 }
 
 geometry::Twist2D EngineBridge::heldTwist() const {
-  if (twists_[static_cast<int>(TwistSource::Joystick)])
-    return *twists_[static_cast<int>(TwistSource::Joystick)];
-  if (twists_[static_cast<int>(TwistSource::Keyboard)])
-    return *twists_[static_cast<int>(TwistSource::Keyboard)];
+  for (const auto source : {TwistSource::Joystick, TwistSource::Gamepad, TwistSource::Keyboard})
+    if (const auto& t = twists_[static_cast<int>(source)]) return *t;
   return {};
+}
+
+bool EngineBridge::anyTwist() const {
+  return std::any_of(twists_.begin(), twists_.end(), [](const auto& t) { return t.has_value(); });
+}
+
+bool EngineBridge::anyRates() const {
+  return std::any_of(rates_.begin(), rates_.end(), [](const auto& r) { return r.has_value(); });
 }
 
 void EngineBridge::holdTwist(TwistSource source, geometry::Twist2D twist) {
@@ -74,23 +82,21 @@ void EngineBridge::releasePanTilt(PanTiltSource source) {
 }
 
 void EngineBridge::sendHeld() {
-  const bool anyTwist = twists_[0] || twists_[1];
-  if (anyTwist) {
+  if (anyTwist()) {
     engine_->post(engine::TeleopTwist{heldTwist()});
     twistWasSent_ = true;
   }
-  const auto& keys = rates_[static_cast<int>(PanTiltSource::Keyboard)];
-  const auto& slider = rates_[static_cast<int>(PanTiltSource::Slider)];
-  if (keys || slider) {
-    const PanTiltRatesHeld r = keys ? *keys : *slider;
-    engine_->post(engine::PanTiltRates{r.pan, r.tilt});
-    ratesWereSent_ = true;
-  }
+  for (const auto source : {PanTiltSource::Keyboard, PanTiltSource::Gamepad, PanTiltSource::Slider})
+    if (const auto& r = rates_[static_cast<int>(source)]) {
+      engine_->post(engine::PanTiltRates{r->pan, r->tilt});
+      ratesWereSent_ = true;
+      break;
+    }
 }
 
 void EngineBridge::updateResendTimer(bool sendZeroWhenIdle) {
-  const bool anyTwist = twists_[0] || twists_[1];
-  const bool anyRates = rates_[0] || rates_[1];
+  const bool anyTwist = this->anyTwist();
+  const bool anyRates = this->anyRates();
   if (sendZeroWhenIdle) {
     if (!anyTwist && twistWasSent_) {
       engine_->post(engine::TeleopTwist{});  // stop now rather than at the dead-man timeout

@@ -25,10 +25,10 @@ class PerceptionControl;
 
 namespace visnav::ui {
 
-/// Who holds a base twist. While both are held, the joystick wins.
-enum class TwistSource { Keyboard = 0, Joystick = 1 };
-/// Who holds pan-tilt rates. While both are held, the keys win.
-enum class PanTiltSource { Slider = 0, Keyboard = 1 };
+/// Who holds a base twist. While several are held: joystick, then gamepad, then keys.
+enum class TwistSource { Keyboard = 0, Joystick = 1, Gamepad = 2 };
+/// Who holds pan-tilt rates. While several are held: keys, then gamepad, then the sliders.
+enum class PanTiltSource { Slider = 0, Keyboard = 1, Gamepad = 2 };
 
 struct PanTiltRatesHeld {
   double pan = 0.0, tilt = 0.0;  ///< rad/s
@@ -106,8 +106,10 @@ class EngineBridge : public QObject {
   std::shared_ptr<teach::TeachSession> teach_;
   QTimer poll_, resend_;
   TelemetryPtr latest_;
-  std::array<std::optional<geometry::Twist2D>, 2> twists_;
-  std::array<std::optional<PanTiltRatesHeld>, 2> rates_;
+  std::array<std::optional<geometry::Twist2D>, 3> twists_;
+  std::array<std::optional<PanTiltRatesHeld>, 3> rates_;
+  bool anyTwist() const;
+  bool anyRates() const;
   bool twistWasSent_ = false, ratesWereSent_ = false;
   bool stopped_ = false, awaitingStop_ = false;
 };

@@ -18,6 +18,9 @@
 #include "camera_panel.h"
 #include "engine_bridge.h"
 #include "estop_banner.h"
+#include "gamepad_input.h"
+#include "gamepad_teleop.h"
+#include "map_document.h"
 #include "map_panel.h"
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
@@ -26,7 +29,6 @@
 #include "servo_panel.h"
 #include "shortcut_sheet.h"
 #include "status_colours.h"
-#include "map_document.h"
 #include "teach_panel.h"
 #include "teleop_panel.h"
 #include "themed_icon.h"
@@ -307,13 +309,27 @@ void MainWindow::wireInput() {
   connect(go, &PanTiltGoto::released, &bridge_,
           [this] { bridge_.releasePanTilt(PanTiltSource::Slider); });
 
+  gamepad_ = new GamepadInput(this);
+  gamepadTeleop_ = new GamepadTeleop(bridge_, this);
+  gamepadTeleop_->setLimits(teleop_->limits());
+  connect(gamepad_, &GamepadInput::stateChanged, gamepadTeleop_, &GamepadTeleop::apply);
+  connect(gamepadTeleop_, &GamepadTeleop::commandChanged, teleop_, &TeleopPanel::showGamepad);
+  connect(gamepad_, &GamepadInput::connectionChanged, this, [this](const QString& name) {
+    status_->showMessage(name.isEmpty() ? tr("Gamepad disconnected")
+                                        : tr("Gamepad connected: %1 (hold LB to drive)").arg(name),
+                         5000);
+  });
+  if (!gamepad_->available()) teleop_->gamepadLabel()->setText(gamepad_->error());
+
   connect(teleop_, &TeleopPanel::limitsChanged, this, [this](TeleopLimits l) {
     keys_.setLimits(l);
+    gamepadTeleop_->setLimits(l);
     settings_.setValue(kMaxVKey, l.maxV);
     settings_.setValue(kMaxOmegaKey, l.maxOmega / TeleopLimits::kDegree);
   });
   connect(&bridge_, &EngineBridge::heldInputDropped, this, [this, joystick, go] {
     keys_.releaseAll();
+    gamepadTeleop_->dropHeld();
     joystick->recentre();
     go->cancel();
   });

@@ -33,6 +33,8 @@ class EngineBridge;
 class EStopBanner;
 class MapPanel;
 class OperatorKeyFilter;
+class GamepadInput;
+class GamepadTeleop;
 class OperatorStatusBar;
 class PerceptionPanel;
 class SceneView3D;
@@ -112,7 +114,15 @@ class MainWindow : public QMainWindow {
   QSettings& settings_;
   WindowLayoutStore layoutStore_;
   KeyboardTeleop keys_;
+
+ public:
+  GamepadInput* gamepad() const { return gamepad_; }
+  GamepadTeleop* gamepadTeleop() const { return gamepadTeleop_; }
+
+ private:
   std::unique_ptr<OperatorKeyFilter> keyFilter_;
+  GamepadInput* gamepad_ = nullptr;  ///< SDL2 game controller, polled on the UI thread
+  GamepadTeleop* gamepadTeleop_ = nullptr;
   std::vector<Panel> panels_;
   QMenu* viewMenu_ = nullptr;
   QToolBar *operatorBar_ = nullptr, *bannerBar_ = nullptr;

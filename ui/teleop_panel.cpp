@@ -63,6 +63,14 @@ QWidget* TeleopPanel::buildSpeedBox() {
   form->addRow(tr("ω max"), maxOmega_);
   form->addRow(tr("Commanded"), commanded_);
   form->addRow(tr("Teleop"), teleopState_);
+  gamepad_ = new QLabel(tr("none connected"), box);
+  gamepad_->setObjectName("gamepadState");
+  gamepad_->setTextFormat(Qt::PlainText);
+  gamepad_->setWordWrap(true);
+  gamepad_->setToolTip(
+      tr("Hold LB (dead-man) and use the left stick to drive, the right stick "
+         "for pan-tilt; RB for full speed; B latches the emergency stop."));
+  form->addRow(tr("Gamepad"), gamepad_);
   auto changed = [this] { emitLimits(); };
   connect(maxV_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(maxOmega_, &QDoubleSpinBox::valueChanged, this, changed);
@@ -139,6 +147,20 @@ void TeleopPanel::setLimits(const TeleopLimits& limits) {
 void TeleopPanel::emitLimits() {
   joystick_->setLimits(limits());
   emit limitsChanged(limits());
+}
+
+void TeleopPanel::showGamepad(const hardware::GamepadCommand& c, const QString& name) {
+  if (!c.connected)
+    gamepad_->setText(tr("none connected"));
+  else if (c.emergencyStop)
+    gamepad_->setText(tr("%1: e-stop pressed").arg(name));
+  else if (c.deadMan)
+    gamepad_->setText(tr("%1: driving, v %2 m/s  ω %3 °/s")
+                          .arg(name)
+                          .arg(c.twist.v, 0, 'f', 2)
+                          .arg(c.twist.omega / kDeg, 0, 'f', 0));
+  else
+    gamepad_->setText(tr("%1: hold LB to drive").arg(name));
 }
 
 void TeleopPanel::showTelemetry(const TelemetryPtr& t) {

@@ -10,6 +10,7 @@
 #include "pan_tilt_goto.h"
 #include "telemetry_ptr.h"
 #include "teleop_limits.h"
+#include "visnav/hardware/gamepad_mapping.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -28,11 +29,14 @@ class TeleopPanel : public QWidget {
   QDoubleSpinBox* maxOmegaBox() const { return maxOmega_; }
   QSlider* panSlider() const { return pan_; }
   QSlider* tiltSlider() const { return tilt_; }
+  QLabel* gamepadLabel() const { return gamepad_; }
   TeleopLimits limits() const;
   void setLimits(const TeleopLimits& limits);
 
  public slots:
   void showTelemetry(const visnav::ui::TelemetryPtr& telemetry);
+  /// The gamepad readout: connected or not, dead-man, what it commands.
+  void showGamepad(const visnav::hardware::GamepadCommand& command, const QString& padName);
 
  signals:
   void limitsChanged(visnav::ui::TeleopLimits limits);
@@ -45,7 +49,7 @@ class TeleopPanel : public QWidget {
   JoystickWidget* joystick_;
   PanTiltGoto* goto_;
   QDoubleSpinBox *maxV_ = nullptr, *maxOmega_ = nullptr;
-  QLabel *commanded_ = nullptr, *teleopState_ = nullptr;
+  QLabel *commanded_ = nullptr, *teleopState_ = nullptr, *gamepad_ = nullptr;
   QSlider *pan_ = nullptr, *tilt_ = nullptr;
   QLabel *panValue_ = nullptr, *tiltValue_ = nullptr;
 };

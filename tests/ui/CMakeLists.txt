@@ -18,3 +18,9 @@ add_dependencies(test_teach_ui visnav-plugin-sim-osg)
 # reference view into a temporary map database and servoing to it (rendered poster).
 visnav_qtest(test_servo_panel SOURCES test_servo_panel.cpp
   LIBS visnav_ui visnav_osg_render Qt6::Widgets LABELS ui servo TIMEOUT 180)
+
+# Gamepad teleoperation on an SDL virtual game controller (no hardware): dead-man, e-stop,
+# no restart after a resume while held, unplugged mid-drive.
+find_package(SDL2 REQUIRED)
+visnav_qtest(test_gamepad SOURCES test_gamepad.cpp LIBS visnav_ui SDL2::SDL2 LABELS ui hardware
+             TIMEOUT 60)
