@@ -64,6 +64,7 @@ struct Engine::State {
   bool shutdown = false;
   RateSchedule sensors, tasks;
   TaskProducts products;
+  hardware::SensorHistory history;
   CycleStatistics cycleMs, periodErrorMs, periodMs;
   std::optional<Time> lastStart;
   std::deque<Time> recentStarts;
@@ -107,8 +108,13 @@ Engine::~Engine() {
 void Engine::addTask(std::string name, Duration period,
                      std::function<void(const CycleContext&)> task) {
   state_->tasks.add(std::move(name), period, [this, task = std::move(task)](Time now) {
-    const CycleContext ctx{
-        now, state_->cycle, state_->odometry, state_->panTilt, state_->frames, state_->products};
+    const CycleContext ctx{now,
+                           state_->cycle,
+                           state_->odometry,
+                           state_->panTilt,
+                           state_->frames,
+                           state_->products,
+                           &state_->history};
     task(ctx);
   });
 }
@@ -281,7 +287,10 @@ void Engine::readDevices(Time now) {
         guards_->base->fault(*jump);
         odo.reset();
       }
-    if (odo) s.odometry = *odo;
+    if (odo) {
+      s.odometry = *odo;
+      s.history.add(*odo);
+    }
   }
   if (auto pt = devices_.panTilt; pt && !guards_->panTilt->faulted()) {
     auto st =
@@ -290,7 +299,10 @@ void Engine::readDevices(Time now) {
       guards_->panTilt->fault("read returned a non-finite pan or tilt");
       st.reset();
     }
-    if (st) s.panTilt = *st;
+    if (st) {
+      s.panTilt = *st;
+      s.history.add(*st);
+    }
   }
   const std::string fault = guards_->firstFault();
   if (!fault.empty()) latchFault(fault);

@@ -194,6 +194,7 @@ std::shared_ptr<const MotionProducts> PerceptionPipeline::trackMotion(const Perc
     requireImage(("camera '" + omniName_ + "'").c_str(), in.omni.image,
                  {omniModel_.size, omniModel_.size});
     m.lastOmniTime = in.omni.time;
+    const double omniYaw = in.omni.robotYaw.value_or(in.robotYaw);  // at the image's time
     auto t0 = std::chrono::steady_clock::now();
     const auto images = m.views.reconstruct(in.omni.image);
     out->frontal = images.frontal;
@@ -207,11 +208,11 @@ std::shared_ptr<const MotionProducts> PerceptionPipeline::trackMotion(const Perc
     const double t = in.omni.time;
     // eq. A.3-A.4: each view's flow purged with the robot's yaw change from odometry.
     out->frontalFlow = m.frontal.push(
-        out->frontal, t, omniViewOrientation(in.robotYaw, m.views.frontal().oRv()), out->frontalK);
-    out->leftFlow = m.left.push(out->left, t,
-                                omniViewOrientation(in.robotYaw, m.views.left().oRv()), out->leftK);
-    out->rightFlow = m.right.push(
-        out->right, t, omniViewOrientation(in.robotYaw, m.views.right().oRv()), out->rightK);
+        out->frontal, t, omniViewOrientation(omniYaw, m.views.frontal().oRv()), out->frontalK);
+    out->leftFlow =
+        m.left.push(out->left, t, omniViewOrientation(omniYaw, m.views.left().oRv()), out->leftK);
+    out->rightFlow = m.right.push(out->right, t,
+                                  omniViewOrientation(omniYaw, m.views.right().oRv()), out->rightK);
     out->flowMs = msSince(t0);
     t0 = std::chrono::steady_clock::now();
     out->ttc = m.grid.compute(out->frontalFlow, out->frontalK);  // eq. 3.2, 3.3, 3.5, 3.6
@@ -225,8 +226,11 @@ std::shared_ptr<const MotionProducts> PerceptionPipeline::trackMotion(const Perc
                  {panTiltK_.width, panTiltK_.height});
     m.lastPanTiltTime = in.panTilt.time;
     const auto t0 = std::chrono::steady_clock::now();
-    out->panTiltFlow = m.panTilt.push(in.panTilt.image, in.panTilt.time,
-                                      panTiltOrientation(in.robotYaw, in.pan, in.tilt), panTiltK_);
+    out->panTiltFlow = m.panTilt.push(
+        in.panTilt.image, in.panTilt.time,
+        panTiltOrientation(in.panTilt.robotYaw.value_or(in.robotYaw),
+                           in.panTilt.pan.value_or(in.pan), in.panTilt.tilt.value_or(in.tilt)),
+        panTiltK_);
     out->panTiltFlowMs = msSince(t0);
     out->panTilt = true;
   }

@@ -16,6 +16,7 @@
 #include "visnav/engine/command_queue.h"
 #include "visnav/engine/device_set.h"
 #include "visnav/engine/telemetry.h"
+#include "visnav/hardware/sensor_history.h"
 
 namespace visnav::engine {
 
@@ -59,6 +60,9 @@ struct CycleContext {
   /// Outputs of the tasks so far (this and earlier cycles); a task put()s its own here and it
   /// reaches telemetry at the end of the cycle.
   TaskProducts& products;
+  /// The last two seconds of odometry and pan-tilt samples: the state at a frame's own stamp
+  /// (history->odometryAt(frame.stamp)); null outside the engine (tests may leave it out).
+  const hardware::SensorHistory* history = nullptr;
 };
 
 struct EngineReport {

@@ -53,6 +53,9 @@ struct CameraImage {
   cv::Mat image;      ///< CV_8UC1 or CV_8UC3 BGR; empty = no image from this camera this time
   double time = 0.0;  ///< acquisition time, s (must increase for the flow)
   std::uint64_t sequence = 0;  ///< the camera's frame number
+  /// Robot yaw and pan-tilt joints at this image's own time (odometry interpolated to the
+  /// image stamp, hardware::SensorHistory); unset: PerceptionInput's values.
+  std::optional<double> robotYaw, pan, tilt;
 };
 
 struct PerceptionInput {
