@@ -7,6 +7,10 @@ add_library(visnav_servo_scenario STATIC servo_bench_scenario.cpp)
 target_include_directories(visnav_servo_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_servo_scenario PUBLIC visnav::servo visnav::sim
                       nlohmann_json::nlohmann_json)
+# One visual-homing run on the projected-feature simulator (tests/navigation and the bench).
+add_library(visnav_homing_episode STATIC homing_episode.cpp)
+target_include_directories(visnav_homing_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visnav_homing_episode PUBLIC visnav::navigation visnav::sim)
 add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_bench.cpp
             perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp
             tune_problem.cpp tune_bench.cpp servo_bench_rendered.cpp navigation_bench.cpp)

@@ -13,3 +13,7 @@ visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigati
   LABELS navigation TIMEOUT 30)
 visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_appcommon
   LABELS navigation engine TIMEOUT 30)
+# Visual homing (thesis sec. 4.2-4.4) on the projected-feature simulator: virtual camera plane,
+# gaze control, controllers (b) and (c), reference-view switch. A few seconds.
+visnav_qtest(test_homing SOURCES test_homing.cpp LIBS visnav_homing_episode
+  LABELS navigation TIMEOUT 60)

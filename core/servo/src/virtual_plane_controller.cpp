@@ -87,6 +87,9 @@ VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
       bestVisible = visible;
       out.rotation = toEigen(rs[std::size_t(c)]);
       out.normal = nc;
+      out.translation =
+          Eigen::Vector3d(ts[std::size_t(c)].at<double>(0), ts[std::size_t(c)].at<double>(1),
+                          ts[std::size_t(c)].at<double>(2));
     }
   }
 

@@ -39,7 +39,8 @@ struct HomingPair {
 
 /// Which virtual camera plane the pairs are on (sec. 4.2): the vertical plane looks along the
 /// robot's heading (x right, y down, optical axis = robot forward); the horizontal plane looks
-/// up (x right, y = robot backward, optical axis = up).
+/// up (x right, y = robot forward, optical axis = up). Both are fixed to the robot body at the
+/// pan-tilt point, whatever the pan and tilt.
 enum class VirtualPlaneKind { Vertical, Horizontal };
 
 struct HomingStepInput {
@@ -59,6 +60,16 @@ struct HomingCommand {
   /// The controller's image errors, for telemetry and plots (names in errorNames()).
   std::vector<double> errors;
 };
+
+/// Velocity limits of eq. 4.15.
+struct HomingLimits {
+  double vMax = 0.3;      ///< m/s
+  double omegaMax = 0.6;  ///< rad/s
+};
+
+/// eq. 4.15 with the thesis's "reduced in a proportional manner": v and omega scaled by the
+/// same factor so that both are within their limits (the curvature is kept). Non-finite -> 0.
+geometry::Twist2D saturate(const geometry::Twist2D& twist, const HomingLimits& limits);
 
 /// One homing controller. Stateful (convergence counters, filters): reset() before a new goal.
 class HomingControl {

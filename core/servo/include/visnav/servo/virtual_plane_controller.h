@@ -51,6 +51,9 @@ struct VirtualPlaneEstimate {
   int inliers = 0;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< cRr: X_cur = R X_ref + t
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< of the chosen decomposition
+  /// t / d of the chosen decomposition: the reference camera's origin in the current camera
+  /// frame, in units of the reference plane distance d (unreliable as t -> 0).
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   DofArray e{};
 };
 

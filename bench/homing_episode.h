@@ -1,0 +1,49 @@
+#pragma once
+// One visual-homing run on the projected-feature simulator (no rendering): a textured poster on
+// a wall, a differential-drive robot with a pinhole pan-tilt camera (docs/frames.md), the
+// reference view taken at the goal, the robot started at a lateral/longitudinal offset. The
+// VisualHoming behaviour sees only the features and the joints; the residual is measured here
+// against ground truth. Shared by tests/navigation and `visnav-cli bench navigation --parts
+// homing`.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "visnav/navigation/homing_controller.h"
+#include "visnav/navigation/visual_homing.h"
+
+namespace visnav::bench {
+
+struct HomingEpisodeSpec {
+  navigation::HomingController controller = navigation::HomingController::Polar;
+  std::uint64_t seed = 1;
+  double lateral = 0.5;         ///< m, start offset to the LEFT of the goal (negative: right)
+  double longitudinal = -3.0;   ///< m, start offset along the goal heading (negative: behind)
+  double heading = 0.0;         ///< rad, start heading relative to the goal's (+ left)
+  double pixelNoise = 0.3;      ///< px
+  double dt = 0.1;              ///< s (homing at 10 Hz)
+  double maxTime = 80.0;        ///< s of simulated time
+  bool virtualPlane = true;     ///< false: the negative control of sec. 4.2
+  bool regularised = true;      ///< moments controller only
+  double posterDistance = 1.3;  ///< m from the camera at the goal to the poster
+  int posterFeatures = 80;
+  bool trace = false;  ///< print every step to stderr (debugging)
+};
+
+struct HomingEpisodeResult {
+  bool done = false;               ///< the behaviour reported Done
+  double time = 0.0;               ///< s until Done (or maxTime)
+  double lateralError = 0.0;       ///< m, |robot - goal| across the goal heading
+  double longitudinalError = 0.0;  ///< m, along it
+  double headingErrorDeg = 0.0;
+  bool finite = true;              ///< every command was finite
+  int holds = 0;                   ///< steps with a zero twist because of too few features
+  double maxCentroidOffset = 0.0;  ///< max |offset| / size of the matched centroid in the image
+  std::string reason;              ///< the last reason
+  std::vector<double> omegaTail;   ///< omega of the last 50 steps, rad/s
+};
+
+HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec);
+
+}  // namespace visnav::bench

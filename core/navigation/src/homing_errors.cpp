@@ -1,0 +1,74 @@
+#include "visnav/navigation/homing_errors.h"
+
+#include <cmath>
+
+#include "visnav/geometry/robot_pose.h"
+#include "visnav/servo/virtual_plane_controller.h"
+
+namespace visnav::navigation {
+
+PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, VirtualPlaneKind plane,
+                                      const HomingErrorSettings& s) {
+  PlanarHomingErrors out;
+  servo::MatchedPairs mp;
+  for (const auto& p : pairs) {
+    mp.current.emplace_back(s.focal * p.xCur, s.focal * p.yCur);
+    mp.reference.emplace_back(s.focal * p.xRef, s.focal * p.yRef);
+    mp.currentSigma.push_back(p.sigmaCur);
+    mp.referenceSigma.push_back(p.sigmaRef);
+    mp.orientationChangeDeg.push_back(p.orientationChangeDeg);
+  }
+  geometry::CameraIntrinsics k;
+  k.fx = k.fy = s.focal;
+  k.cx = k.cy = 0.0;
+  servo::VirtualPlaneSettings vs;
+  vs.ransacThresholdPx = s.ransacThresholdPx;
+  // The features stand on a wall facing the reference view: ahead on the vertical plane, ahead
+  // (+y_V) on the horizontal one (OpenCV's n . X = d > 0).
+  vs.referenceNormal =
+      plane == VirtualPlaneKind::Vertical ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(0, 1, 0);
+  // Steps 1-3 of tables 4.2/4.3: homography, decomposition, back-rotation, centroids.
+  const auto e = servo::virtualPlaneErrors(mp, k, vs);
+  out.matches = e.matches;
+  out.inliers = e.inliers;
+  if (!e.valid) {
+    out.reason = e.reason;
+    return out;
+  }
+  const Eigen::Vector3d& t = e.translation;
+  double tForward = 0.0;
+  if (plane == VirtualPlaneKind::Vertical) {
+    // e_x ~ Delta x / z (current depth), e_z = 1 - z / z* ~ Delta z / z*: in units of z*,
+    // Delta x = e_x (1 - e_z). The yaw is about the camera's y (down): a left turn of the
+    // current view is theta_u.y < 0, so the turn back to the goal heading is +theta_u.y.
+    out.longitudinal = e.e[servo::kZ];
+    out.lateral = e.e[servo::kX] * (1.0 - e.e[servo::kZ]);
+    out.heading = e.e[servo::kBeta];
+    tForward = t.z();
+  } else {
+    // Horizontal plane (x right, y forward, z up): both translations scale with the constant
+    // feature height (eq. 4.2's k_i); the yaw is about z_V (up), + left.
+    out.lateral = e.e[servo::kX];
+    out.longitudinal = e.e[servo::kY];
+    out.heading = -e.e[servo::kGamma];
+    tForward = t.y();
+  }
+  out.translationNorm = std::hypot(t.x(), tForward);
+  if (out.translationNorm >= s.minTranslation) {
+    out.bearing = std::atan2(-t.x(), tForward);  // eq. 4.23, measured from the heading
+    out.bearingFromTranslation = true;
+  } else {
+    // The goal lies at -(lateral, longitudinal) in the goal frame; seen from the current
+    // heading, which is -heading left of the goal's.
+    out.bearing = geometry::wrapAngle(std::atan2(out.lateral, -out.longitudinal) + out.heading);
+  }
+  if (!std::isfinite(out.lateral) || !std::isfinite(out.longitudinal) ||
+      !std::isfinite(out.heading) || !std::isfinite(out.bearing)) {
+    out.reason = "non-finite homing error";
+    return out;
+  }
+  out.valid = true;
+  return out;
+}
+
+}  // namespace visnav::navigation
