@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kPanTiltHeight = 1.1, kPanTiltForward = 0.1;  // docs/frames.md
 
-Eigen::Isometry3d cameraPose(const geometry::RobotPose& r, double pan, double tilt) {
+}  // namespace
+
+Eigen::Isometry3d panTiltCameraPose(const geometry::RobotPose& r, double pan, double tilt) {
   Eigen::Isometry3d rMp = Eigen::Isometry3d::Identity();
   rMp.translate(Eigen::Vector3d(0, kPanTiltHeight, kPanTiltForward));
   rMp.rotate(Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitY()));
@@ -27,6 +29,8 @@ Eigen::Isometry3d cameraPose(const geometry::RobotPose& r, double pan, double ti
   pMc.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
   return geometry::toIsometry(r) * rMp * pMc;
 }
+
+namespace {
 
 std::unique_ptr<navigation::HomingControl> makeControl(const HomingEpisodeSpec& s) {
   if (s.controller == navigation::HomingController::Moments) {
@@ -52,7 +56,7 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
       sim::FeatureNoise{spec.pixelNoise, 1.0, 0.01}, spec.seed * 7919 + 1);
 
   const double refTilt = std::atan2(0.25, spec.posterDistance);
-  auto refView = camera.view(cameraPose(goal, 0.0, refTilt));
+  auto refView = camera.view(panTiltCameraPose(goal, 0.0, refTilt));
   auto refSet = std::make_shared<vision::FeatureSet>(refView.features);
 
   navigation::VisualHomingSettings hs;
@@ -66,7 +70,7 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
   geometry::RobotPose pose{goal.x + spec.lateral, goal.z + spec.longitudinal,
                            goal.theta + spec.heading};
   // The pan-tilt starts on the poster (the thesis takes the initial angle from the omni view).
-  const Eigen::Vector3d rel = wMo.translation() - cameraPose(pose, 0, 0).translation();
+  const Eigen::Vector3d rel = wMo.translation() - panTiltCameraPose(pose, 0, 0).translation();
   double pan = geometry::wrapAngle(std::atan2(rel.x(), rel.z()) - pose.theta);
   double tilt = std::atan2(rel.y(), std::hypot(rel.x(), rel.z()));
 
@@ -75,7 +79,7 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
   const int steps = int(spec.maxTime / spec.dt);
   for (int i = 0; i < steps; ++i) {
     const double t = i * spec.dt;
-    auto view = camera.view(cameraPose(pose, pan, tilt));
+    auto view = camera.view(panTiltCameraPose(pose, pan, tilt));
     auto fp = std::make_shared<vision::FeatureProducts>();
     fp->time = t;
     fp->features = view.features;

@@ -6,6 +6,7 @@
 // against ground truth. Shared by tests/navigation and `visnav-cli bench navigation --parts
 // homing`.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,5 +46,9 @@ struct HomingEpisodeResult {
 };
 
 HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec);
+
+/// wMc of the pan-tilt camera (docs/frames.md: wMr rMp(pan, tilt) pMc, the pan-tilt point at
+/// (0, 1.1, 0.1) m in R).
+Eigen::Isometry3d panTiltCameraPose(const geometry::RobotPose& wMr, double pan, double tilt);
 
 }  // namespace visnav::bench

@@ -17,3 +17,5 @@ visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_app
 # gaze control, controllers (b) and (c), reference-view switch. A few seconds.
 visnav_qtest(test_homing SOURCES test_homing.cpp LIBS visnav_homing_episode
   LABELS navigation TIMEOUT 60)
+visnav_qtest(test_homing_gaze SOURCES test_homing_gaze.cpp LIBS visnav_homing_episode
+  LABELS navigation TIMEOUT 60)

@@ -1,37 +1,195 @@
 // Visual homing on the projected-feature simulator (thesis sec. 4.4, fig. 4.9): from 50 cm
 // lateral and 3 m longitudinal offset to a residual <= 5 cm on both axes with controllers (b)
-// and (c); negative controls without the virtual camera plane and without regularisation.
+// and (c); negative controls without the virtual camera plane (raw image points while the
+// pan-tilt moves) and without the regularisation of table 4.2. Ground truth only here.
 
 #include <QtTest>
 #include <cmath>
+#include <limits>
 
 #include "homing_episode.h"
 #include "visnav/navigation/homing_moments_controller.h"
+#include "visnav/navigation/visual_homing.h"
+#include "visnav/vision/perception_pipeline.h"
 
 using namespace visnav;
 using namespace visnav::navigation;
+using visnav::bench::HomingEpisodeResult;
 using visnav::bench::HomingEpisodeSpec;
 using visnav::bench::runHomingEpisode;
+
+Q_DECLARE_METATYPE(visnav::navigation::HomingController)
+
+namespace {
+
+QString describe(const HomingEpisodeResult& r) {
+  return QString("done %1 after %2 s, lateral %3 m, longitudinal %4 m, heading %5 deg: %6")
+      .arg(r.done)
+      .arg(r.time)
+      .arg(r.lateralError)
+      .arg(r.longitudinalError)
+      .arg(r.headingErrorDeg)
+      .arg(QString::fromStdString(r.reason));
+}
+
+/// Sign changes of omega in the last steps of a run.
+int omegaFlips(const HomingEpisodeResult& r) {
+  int flips = 0;
+  for (std::size_t i = 1; i < r.omegaTail.size(); ++i)
+    if (r.omegaTail[i] * r.omegaTail[i - 1] < 0) ++flips;
+  return flips;
+}
+
+}  // namespace
 
 class TestHoming : public QObject {
   Q_OBJECT
  private slots:
-  void diagnostics();
+  void homingFromOffset_data();
+  void homingFromOffset();
+  void withoutVirtualPlaneMissesTheGoal_data();
+  void withoutVirtualPlaneMissesTheGoal();
+  void regularisationKeepsTheGoalFinite();
+  void literalBehavioursOscillate();
+  void holdsBelowMinimumFeatures();
 };
 
-void TestHoming::diagnostics() {
-  for (auto c : {HomingController::Polar, HomingController::Moments})
-    for (double lat : {0.5, -0.5}) {
-      HomingEpisodeSpec s;
-      s.controller = c;
-      s.lateral = lat;
-      s.trace =
-          qEnvironmentVariableIsSet("HOMING_TRACE") && c == HomingController::Polar && lat > 0;
-      const auto r = runHomingEpisode(s);
-      qInfo("%s lat %.1f: done %d t %.1f lat %.3f lon %.3f head %.2f holds %d centroid %.2f : %s",
-            std::string(homingControllerName(c)).c_str(), lat, r.done, r.time, r.lateralError,
-            r.longitudinalError, r.headingErrorDeg, r.holds, r.maxCentroidOffset, r.reason.c_str());
+void TestHoming::homingFromOffset_data() {
+  QTest::addColumn<HomingController>("controller");
+  QTest::addColumn<double>("lateral");
+  QTest::addColumn<double>("heading");
+  QTest::addColumn<int>("seed");
+  QTest::newRow("moments left") << HomingController::Moments << 0.5 << 0.0 << 1;
+  QTest::newRow("moments right, turned") << HomingController::Moments << -0.5 << 0.08 << 2;
+  QTest::newRow("polar left") << HomingController::Polar << 0.5 << 0.0 << 1;
+  QTest::newRow("polar right, turned") << HomingController::Polar << -0.5 << 0.08 << 2;
+}
+
+void TestHoming::homingFromOffset() {
+  QFETCH(HomingController, controller);
+  QFETCH(double, lateral);
+  QFETCH(double, heading);
+  QFETCH(int, seed);
+  HomingEpisodeSpec s;
+  s.controller = controller;
+  s.seed = std::uint64_t(seed);
+  s.lateral = lateral;
+  s.longitudinal = -3.0;
+  s.heading = heading;
+  const auto r = runHomingEpisode(s);
+  const QString what = describe(r);
+  QVERIFY2(r.done, qPrintable(what));
+  QVERIFY2(r.finite, qPrintable(what));
+  QCOMPARE(r.holds, 0);
+  QVERIFY2(r.lateralError <= 0.05, qPrintable(what));
+  QVERIFY2(r.longitudinalError <= 0.05, qPrintable(what));
+  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
+  // The gaze kept the features in the image all the way (they never left it).
+  QVERIFY2(r.maxCentroidOffset < 0.25, qPrintable(QString::number(r.maxCentroidOffset)));
+}
+
+void TestHoming::withoutVirtualPlaneMissesTheGoal_data() {
+  QTest::addColumn<HomingController>("controller");
+  QTest::newRow("moments") << HomingController::Moments;
+  QTest::newRow("polar") << HomingController::Polar;
+}
+
+void TestHoming::withoutVirtualPlaneMissesTheGoal() {
+  // Raw image points while the gaze turns the camera: the pan shows up as robot rotation, so
+  // the image errors vanish at a pose whose heading is off by the pan.
+  QFETCH(HomingController, controller);
+  HomingEpisodeSpec s;
+  s.controller = controller;
+  s.virtualPlane = false;
+  const auto r = runHomingEpisode(s);
+  const QString what = describe(r);
+  const bool atGoal =
+      r.done && r.lateralError <= 0.05 && r.longitudinalError <= 0.05 && r.headingErrorDeg <= 2.0;
+  QVERIFY2(!atGoal, qPrintable(what));
+  QVERIFY2(r.headingErrorDeg > 5.0 || r.lateralError > 0.05, qPrintable(what));
+}
+
+void TestHoming::regularisationKeepsTheGoalFinite() {
+  MomentsHomingSettings reg, lit;
+  lit.regularised = false;
+  PlanarHomingErrors e;
+  e.valid = true;
+  // Exactly at the goal.
+  const auto atGoal = momentsBehaviours(e, reg);
+  for (double x : {atGoal.v1, atGoal.w2, atGoal.v3, atGoal.w4}) QCOMPARE(x, 0.0);
+  const auto litGoal = momentsBehaviours(e, lit);
+  QVERIFY(!std::isfinite(litGoal.v1) || !std::isfinite(litGoal.w2) || !std::isfinite(litGoal.v3) ||
+          !std::isfinite(litGoal.w4));
+  // Around the goal: every behaviour finite and bounded by its gain times its error.
+  int literalHuge = 0;
+  for (double a : {1e-12, 1e-8, 1e-5, 1e-3, 1e-2})
+    for (double b : {0.0, 1e-9, 1e-4, 1e-2}) {
+      e.lateral = a;
+      e.longitudinal = -b;
+      e.heading = b - a;
+      const auto r = momentsBehaviours(e, reg);
+      for (double x : {r.v1, r.w2, r.v3, r.w4}) QVERIFY(std::isfinite(x));
+      QVERIFY(std::abs(r.v1) <= reg.k1 * b + 1e-15);
+      QVERIFY(std::abs(r.w2) <= reg.k2 * std::abs(e.heading) + 1e-15);
+      QVERIFY(std::abs(r.w4) <= reg.k4 * a + 1e-15);
+      const auto l = momentsBehaviours(e, lit);
+      for (double x : {l.v1, l.w2, l.v3, l.w4})
+        if (!std::isfinite(x) || std::abs(x) > 10.0) ++literalHuge;
     }
+  QVERIFY2(literalHuge > 5, qPrintable(QString::number(literalHuge)));
+}
+
+void TestHoming::literalBehavioursOscillate() {
+  HomingEpisodeSpec s;
+  s.controller = HomingController::Moments;
+  const auto good = runHomingEpisode(s);
+  s.regularised = false;
+  const auto bad = runHomingEpisode(s);
+  QVERIFY2(good.done && omegaFlips(good) < 10, qPrintable(describe(good)));
+  QVERIFY2(!bad.done, qPrintable(describe(bad)));
+  QVERIFY2(omegaFlips(bad) >= 10, qPrintable(QString::number(omegaFlips(bad))));
+}
+
+void TestHoming::holdsBelowMinimumFeatures() {
+  VisualHomingSettings hs;
+  VisualHoming homing(makeHomingControl(HomingController::Polar), hs);
+  BehaviourInput in;
+  QVERIFY(!homing.step(in).active);  // no reference view: passive
+  auto ref = std::make_shared<vision::FeatureSet>();
+  for (int i = 0; i < 6; ++i) {
+    vision::AugmentedFeature f;
+    f.u = float(200 + 40 * i);
+    f.v = float(200 + 15 * (i % 3));
+    f.sigma = 3.f;
+    ref->features.push_back(f);
+  }
+  homing.setReferences({HomingReference{ref, 0.0, 0.0, nullptr, "goal"}});
+  auto fp = std::make_shared<vision::FeatureProducts>();
+  fp->features = *ref;
+  fp->reference = ref;
+  for (int i = 0; i < 3; ++i) fp->matches.push_back({i, i, 1.f, 2.f});
+  auto frame = std::make_shared<vision::PerceptionFrame>();
+  frame->features = fp;
+  in.perception = frame;
+  const auto out = homing.step(in);
+  QVERIFY(out.active);
+  QCOMPARE(out.twist.v, 0.0);
+  QCOMPARE(out.twist.omega, 0.0);
+  QVERIFY2(QString::fromStdString(out.reason).contains("too few matched features: 3 < 4"),
+           out.reason.c_str());
+  QVERIFY(out.progress == BehaviourProgress::Running);
+  // Matches against some other reference view: holds too, saying so.
+  auto other = std::make_shared<vision::FeatureProducts>(*fp);
+  other->reference = std::make_shared<vision::FeatureSet>(*ref);
+  for (int i = 3; i < 6; ++i) other->matches.push_back({i, i, 1.f, 2.f});
+  auto frame2 = std::make_shared<vision::PerceptionFrame>();
+  frame2->features = other;
+  in.perception = frame2;
+  const auto out2 = homing.step(in);
+  QVERIFY(out2.active);
+  QCOMPARE(out2.twist.v, 0.0);
+  QVERIFY2(QString::fromStdString(out2.reason).contains("not against reference view 0"),
+           out2.reason.c_str());
 }
 
 QTEST_GUILESS_MAIN(TestHoming)
