@@ -33,11 +33,10 @@ Eigen::Isometry3d panTiltCameraPose(const geometry::RobotPose& r, double pan, do
 namespace {
 
 std::unique_ptr<navigation::HomingControl> makeControl(const HomingEpisodeSpec& s) {
-  if (s.controller == navigation::HomingController::Moments) {
-    navigation::MomentsHomingSettings m;
-    m.regularised = s.regularised;
-    return std::make_unique<navigation::MomentsHomingController>(m);
-  }
+  if (s.controller == navigation::HomingController::Moments)
+    return std::make_unique<navigation::MomentsHomingController>(s.moments);
+  if (s.controller == navigation::HomingController::Polar)
+    return std::make_unique<navigation::PolarHomingController>(s.polar);
   return navigation::makeHomingControl(s.controller);
 }
 

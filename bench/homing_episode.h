@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "visnav/navigation/homing_controller.h"
+#include "visnav/navigation/homing_moments_controller.h"
+#include "visnav/navigation/homing_polar_controller.h"
 #include "visnav/navigation/visual_homing.h"
 
 namespace visnav::bench {
@@ -19,15 +21,16 @@ namespace visnav::bench {
 struct HomingEpisodeSpec {
   navigation::HomingController controller = navigation::HomingController::Polar;
   std::uint64_t seed = 1;
-  double lateral = 0.5;         ///< m, start offset to the LEFT of the goal (negative: right)
-  double longitudinal = -3.0;   ///< m, start offset along the goal heading (negative: behind)
-  double heading = 0.0;         ///< rad, start heading relative to the goal's (+ left)
-  double pixelNoise = 0.3;      ///< px
-  double dt = 0.1;              ///< s (homing at 10 Hz)
-  double maxTime = 80.0;        ///< s of simulated time
-  bool virtualPlane = true;     ///< false: the negative control of sec. 4.2
-  bool regularised = true;      ///< moments controller only
-  double posterDistance = 1.3;  ///< m from the camera at the goal to the poster
+  double lateral = 0.5;        ///< m, start offset to the LEFT of the goal (negative: right)
+  double longitudinal = -3.0;  ///< m, start offset along the goal heading (negative: behind)
+  double heading = 0.0;        ///< rad, start heading relative to the goal's (+ left)
+  double pixelNoise = 0.3;     ///< px
+  double dt = 0.1;             ///< s (homing at 10 Hz)
+  double maxTime = 80.0;       ///< s of simulated time
+  bool virtualPlane = true;    ///< false: the negative control of sec. 4.2
+  navigation::MomentsHomingSettings moments;  ///< controller (b)
+  navigation::PolarHomingSettings polar;      ///< controller (c)
+  double posterDistance = 1.3;                ///< m from the camera at the goal to the poster
   int posterFeatures = 80;
   bool trace = false;  ///< print every step to stderr (debugging)
 };

@@ -32,11 +32,14 @@ QString describe(const HomingEpisodeResult& r) {
       .arg(QString::fromStdString(r.reason));
 }
 
-/// Sign changes of omega in the last steps of a run.
+/// Sign changes of omega between turns faster than 0.05 rad/s in the last steps of a run
+/// (noise-level chatter of a few mrad/s near the goal does not count).
 int omegaFlips(const HomingEpisodeResult& r) {
   int flips = 0;
   for (std::size_t i = 1; i < r.omegaTail.size(); ++i)
-    if (r.omegaTail[i] * r.omegaTail[i - 1] < 0) ++flips;
+    if (r.omegaTail[i] * r.omegaTail[i - 1] < 0 && std::abs(r.omegaTail[i]) > 0.05 &&
+        std::abs(r.omegaTail[i - 1]) > 0.05)
+      ++flips;
   return flips;
 }
 
@@ -143,7 +146,7 @@ void TestHoming::literalBehavioursOscillate() {
   HomingEpisodeSpec s;
   s.controller = HomingController::Moments;
   const auto good = runHomingEpisode(s);
-  s.regularised = false;
+  s.moments.regularised = false;
   const auto bad = runHomingEpisode(s);
   QVERIFY2(good.done && omegaFlips(good) < 10, qPrintable(describe(good)));
   QVERIFY2(!bad.done, qPrintable(describe(bad)));

@@ -8,7 +8,7 @@ namespace visnav::navigation {
 
 struct HomingThresholds {
   double lateral = 0.02;       ///< units of the feature distance (~2.6 cm at 1.3 m)
-  double longitudinal = 0.02;  ///< likewise
+  double longitudinal = 0.01;  ///< likewise (1.3 cm at 1.3 m)
   double heading = 0.03;       ///< rad (1.7 deg)
   int consecutive = 5;
 };

@@ -22,7 +22,7 @@ struct MomentsHomingSettings {
   double k1 = 0.6;    ///< B1, m/s per unit longitudinal error
   double k2 = 1.5;    ///< B2, 1/s
   double k3 = 2.0;    ///< B3, m/s per unit (lateral x sin heading)
-  double k4 = 2.5;    ///< B4, rad/s per unit lateral error
+  double k4 = 5.0;    ///< B4, rad/s per unit lateral error
   double eps = 0.01;  ///< regularisation of every ratio
   bool regularised = true;
   HomingLimits limits;

@@ -1,0 +1,81 @@
+#include "navigation_bench_homing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "homing_episode.h"
+
+namespace visnav::bench {
+
+namespace {
+
+constexpr double kResidualLimit = 0.05;  // m, issue 7 (thesis: about 5 cm)
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double maxOf(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+}  // namespace
+
+void runHomingBench(const NavigationBenchOptions& o, nlohmann::json& out) {
+  const int starts = o.starts > 0 ? o.starts : 20;
+  auto& residual = out["homing_residual_m"];
+  for (auto controller :
+       {navigation::HomingController::Moments, navigation::HomingController::Polar}) {
+    std::vector<double> lat, lon, head, time;
+    int arrived = 0;
+    for (int i = 0; i < starts; ++i) {
+      HomingEpisodeSpec s;
+      s.controller = controller;
+      s.seed = o.seed + std::uint64_t(i);
+      std::mt19937_64 rng(s.seed * 1000003ULL);
+      std::uniform_real_distribution<double> heading(-5.0, 5.0);
+      s.lateral = i % 2 ? -0.5 : 0.5;
+      s.longitudinal = -3.0;
+      s.heading = heading(rng) * M_PI / 180.0;
+      const auto r = runHomingEpisode(s);
+      arrived += r.done ? 1 : 0;
+      lat.push_back(r.lateralError);
+      lon.push_back(r.longitudinalError);
+      head.push_back(r.headingErrorDeg);
+      time.push_back(r.time);
+    }
+    residual[std::string(navigation::homingControllerName(controller))] = {
+        {"median_lateral", median(lat)},
+        {"max_lateral", maxOf(lat)},
+        {"median_longitudinal", median(lon)},
+        {"max_longitudinal", maxOf(lon)},
+        {"median_heading_deg", median(head)},
+        {"max_heading_deg", maxOf(head)},
+        {"median_time_s", median(time)},
+        {"arrived", arrived},
+        {"starts", starts},
+        {"setup", "projected features, poster 1.3 m ahead of the goal, 0.3 px noise, 10 Hz"}};
+  }
+}
+
+std::vector<std::string> checkHomingBench(const nlohmann::json& out) {
+  std::vector<std::string> failed;
+  if (!out.contains("homing_residual_m")) return {"homing_residual_m missing"};
+  for (const auto& [name, r] : out.at("homing_residual_m").items()) {
+    if (r.value("arrived", 0) < r.value("starts", 0))
+      failed.push_back(name + ": " + std::to_string(r.value("arrived", 0)) + " of " +
+                       std::to_string(r.value("starts", 0)) + " runs arrived");
+    for (const char* key : {"max_lateral", "max_longitudinal"})
+      if (r.value(key, 1e9) > kResidualLimit)
+        failed.push_back(name + ": " + key + " " + std::to_string(r.value(key, 1e9)) +
+                         " m > 0.05 m");
+  }
+  return failed;
+}
+
+}  // namespace visnav::bench

@@ -1,0 +1,20 @@
+#pragma once
+// Part "homing" of `visnav-cli bench navigation`: visual homing on natural features (thesis
+// fig. 4.9) on the projected-feature simulator, controllers (b) "moments" and (c) "polar" from
+// the same seeded starts (50 cm lateral, alternating side; 3 m longitudinal; heading within
+// +-5 deg). Writes homing_residual_m.<controller> = {median/max lateral and longitudinal
+// residual (m), median/max heading (deg), arrived, starts, median_time_s}; the docking part adds
+// "jacobian". --check: every run arrives and max residuals <= 0.05 m.
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "navigation_bench.h"
+
+namespace visnav::bench {
+
+void runHomingBench(const NavigationBenchOptions& options, nlohmann::json& out);
+std::vector<std::string> checkHomingBench(const nlohmann::json& out);
+
+}  // namespace visnav::bench
