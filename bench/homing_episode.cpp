@@ -49,12 +49,19 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
   const geometry::RobotPose goal{0.0, 0.0, 0.0};
   const double posterZ = kPanTiltForward + spec.posterDistance;
   Eigen::Isometry3d wMo = Eigen::Isometry3d::Identity();
-  wMo.translate(Eigen::Vector3d(0.0, kPanTiltHeight + 0.25, posterZ));
+  if (spec.ceiling) {
+    // Facing down (-z of O along -y of W), 0.5 m ahead of the goal's pan-tilt point.
+    wMo.translate(Eigen::Vector3d(0.0, kPanTiltHeight + 1.5, kPanTiltForward + 0.5));
+    wMo.rotate(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
+  } else {
+    wMo.translate(Eigen::Vector3d(0.0, kPanTiltHeight + 0.25, posterZ));
+  }
   sim::ProjectedFeatureCamera camera(
       k, sim::texturedPoster(1.2, 0.9, spec.posterFeatures, spec.seed, wMo),
       sim::FeatureNoise{spec.pixelNoise, 1.0, 0.01}, spec.seed * 7919 + 1);
 
-  const double refTilt = std::atan2(0.25, spec.posterDistance);
+  const double refTilt =
+      spec.ceiling ? std::atan2(1.5, 0.5) : std::atan2(0.25, spec.posterDistance);
   auto refView = camera.view(panTiltCameraPose(goal, 0.0, refTilt));
   auto refSet = std::make_shared<vision::FeatureSet>(refView.features);
 

@@ -32,6 +32,9 @@ struct HomingEpisodeSpec {
   navigation::PolarHomingSettings polar;      ///< controller (c)
   double posterDistance = 1.3;                ///< m from the camera at the goal to the poster
   int posterFeatures = 80;
+  /// The texture on the ceiling 1.5 m above the camera, ahead of the goal, the reference view
+  /// looking up at it (tilt > 45 deg): homing on the horizontal virtual plane.
+  bool ceiling = false;
   bool trace = false;  ///< print every step to stderr (debugging)
 };
 

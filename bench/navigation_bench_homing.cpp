@@ -31,42 +31,57 @@ void runHomingBench(const NavigationBenchOptions& o, nlohmann::json& out) {
   auto& residual = out["homing_residual_m"];
   for (auto controller :
        {navigation::HomingController::Moments, navigation::HomingController::Polar}) {
-    std::vector<double> lat, lon, head, time;
-    int arrived = 0;
-    for (int i = 0; i < starts; ++i) {
-      HomingEpisodeSpec s;
-      s.controller = controller;
-      s.seed = o.seed + std::uint64_t(i);
-      std::mt19937_64 rng(s.seed * 1000003ULL);
-      std::uniform_real_distribution<double> heading(-5.0, 5.0);
-      s.lateral = i % 2 ? -0.5 : 0.5;
-      s.longitudinal = -3.0;
-      s.heading = heading(rng) * M_PI / 180.0;
-      const auto r = runHomingEpisode(s);
-      arrived += r.done ? 1 : 0;
-      lat.push_back(r.lateralError);
-      lon.push_back(r.longitudinalError);
-      head.push_back(r.headingErrorDeg);
-      time.push_back(r.time);
+    auto& entry = residual[std::string(navigation::homingControllerName(controller))];
+    for (bool ceiling : {false, true}) {
+      std::vector<double> lat, lon, head, time;
+      int arrived = 0;
+      for (int i = 0; i < starts; ++i) {
+        HomingEpisodeSpec s;
+        s.controller = controller;
+        s.ceiling = ceiling;
+        s.seed = o.seed + std::uint64_t(i);
+        std::mt19937_64 rng(s.seed * 1000003ULL);
+        std::uniform_real_distribution<double> heading(-5.0, 5.0);
+        s.lateral = i % 2 ? -0.5 : 0.5;
+        s.longitudinal = -3.0;
+        s.heading = heading(rng) * M_PI / 180.0;
+        const auto r = runHomingEpisode(s);
+        arrived += r.done ? 1 : 0;
+        lat.push_back(r.lateralError);
+        lon.push_back(r.longitudinalError);
+        head.push_back(r.headingErrorDeg);
+        time.push_back(r.time);
+      }
+      nlohmann::json j = {{"median_lateral", median(lat)},
+                          {"max_lateral", maxOf(lat)},
+                          {"median_longitudinal", median(lon)},
+                          {"max_longitudinal", maxOf(lon)},
+                          {"median_heading_deg", median(head)},
+                          {"max_heading_deg", maxOf(head)},
+                          {"median_time_s", median(time)},
+                          {"arrived", arrived},
+                          {"starts", starts}};
+      if (!ceiling) {
+        j["setup"] = "vertical plane: poster 1.3 m ahead of the goal, 0.3 px noise, 10 Hz";
+        entry.update(j);
+      } else {
+        j["setup"] = "ceiling texture 1.5 m above the camera, 0.3 px noise, 10 Hz";
+        entry["horizontal_plane"] = j;
+      }
     }
-    residual[std::string(navigation::homingControllerName(controller))] = {
-        {"median_lateral", median(lat)},
-        {"max_lateral", maxOf(lat)},
-        {"median_longitudinal", median(lon)},
-        {"max_longitudinal", maxOf(lon)},
-        {"median_heading_deg", median(head)},
-        {"max_heading_deg", maxOf(head)},
-        {"median_time_s", median(time)},
-        {"arrived", arrived},
-        {"starts", starts},
-        {"setup", "projected features, poster 1.3 m ahead of the goal, 0.3 px noise, 10 Hz"}};
   }
 }
 
 std::vector<std::string> checkHomingBench(const nlohmann::json& out) {
   std::vector<std::string> failed;
   if (!out.contains("homing_residual_m")) return {"homing_residual_m missing"};
+  std::vector<std::pair<std::string, nlohmann::json>> entries;
   for (const auto& [name, r] : out.at("homing_residual_m").items()) {
+    entries.emplace_back(name, r);
+    if (r.contains("horizontal_plane"))
+      entries.emplace_back(name + " (horizontal plane)", r.at("horizontal_plane"));
+  }
+  for (const auto& [name, r] : entries) {
     if (r.value("arrived", 0) < r.value("starts", 0))
       failed.push_back(name + ": " + std::to_string(r.value("arrived", 0)) + " of " +
                        std::to_string(r.value("starts", 0)) + " runs arrived");

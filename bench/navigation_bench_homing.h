@@ -3,8 +3,10 @@
 // fig. 4.9) on the projected-feature simulator, controllers (b) "moments" and (c) "polar" from
 // the same seeded starts (50 cm lateral, alternating side; 3 m longitudinal; heading within
 // +-5 deg). Writes homing_residual_m.<controller> = {median/max lateral and longitudinal
-// residual (m), median/max heading (deg), arrived, starts, median_time_s}; the docking part adds
-// "jacobian". --check: every run arrives and max residuals <= 0.05 m.
+// residual (m), median/max heading (deg), arrived, starts, median_time_s} for a poster on a
+// wall (vertical virtual plane), and the same for texture on the ceiling (horizontal plane) in
+// .horizontal_plane; the docking part adds "jacobian". --check: every run arrives and the max
+// residuals are <= 0.05 m.
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>

@@ -62,10 +62,14 @@ void TestHoming::homingFromOffset_data() {
   QTest::addColumn<double>("lateral");
   QTest::addColumn<double>("heading");
   QTest::addColumn<int>("seed");
-  QTest::newRow("moments left") << HomingController::Moments << 0.5 << 0.0 << 1;
-  QTest::newRow("moments right, turned") << HomingController::Moments << -0.5 << 0.08 << 2;
-  QTest::newRow("polar left") << HomingController::Polar << 0.5 << 0.0 << 1;
-  QTest::newRow("polar right, turned") << HomingController::Polar << -0.5 << 0.08 << 2;
+  QTest::addColumn<bool>("ceiling");
+  QTest::newRow("moments left") << HomingController::Moments << 0.5 << 0.0 << 1 << false;
+  QTest::newRow("moments right, turned") << HomingController::Moments << -0.5 << 0.08 << 2 << false;
+  QTest::newRow("moments, horizontal plane")
+      << HomingController::Moments << 0.5 << 0.0 << 3 << true;
+  QTest::newRow("polar, horizontal plane") << HomingController::Polar << -0.5 << 0.0 << 3 << true;
+  QTest::newRow("polar left") << HomingController::Polar << 0.5 << 0.0 << 1 << false;
+  QTest::newRow("polar right, turned") << HomingController::Polar << -0.5 << 0.08 << 2 << false;
 }
 
 void TestHoming::homingFromOffset() {
@@ -73,7 +77,9 @@ void TestHoming::homingFromOffset() {
   QFETCH(double, lateral);
   QFETCH(double, heading);
   QFETCH(int, seed);
+  QFETCH(bool, ceiling);
   HomingEpisodeSpec s;
+  s.ceiling = ceiling;
   s.controller = controller;
   s.seed = std::uint64_t(seed);
   s.lateral = lateral;
@@ -81,6 +87,7 @@ void TestHoming::homingFromOffset() {
   s.heading = heading;
   const auto r = runHomingEpisode(s);
   const QString what = describe(r);
+  qInfo("%s", qPrintable(what));
   QVERIFY2(r.done, qPrintable(what));
   QVERIFY2(r.finite, qPrintable(what));
   QCOMPARE(r.holds, 0);

@@ -23,10 +23,10 @@ PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, Virt
   k.cx = k.cy = 0.0;
   servo::VirtualPlaneSettings vs;
   vs.ransacThresholdPx = s.ransacThresholdPx;
-  // The features stand on a wall facing the reference view: ahead on the vertical plane, ahead
-  // (+y_V) on the horizontal one (OpenCV's n . X = d > 0).
-  vs.referenceNormal =
-      plane == VirtualPlaneKind::Vertical ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(0, 1, 0);
+  // The expected normal of the feature plane in the virtual camera (OpenCV's n . X = d > 0)
+  // picks the physical decomposition: a wall ahead on the vertical plane, texture above
+  // (ceiling-like, parallel to the plane) on the horizontal one.
+  vs.referenceNormal = Eigen::Vector3d(0, 0, 1);
   // Steps 1-3 of tables 4.2/4.3: homography, decomposition, back-rotation, centroids.
   const auto e = servo::virtualPlaneErrors(mp, k, vs);
   out.matches = e.matches;
