@@ -13,6 +13,11 @@ navigation::BehaviourInput behaviourInput(const engine::CycleContext& c) {
   in.pan = c.panTilt.pan;
   in.tilt = c.panTilt.tilt;
   in.perception = c.products.get<vision::PerceptionFrame>(kPerceptionProduct);
+  for (const auto& f : c.frames)
+    if (f.camera == "pantilt" && !f.frame.image.empty()) {
+      in.panTiltImage = std::make_shared<const cv::Mat>(f.frame.image);  // shares the pixels
+      in.panTiltSequence = f.frame.sequence;
+    }
   return in;
 }
 

@@ -6,11 +6,16 @@
 // claiming layer through. Behaviours are plain C++ (no engine, no Qt); app/common adapts them to
 // engine tasks.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "visnav/geometry/robot_pose.h"
+
+namespace cv {
+class Mat;
+}
 
 namespace visnav::vision {
 struct PerceptionFrame;
@@ -26,6 +31,10 @@ struct BehaviourInput {
   double pan = 0.0, tilt = 0.0;  ///< pan-tilt joints, rad (+ left, + up)
   /// Newest perception products (features, flow, ttc grid); null before the first frame.
   std::shared_ptr<const vision::PerceptionFrame> perception;
+  /// Newest pan-tilt camera image (BGR8) and its frame number; null before the first grab.
+  /// The docking behaviour detects its template in it.
+  std::shared_ptr<const cv::Mat> panTiltImage;
+  std::uint64_t panTiltSequence = 0;
 };
 
 /// Pan-tilt joint rates a behaviour asks for (gaze control), rad/s.
