@@ -13,11 +13,11 @@ visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigati
   LABELS navigation TIMEOUT 30)
 visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_appcommon
   LABELS navigation engine TIMEOUT 30)
-if(TARGET visnav_osg_render)
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
   # Docking with controller (a): ideal-marker controller runs, rendered detector accuracy, and
   # two closed-loop docking runs in the simulator (about 30-50 s on an idle machine).
   visnav_qtest(test_docking SOURCES test_docking.cpp docking_kinematics.h
-    LIBS visnav::navigation visnav_appcommon visnav_osg_render LABELS navigation render
+    LIBS visnav::navigation visnav_bench LABELS navigation render
     TIMEOUT 240)
   add_dependencies(test_docking visnav-plugin-sim-osg)
 endif()

@@ -9,16 +9,12 @@
 //    against the SimulatorOracle, no collision.
 
 #include <QtTest>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "behaviour_task.h"
 #include "docking_kinematics.h"
+#include "navigation_bench_docking_final.h"
 #include "osg_render_service.h"
-#include "session.h"
 #include "visnav/navigation/docking_behaviour.h"
-#include "visnav/sim/simulation.h"
 #include "visnav/sim/world_loader.h"
 
 using namespace visnav;
@@ -217,81 +213,27 @@ class TestDocking : public QObject {
 
   // --- closed loop in the simulator --------------------------------------------------------
   void docksInTheSimulator() {
-    const auto s = station(world_);
-    const auto goal = s.dockingPose(kStandoff);
-    // The reference view: an image at the docking pose, gaze on the template.
-    auto renderer = simosg::createOsgRenderService(world_);
-    const auto& k = world_.robot.perspective;
-    navigation::DockingMarkerDetector det(worldTemplate(world_), k);
-    const auto [refPan, refTilt] = lookAtDock(world_, s, goal);
-    qInfo("reference view at pan %.1f deg, tilt %.1f deg", refPan * 180 / M_PI,
-          refTilt * 180 / M_PI);
-    std::string why;
-    const auto ref = navigation::captureDockingReference(
-        det, renderer->renderPerspective(cameraPose(world_, goal, refPan, refTilt), k), refPan,
-        refTilt, &why);
-    QVERIFY2(ref.has_value(), why.c_str());
-    renderer.reset();
-
+    // The reference view is rendered and detected at the docking pose (makeDockingScene); the
+    // runs see only images, odometry and joints; the oracle scores them.
+    const auto scene = bench::makeDockingScene(kWorld, kStandoff);
+    qInfo("reference view at pan %.1f deg, tilt %.1f deg", scene.refPan * 180 / M_PI,
+          scene.refTilt * 180 / M_PI);
     for (const Start st : {Start{0.2, -10.0}, Start{-0.15, 8.0}}) {
-      nlohmann::json j;
-      std::ifstream(kWorld) >> j;
-      j["texture_dir"] = (kWorld.parent_path().parent_path() / "textures").string();
-      j["robot"]["start"] = {{"x", goal.x - 1.0},
-                             {"z", goal.z + st.lateral},
-                             {"heading_deg", goal.theta * 180 / M_PI + st.headingDeg}};
-      const std::string file = (tmp_.path() + "/dock.json").toStdString();
-      std::ofstream(file) << j.dump();
-      app::SimSessionOptions o;
-      o.world = file;
+      bench::DockingLegOptions o;
       o.seed = 7;
-      o.engine.stopAfter = hardware::fromSeconds(30.0);
-      o.engine.cameraPeriod = 100ms;
-      o.engine.cameraSilence = 0ns;
-      o.engine.deviceDeadline = std::chrono::seconds(10);
-      auto session = app::openSimSession(o);
-      auto& eng = *session.engine;
-      navigation::DockingBehaviourSettings bs;
-      bs.searchPan = refPan;  // look where the reference view looked until the markers appear
-      bs.searchTilt = refTilt;
-      auto docking = std::make_shared<navigation::DockingBehaviour>(
-          det, navigation::JacobianHomingController(worldTemplate(world_)), *ref, bs);
-      auto task = std::make_shared<app::BehaviourTask>(
-          eng,
-          std::make_shared<navigation::SubsumptionArbiter>(
-              std::vector<std::shared_ptr<navigation::Behaviour>>{docking}),
-          "docking");
-      navigation::BehaviourProgress progress = navigation::BehaviourProgress::Running;
-      std::string reason;
-      double doneAt = -1;
-      eng.addTask("navigation", 100ms, [&](const engine::CycleContext& c) {
-        (*task)(c);
-        const auto d = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
-        if (d && d->decision.winner >= 0) {
-          progress = d->decision.output.progress;
-          reason = d->decision.output.reason;
-        }
-        if (progress != navigation::BehaviourProgress::Running) {
-          if (doneAt < 0) doneAt = hardware::toSeconds(c.now);
-          task->setEnabled(false);
-          eng.post(engine::Shutdown{});
-        }
-      });
-      eng.start();
-      eng.waitUntilStopped();
-      const auto gt = session.simulation->oracle().groundTruth();
-      const Eigen::Vector2d dd(gt.pose.x - goal.x, gt.pose.z - goal.z);
-      const double lateral = dd.dot(Eigen::Vector2d(s.xAxis().x(), s.xAxis().z()));
-      const double heading = geometry::wrapAngle(gt.pose.theta - goal.theta) * 180 / M_PI;
+      o.lateral = st.lateral;
+      o.headingDeg = st.headingDeg;
+      o.workDir = tmp_.path().toStdString();
+      const auto r = bench::runDockingLeg(scene, o);
       qInfo(
-          "sim start lat %+.2f hd %+.0f: progress %d at %.1f s, lateral %.4f m, heading "
-          "%.2f deg, collisions %llu (%s)",
-          st.lateral, st.headingDeg, int(progress), doneAt, lateral, heading,
-          (unsigned long long)gt.collisions, reason.c_str());
-      QVERIFY2(progress == navigation::BehaviourProgress::Done, reason.c_str());
-      QVERIFY2(std::abs(lateral) <= 0.02, qPrintable(QString::number(lateral)));
-      QVERIFY2(std::abs(heading) <= 2.0, qPrintable(QString::number(heading)));
-      QCOMPARE(gt.collisions, std::uint64_t(0));
+          "sim start lat %+.2f hd %+.0f: %s after %.1f s, lateral %.4f m, heading %.2f deg, "
+          "longitudinal %.4f m, collisions %llu (%s)",
+          st.lateral, st.headingDeg, r.outcome.c_str(), r.seconds, r.lateral, r.headingDeg,
+          r.longitudinal, (unsigned long long)r.collisions, r.reason.c_str());
+      QVERIFY2(r.outcome == "docked", r.reason.c_str());
+      QVERIFY2(std::abs(r.lateral) <= 0.02, qPrintable(QString::number(r.lateral)));
+      QVERIFY2(std::abs(r.headingDeg) <= 2.0, qPrintable(QString::number(r.headingDeg)));
+      QCOMPARE(r.collisions, std::uint64_t(0));
     }
   }
 };
