@@ -131,6 +131,26 @@ class TestDocking : public QObject {
     }
   }
 
+  void fixedGainDoesNotSettle() {
+    // Negative control for eq. 4.9: with k = 1 the heading term keeps acting on the small
+    // distortion errors the lateral fusion leaves, and the image errors do not settle.
+    const auto s = station(world_);
+    const auto goal = s.dockingPose(kStandoff);
+    navigation::JacobianHomingSettings set;
+    set.adaptiveGain = false;
+    int converged = 0;
+    for (double lat : {-0.2, 0.0, 0.2})
+      for (double hd : {-10.0, 0.0, 10.0}) {
+        navigation::JacobianHomingController c(s.tmpl(), set);
+        const auto r = docking_rig::run(
+            c, s, goal, {goal.x - 1.0, goal.z + lat, goal.theta + hd * M_PI / 180}, 40.0);
+        qInfo("fixed gain lat %+.2f hd %+.0f: converged %d, heading %.2f deg", lat, hd, r.converged,
+              r.headingDeg);
+        converged += r.converged ? 1 : 0;
+      }
+    QVERIFY2(converged <= 6, qPrintable(QString::number(converged)));
+  }
+
   void misorderedMarkersAreRefused() {
     const auto s = station(world_);
     const auto goal = s.dockingPose(kStandoff);
