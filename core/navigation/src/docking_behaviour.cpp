@@ -32,8 +32,6 @@ void DockingBehaviour::reset() {
   lastSequence_ = 0;
   seen_ = done_ = false;
   lastSeenTime_ = -1.0;
-  stallSince_ = retreatUntil_ = -1.0;
-  retreats_ = 0;
 }
 
 BehaviourOutput DockingBehaviour::hold(const BehaviourInput& in, const std::string& why) {
@@ -91,34 +89,6 @@ BehaviourOutput DockingBehaviour::step(const BehaviourInput& in) {
   g.tilt = std::clamp(settings_.gazeGain * (tiltWanted - in.tilt), -settings_.maxTiltRate,
                       settings_.maxTiltRate);
   o.gaze = g;
-  if (!last_.converged) {
-    // Supervision of the approach: a stall without convergence -> back off and retry.
-    if (in.time < retreatUntil_) {
-      o.twist = {-settings_.retreatSpeed,
-                 std::clamp(controller_.settings().kHeading * last_.omegaPhi,
-                            -controller_.settings().omegaMax, controller_.settings().omegaMax)};
-      o.reason = "docking: backing off for another approach (" + std::to_string(retreats_) +
-                 " of " + std::to_string(settings_.maxRetreats) + "), " + last_.reason;
-      stallSince_ = -1.0;
-    } else if (std::abs(o.twist.v) < settings_.stallSpeed &&
-               std::abs(o.twist.omega) < settings_.stallTurn) {
-      if (stallSince_ < 0) stallSince_ = in.time;
-      if (in.time - stallSince_ >= settings_.stallSeconds) {
-        if (retreats_ >= settings_.maxRetreats) {
-          o.twist = {};
-          o.progress = BehaviourProgress::Failed;
-          o.reason = "docking: stalled without converging after " + std::to_string(retreats_) +
-                     " re-approaches, " + last_.reason;
-          return output_ = o;
-        }
-        ++retreats_;
-        retreatUntil_ = in.time + settings_.retreatSeconds;
-        stallSince_ = -1.0;
-      }
-    } else {
-      stallSince_ = -1.0;
-    }
-  }
   if (last_.converged) {
     o.twist = {};
     o.gaze = GazeRates{};

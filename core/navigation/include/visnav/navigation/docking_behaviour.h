@@ -24,14 +24,6 @@ struct DockingBehaviourSettings {
   double maxPanRate = 1.5, maxTiltRate = 1.0;  ///< rad/s
   double minTilt = -0.52, maxTilt = 1.3;       ///< rad, the head's limits (default world)
   double lostTimeout = 3.0;                    ///< s without usable markers -> Failed
-  /// Re-approach (sec. 4.4.2's B1 "could also drive backwards"): when the command has stalled
-  /// (|v| < stallSpeed and |w| < stallTurn) for stallSeconds without convergence (a lateral
-  /// offset left at the goal depth, which a non-holonomic base cannot remove in place), back
-  /// off at retreatSpeed for retreatSeconds, aligning the heading, and approach again; after
-  /// maxRetreats the behaviour fails.
-  double stallSpeed = 0.01, stallTurn = 0.02, stallSeconds = 2.0;
-  double retreatSpeed = 0.1, retreatSeconds = 3.0;
-  int maxRetreats = 3;
   /// Where the head looks while the markers are not in view (e.g. the reference view's pan
   /// and tilt); unset = the head holds still.
   std::optional<double> searchPan, searchTilt;
@@ -70,8 +62,6 @@ class DockingBehaviour final : public Behaviour {
   std::uint64_t lastSequence_ = 0;
   bool seen_ = false, done_ = false;
   double lastSeenTime_ = -1.0;
-  double stallSince_ = -1.0, retreatUntil_ = -1.0;
-  int retreats_ = 0;
 };
 
 }  // namespace visnav::navigation
