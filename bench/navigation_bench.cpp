@@ -8,6 +8,7 @@
 
 #include "bench_machine.h"
 #include "navigation_bench_homing.h"
+#include "navigation_bench_docking_final.h"
 
 namespace visnav::bench {
 
@@ -15,6 +16,7 @@ const std::vector<NavigationBenchPart>& navigationBenchParts() {
   // One row per part; each part's functions are declared in its navigation_bench_<part>.h.
   static const std::vector<NavigationBenchPart> parts = {
       {"homing", runHomingBench, checkHomingBench},
+      {"docking_final", runDockingFinal, checkDockingFinal},
   };
   return parts;
 }

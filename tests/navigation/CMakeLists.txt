@@ -19,3 +19,11 @@ visnav_qtest(test_homing SOURCES test_homing.cpp LIBS visnav_homing_episode
   LABELS navigation TIMEOUT 60)
 visnav_qtest(test_homing_gaze SOURCES test_homing_gaze.cpp LIBS visnav_homing_episode
   LABELS navigation TIMEOUT 60)
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  # Docking with controller (a): ideal-marker controller runs, rendered detector accuracy, and
+  # two closed-loop docking runs in the simulator (about 30-50 s on an idle machine).
+  visnav_qtest(test_docking SOURCES test_docking.cpp docking_kinematics.h
+    LIBS visnav::navigation visnav_bench LABELS navigation render
+    TIMEOUT 240)
+  add_dependencies(test_docking visnav-plugin-sim-osg)
+endif()
