@@ -1,7 +1,8 @@
 # Executables: visnav (the operator window, ui/) and visnav-cli (headless: demo, bench, plugins).
 add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp common/demo.cpp
   common/frame_digest.cpp common/profile_session.cpp common/localization_task.cpp
-  common/perception_control.cpp common/perception_task.cpp common/behaviour_task.cpp)
+  common/perception_control.cpp common/perception_task.cpp common/behaviour_task.cpp
+  common/navigation_schedule.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::vision visnav::store visnav::navigation
   visnav::teach nlohmann_json::nlohmann_json
