@@ -13,3 +13,16 @@ visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigati
   LABELS navigation TIMEOUT 30)
 visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_appcommon
   LABELS navigation engine TIMEOUT 30)
+# Reactive layers (issue 7 items 4, 6): rendered closed-loop runs in the default world (sim-osg,
+# lock-step, seeded; bench/reactive_scenes.h), 20-50 s each on an idle machine; the memory and
+# layer-stack cases run on synthetic perception frames.
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  foreach(_t test_reactive_pillar test_reactive_pillar_controls test_corridor_centering
+          test_turn_around)
+    visnav_qtest(${_t} SOURCES ${_t}.cpp reactive_test_paths.h
+      LIBS visnav_bench LABELS navigation render TIMEOUT 180)
+    add_dependencies(${_t} visnav-plugin-sim-osg)
+  endforeach()
+endif()
+visnav_qtest(test_reactive_layers SOURCES test_reactive_layers.cpp LIBS visnav_appcommon
+  LABELS navigation TIMEOUT 30)

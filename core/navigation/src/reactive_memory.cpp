@@ -13,8 +13,18 @@ bool TexturelessPlane::covers(double yaw) const {
 }
 
 void ReactiveMemory::update(const vision::TimeToContactField& field, double robotYaw) {
-  left_ = field.sideWallLeft ? settings_.sideWallCycles : std::max(0, left_ - 1);
-  right_ = field.sideWallRight ? settings_.sideWallCycles : std::max(0, right_ - 1);
+  // Seen now, or within the last n cycles (sec. 3.3.3: "avoids them over the next n cycles").
+  auto age = [&](bool seen, int& left, bool& remembered) {
+    if (seen) {
+      left = settings_.sideWallCycles;
+      remembered = true;
+    } else {
+      remembered = left > 0;
+      left = std::max(0, left - 1);
+    }
+  };
+  age(field.sideWallLeft, left_, leftRemembered_);
+  age(field.sideWallRight, right_, rightRemembered_);
   for (auto& p : planes_) {
     --p.cyclesLeft;
     // Sec. 3.3.2: forgotten when visual stimuli of sufficient confidence reemerge there.
@@ -50,8 +60,8 @@ std::vector<char> ReactiveMemory::allowedColumns(const vision::TimeToContactFiel
     const auto j = std::size_t(c);
     if (j < field.excluded.size() && field.excluded[j]) allowed[j] = 0;
     // A remembered side wall: its half and the neighbouring column (sec. 3.3.3).
-    if (left_ > 0 && c <= half) allowed[j] = 0;
-    if (right_ > 0 && c >= field.cols - half - 1) allowed[j] = 0;
+    if (leftRemembered_ && c <= half) allowed[j] = 0;
+    if (rightRemembered_ && c >= field.cols - half - 1) allowed[j] = 0;
     if (j < field.columnDirectionRad.size() &&
         intoTexturelessPlane(robotYaw + field.columnDirectionRad[j]))
       allowed[j] = 0;
@@ -66,6 +76,7 @@ std::vector<char> ReactiveMemory::allowedColumns(const vision::TimeToContactFiel
 
 void ReactiveMemory::reset() {
   left_ = right_ = 0;
+  leftRemembered_ = rightRemembered_ = false;
   planes_.clear();
 }
 

@@ -73,7 +73,11 @@ BehaviourOutput TurnAround::step(const BehaviourInput& in) {
     ++confident;
     near += f.columnTtc[j] < s.deadEndTtc;
   }
-  const int vectors = int(motion->frontalFlow.vectors.size());
+  int vectors = 0;  // flow vectors ahead (their start column's direction)
+  const auto& k = motion->frontalK;
+  for (const auto& v : motion->frontalFlow.vectors)
+    vectors +=
+        k.fx > 0 && std::abs(std::atan((k.cx - v.from.x) / k.fx)) <= s.aheadHalfAngleDeg * kDeg;
   const bool textureless = vectors < s.texturelessVectors;
   const bool deadEnd = !textureless && confident >= s.deadEndColumns && near == confident;
   std::string cause =

@@ -22,7 +22,7 @@ struct TimeToContactField;
 namespace visnav::navigation {
 
 struct ReactiveMemorySettings {
-  int sideWallCycles = 20;          ///< n: cycles a side wall is remembered after last seen
+  int sideWallCycles = 20;  ///< n: cycles a side wall is still remembered after it was last seen
   int texturelessPlaneCycles = 60;  ///< n: cycles a textureless plane is remembered at most
   /// A remembered plane is forgotten once a cell in its sector has at least this confidence.
   double reemergeConfidence = 0.3;
@@ -48,9 +48,9 @@ class ReactiveMemory {
   /// Store a textureless field ahead (the whole frontal view) at odometry heading `robotYaw`.
   void rememberTexturelessPlane(double robotYaw, double halfWidth);
 
-  /// Cycles the side wall on that side is still remembered (0 = not remembered).
-  int sideWallLeft() const { return left_; }
-  int sideWallRight() const { return right_; }
+  /// True while the side wall on that side is seen or was seen within the last n cycles.
+  bool sideWallLeft() const { return leftRemembered_; }
+  bool sideWallRight() const { return rightRemembered_; }
   const std::vector<TexturelessPlane>& planes() const { return planes_; }
   /// True when heading `yaw` (odometry frame) points into a remembered textureless plane.
   bool intoTexturelessPlane(double yaw) const;
@@ -64,7 +64,8 @@ class ReactiveMemory {
 
  private:
   ReactiveMemorySettings settings_;
-  int left_ = 0, right_ = 0;
+  int left_ = 0, right_ = 0;  // cycles of memory left after this one
+  bool leftRemembered_ = false, rightRemembered_ = false;
   std::vector<TexturelessPlane> planes_;
 };
 

@@ -3,8 +3,10 @@
 // 180 deg turn on the spot when the frontal view offers no safe passage:
 //   - a textureless field filling the view ("tricky corner", "the optical flow does not provide
 //     information due to the lack of contrast"): fewer than `texturelessVectors` flow vectors in
-//     the whole frontal view while the robot translates (no corner to track: the ttc grid is
-//     empty because there is nothing to measure, not because the measurement is noisy);
+//     the middle of the frontal view (within `aheadHalfAngleDeg` of the heading) while the robot
+//     translates — no corner to track there: the ttc grid is empty because there is nothing to
+//     measure, not because the measurement is noisy. Textured side walls at the edges of the
+//     view do not hide a textureless wall ahead;
 //   - a dead end: at least `deadEndColumns` columns are confident and every one of them has a
 //     ttc below `deadEndTtc`.
 // Either must hold for `confirmCycles` perception frames in a row. The turn is closed on the
@@ -26,13 +28,14 @@
 namespace visnav::navigation {
 
 struct TurnAroundSettings {
-  int confirmCycles = 3;           ///< frames in a row before the turn starts
-  double minMeasuredSpeed = 0.05;  ///< m/s: without translation there is no flow to judge
-  int texturelessVectors = 12;     ///< frontal flow vectors below which the view is textureless
-  double deadEndTtc = 1.5;         ///< s: every confident column nearer than this = dead end
-  int deadEndColumns = 6;          ///< confident columns a dead end needs
-  double minConfidence = 0.15;     ///< column mean confidence that counts as confident
-  double turnRate = 0.6;           ///< rad/s
+  int confirmCycles = 3;            ///< frames in a row before the turn starts
+  double minMeasuredSpeed = 0.05;   ///< m/s: without translation there is no flow to judge
+  int texturelessVectors = 8;       ///< flow vectors ahead below which the field is textureless
+  double aheadHalfAngleDeg = 20.0;  ///< the part of the frontal view that counts as ahead
+  double deadEndTtc = 1.5;          ///< s: every confident column nearer than this = dead end
+  int deadEndColumns = 6;           ///< confident columns a dead end needs
+  double minConfidence = 0.15;      ///< column mean confidence that counts as confident
+  double turnRate = 0.6;            ///< rad/s
   double turnToleranceDeg = 4.0;
   int settleCycles = 6;            ///< passive frames after a turn
   double viewHalfWidthDeg = 37.5;  ///< half opening of the frontal view (stored plane width)
