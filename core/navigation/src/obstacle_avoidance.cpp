@@ -35,6 +35,7 @@ void ObstacleAvoidance::reset() {
   pathTtc_ = 0.0;
   last_ = {};
   lastTime_ = -1.0;
+  avoidSide_ = 0.0;
 }
 
 BehaviourOutput ObstacleAvoidance::step(const BehaviourInput& in) {
@@ -83,6 +84,7 @@ BehaviourOutput ObstacleAvoidance::step(const BehaviourInput& in) {
     clearFor_ = clear ? clearFor_ + 1 : 0;
     if (clearFor_ >= s.holdCycles) engaged_ = false;
   }
+  if (!engaged_) avoidSide_ = 0.0;
 
   BehaviourOutput o;
   std::ostringstream why;
@@ -107,8 +109,12 @@ BehaviourOutput ObstacleAvoidance::step(const BehaviourInput& in) {
       if (std::abs(f.columnDirectionRad[std::size_t(c)]) > pathHalf) allowed[std::size_t(c)] = 0;
   const double offset =
       s.penaliseFromCurrentHeading ? 0.0 : geometry::wrapAngle(in.odometry.theta - travelYaw_);
-  const double obstacleSide =
-      pathColumn >= 0 ? f.columnDirectionRad[std::size_t(pathColumn)] : 0.0;  // + = left
+  // The obstacle's side is decided when the layer engages and held until it releases, so noise
+  // in a later frame cannot swing the robot back toward the obstacle.
+  if (avoidSide_ == 0.0)
+    avoidSide_ =
+        pathColumn >= 0 && f.columnDirectionRad[std::size_t(pathColumn)] < 0.0 ? -1.0 : 1.0;
+  const double obstacleSide = avoidSide_;  // + = the obstacle is on the left
   for (int c = 0; c < f.cols; ++c) {
     const double dir = f.columnDirectionRad[std::size_t(c)];
     if (std::abs(dir + offset) > s.maxDeviationDeg * kDeg) allowed[std::size_t(c)] = 0;

@@ -8,7 +8,8 @@
 // (ttc above the release threshold, or no confident cell ahead) for `holdCycles` frames.
 //
 // It turns away from the nearest obstacle in the path: only columns on the other side of the
-// path column with the smallest ttc are candidates. The turn penalty of eq. 3.6 is measured
+// path column with the smallest ttc when the layer engaged are candidates (the side is held
+// until the layer releases). The turn penalty of eq. 3.6 is measured
 // against the course: the odometry heading low-pass filtered (courseTimeConstant) while the
 // layer is passive and held while it acts (docs/thesis-errata.md). Measured against the current
 // heading, as printed, every step may add another turn toward a side whose confident ttc beats the
@@ -75,6 +76,7 @@ class ObstacleAvoidance final : public Behaviour {
   bool engaged_ = false;
   double travelYaw_ = 0.0;  ///< the course (filtered odometry heading)
   double lastTime_ = -1.0;
+  double avoidSide_ = 0.0;  ///< + = obstacle on the left (turn right), 0 = not engaged
   int clearFor_ = 0;
   double pathTtc_ = 0.0;
   BehaviourOutput last_;
