@@ -9,6 +9,7 @@
 #include "bench_machine.h"
 #include "navigation_bench_homing.h"
 #include "navigation_bench_docking_final.h"
+#include "navigation_bench_obstacles.h"
 
 namespace visnav::bench {
 
@@ -17,6 +18,7 @@ const std::vector<NavigationBenchPart>& navigationBenchParts() {
   static const std::vector<NavigationBenchPart> parts = {
       {"homing", runHomingBench, checkHomingBench},
       {"docking_final", runDockingFinal, checkDockingFinal},
+      {"obstacles", runObstaclesPart, checkObstaclesPart},
   };
   return parts;
 }
