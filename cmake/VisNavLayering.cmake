@@ -21,7 +21,7 @@ function(_visnav_collect_links target out)
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
 
-foreach(controller visnav_vision visnav_servo visnav_navigation visnav_viewgraph)
+foreach(controller visnav_vision visnav_servo visnav_navigation visnav_viewgraph visnav_mission)
   if(TARGET ${controller})
     set(_links "")
     _visnav_collect_links(${controller} _links)

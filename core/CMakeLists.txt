@@ -7,7 +7,7 @@ add_subdirectory(vision)
 add_subdirectory(servo)
 add_subdirectory(tuning)  # gain tuning (CMA-ES), pure Eigen
 add_subdirectory(store)
-foreach(m navigation viewgraph)
+foreach(m navigation viewgraph mission)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

@@ -108,7 +108,7 @@ class TestMapEditing : public QObject {
           "VALUES (1, 'room', 'lab', 1, 2, 3)");
     }
     auto db = Database::open(p(path), OpenMode::MustExist);
-    QCOMPARE(db.schemaVersion(), 3);
+    QCOMPARE(db.schemaVersion(), currentSchemaVersion());
     QVERIFY(QFile::exists(path + ".v2.bak"));
     const auto node = MapRepository(db).nodes(1).at(0);
     QCOMPARE(node.name, std::string("lab"));

@@ -59,7 +59,7 @@ class TestMapStore : public QObject {
     Database::open(p(path), OpenMode::CreateIfMissing, v1)
         .appendEvent(42, EventLevel::Warning, "engine", "taught before maps existed");
     auto db = Database::open(p(path), OpenMode::MustExist);
-    QCOMPARE(db.schemaVersion(), 3);
+    QCOMPARE(db.schemaVersion(), currentSchemaVersion());
     QVERIFY(QFile::exists(path + ".v1.bak"));
     QCOMPARE(Database::open(p(path + ".v1.bak"), OpenMode::MustExist, v1).schemaVersion(), 1);
     const auto events = db.events(10);

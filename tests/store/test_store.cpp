@@ -161,7 +161,7 @@ class TestStore : public QObject {
              static_cast<long long>(Database::kApplicationId));
     QCOMPARE(Database::kApplicationId, 0x56534E56);  // 'VSNV'
     QCOMPARE(db.schemaVersion(), currentSchemaVersion());
-    QCOMPARE(currentSchemaVersion(), 3);
+    QCOMPARE(currentSchemaVersion(), 4);
     QVERIFY(db.meta("created_by").value_or("").starts_with("VisNav "));
     const QString createdAt = QString::fromStdString(db.meta("created_at").value_or(""));
     QVERIFY2(QRegularExpression(R"(^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z$)")
@@ -322,11 +322,12 @@ class TestStore : public QObject {
         {2, "extra table", "CREATE TABLE extra(id INTEGER PRIMARY KEY, note TEXT NOT NULL);"},
         {3, "event tags", "ALTER TABLE events ADD COLUMN tag TEXT; UPDATE events SET tag = 'x';"},
         {4, "notes", "CREATE TABLE notes(id INTEGER PRIMARY KEY);"},
+        {5, "tags", "CREATE TABLE tags(id INTEGER PRIMARY KEY);"},
     });
     QString migratedSchema;
     {
       auto db = Database::open(p(path), OpenMode::MustExist, steps);
-      QCOMPARE(db.schemaVersion(), 4);
+      QCOMPARE(db.schemaVersion(), 5);
       QCOMPARE(db.events(10).size(), std::size_t(1));
       auto st = db.prepare("SELECT tag FROM events");
       QVERIFY(st.step());
@@ -344,17 +345,17 @@ class TestStore : public QObject {
     QCOMPARE(rawQueryInt(backup, "SELECT count(*) FROM sqlite_master WHERE name = 'extra'"), 0);
 
     // Current version: no second backup. A new database gets the same schema as a migrated one.
-    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 4);
-    QVERIFY(!QFile::exists(path + ".v4.bak"));
+    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 5);
+    QVERIFY(!QFile::exists(path + ".v5.bak"));
     QCOMPARE(schemaOf(Database::open(p(file("fresh3.db")), OpenMode::CreateIfMissing, steps)),
              migratedSchema);
-    // This build (schema 3) refuses the migrated file.
-    QVERIFY(refusedUnmodified(path).contains("schema 4"));
+    // This build (schema 4) refuses the migrated file.
+    QVERIFY(refusedUnmodified(path).contains("schema 5"));
 
     // Migrating from v1 again never overwrites the first backup.
     QVERIFY(QFile::remove(path));
     QVERIFY(QFile::copy(backup, path));
-    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 4);
+    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 5);
     QVERIFY(QFile::exists(path + ".v1-2.bak"));
   }
 

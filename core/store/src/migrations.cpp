@@ -136,7 +136,15 @@ ALTER TABLE nodes ADD COLUMN display_x REAL;
 ALTER TABLE nodes ADD COLUMN display_z REAL
   CHECK((display_x IS NULL) = (display_z IS NULL));
 )sql"},
-      // {4, "...", R"sql( ... )sql"},
+      {4, "mission run numbers (mission executor)", R"sql(
+ALTER TABLE mission_runs ADD COLUMN duration_s REAL CHECK(duration_s IS NULL OR duration_s >= 0);
+ALTER TABLE mission_runs ADD COLUMN distance_m REAL CHECK(distance_m IS NULL OR distance_m >= 0);
+ALTER TABLE mission_runs ADD COLUMN min_ttc_s REAL;
+ALTER TABLE mission_runs ADD COLUMN final_lateral_error_m REAL;
+ALTER TABLE mission_runs ADD COLUMN final_heading_error_deg REAL;
+ALTER TABLE mission_runs ADD COLUMN collisions INTEGER CHECK(collisions IS NULL OR collisions >= 0);
+)sql"},
+      // {5, "...", R"sql( ... )sql"},
   };
 }
 

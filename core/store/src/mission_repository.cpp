@@ -125,9 +125,46 @@ void MissionRepository::finishRun(std::int64_t runId, MissionOutcome outcome) {
   scope.commit();
 }
 
+void MissionRepository::setRunNumbers(std::int64_t runId, const MissionRunNumbers& n) {
+  detail::WriteScope scope(db_.handle());
+  auto st = db_.prepare(
+      "UPDATE mission_runs SET duration_s = ?2, distance_m = ?3, min_ttc_s = ?4, "
+      "final_lateral_error_m = ?5, final_heading_error_deg = ?6, collisions = ?7 WHERE id = ?1");
+  st.bind(1, runId);
+  auto real = [&st](int i, const std::optional<double>& v) {
+    if (v)
+      st.bind(i, *v);
+    else
+      st.bindNull(i);
+  };
+  real(2, n.durationSeconds);
+  real(3, n.distanceMetres);
+  real(4, n.minTtcSeconds);
+  real(5, n.finalLateralErrorMetres);
+  real(6, n.finalHeadingErrorDegrees);
+  if (n.collisions)
+    st.bind(7, *n.collisions);
+  else
+    st.bindNull(7);
+  st.run();
+  if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission run", runId);
+  scope.commit();
+}
+
+std::int64_t MissionRepository::findOrCreateMission(std::int64_t mapId, std::string_view name,
+                                                    std::int64_t goalNode) {
+  for (const auto& m : missions(mapId))
+    if (m.name == name) {
+      if (m.goalNode != goalNode) setGoal(m.id, goalNode);
+      return m.id;
+    }
+  return createMission(mapId, name, goalNode);
+}
+
 std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) const {
   auto st = db_.prepare(
-      "SELECT id, mission_id, started_at, ended_at, outcome, log FROM mission_runs "
+      "SELECT id, mission_id, started_at, ended_at, outcome, log, duration_s, distance_m, "
+      "min_ttc_s, final_lateral_error_m, final_heading_error_deg, collisions FROM mission_runs "
       "WHERE mission_id = ?1 ORDER BY id");
   st.bind(1, missionId);
   std::vector<MissionRunRecord> out;
@@ -136,6 +173,16 @@ std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) co
                        st.columnText(5)};
     if (!st.columnIsNull(3)) r.endedAt = st.columnText(3);
     if (!st.columnIsNull(4)) r.outcome = missionOutcomeFromName(st.columnText(4));
+    auto real = [&st](int i) -> std::optional<double> {
+      if (st.columnIsNull(i)) return std::nullopt;
+      return st.columnDouble(i);
+    };
+    r.numbers.durationSeconds = real(6);
+    r.numbers.distanceMetres = real(7);
+    r.numbers.minTtcSeconds = real(8);
+    r.numbers.finalLateralErrorMetres = real(9);
+    r.numbers.finalHeadingErrorDegrees = real(10);
+    if (!st.columnIsNull(11)) r.numbers.collisions = st.columnInt64(11);
     out.push_back(std::move(r));
   }
   return out;

@@ -1,5 +1,5 @@
 #pragma once
-// Missions (go to a goal node of a map) and their runs (schema 2).
+// Missions (go to a goal node of a map) and their runs (schema 2; run numbers schema 4).
 
 #include <cstdint>
 #include <optional>
@@ -22,6 +22,18 @@ struct MissionRecord {
   std::string createdAt;
 };
 
+/// The numbers of a finished run (schema 4); nullopt where nobody measured them (the final
+/// errors and collisions come from ground truth, known only in simulation).
+struct MissionRunNumbers {
+  std::optional<double> durationSeconds;
+  std::optional<double> distanceMetres;  ///< odometric path length
+  std::optional<double> minTtcSeconds;   ///< smallest time to contact while driving
+  std::optional<double> finalLateralErrorMetres;
+  std::optional<double> finalHeadingErrorDegrees;
+  std::optional<std::int64_t> collisions;
+  bool operator==(const MissionRunNumbers&) const = default;
+};
+
 struct MissionRunRecord {
   std::int64_t id = 0;
   std::int64_t missionId = 0;
@@ -29,6 +41,7 @@ struct MissionRunRecord {
   std::optional<std::string> endedAt;  ///< nullopt while running (or after a crash)
   std::optional<MissionOutcome> outcome;
   std::string log;
+  MissionRunNumbers numbers;
 };
 
 }  // namespace visnav::store

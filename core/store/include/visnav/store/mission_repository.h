@@ -30,6 +30,11 @@ class MissionRepository {
   void appendLog(std::int64_t runId, std::string_view line);
   /// End the run now with `outcome`.
   void finishRun(std::int64_t runId, MissionOutcome outcome);
+  /// Store the run's numbers (any time; nullopt fields are stored as NULL).
+  void setRunNumbers(std::int64_t runId, const MissionRunNumbers& numbers);
+  /// The mission named `name` on `mapId` going to `goalNode`, created when there is none.
+  std::int64_t findOrCreateMission(std::int64_t mapId, std::string_view name,
+                                   std::int64_t goalNode);
   std::vector<MissionRunRecord> runs(std::int64_t missionId) const;  ///< oldest first
 
  private:

@@ -1,0 +1,20 @@
+#pragma once
+// Limits of the mission executor. Every wait is bounded: a mission never retries forever.
+
+namespace visnav::mission {
+
+struct MissionSettings {
+  double localizeTimeout = 10.0;       ///< s in Localizing before the robot counts as lost
+  double lostGrace = 1.0;              ///< s of continuous LOST while driving before stopping
+  int relocalizationAttempts = 3;      ///< "relocalize here" requests before asking the operator
+  double relocalizationTimeout = 5.0;  ///< s each attempt may take
+  double edgeTimeout = 60.0;           ///< s an edge may take before it counts as failed
+  double finalHomingTimeout = 60.0;    ///< s for the final homing
+  int maxReplans = 3;                  ///< replans per goal (failure policy "replan")
+  /// An edge is complete when its stack reports Done, or (when true) when localization
+  /// recognises the edge's target node, or the robot on the next leg's edge.
+  bool arriveOnLocalization = true;
+  double nominalSpeed = 0.3;  ///< m/s for the ETA
+};
+
+}  // namespace visnav::mission

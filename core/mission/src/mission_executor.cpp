@@ -1,0 +1,593 @@
+#include "visnav/mission/mission_executor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "visnav/navigation/navigation_error.h"
+
+namespace visnav::mission {
+
+namespace {
+
+std::string policyName(const store::FailurePolicy& p) {
+  switch (p.kind) {
+    case store::FailurePolicy::Kind::Retry:
+      return "retry " + std::to_string(p.retries);
+    case store::FailurePolicy::Kind::Wait:
+      return "wait " + std::to_string(p.waitSeconds) + " s";
+    case store::FailurePolicy::Kind::Replan:
+      return "replan";
+    case store::FailurePolicy::Kind::Abort:
+      return "abort";
+  }
+  return "?";
+}
+
+/// The map without the edges `excluded` (replanning around a failed edge).
+navigation::TopologicalGraph without(const navigation::TopologicalGraph& g,
+                                     const std::vector<std::int64_t>& excluded) {
+  store::MapGraph m = g.map();
+  std::erase_if(m.edges, [&](const store::EdgeRecord& e) {
+    return std::find(excluded.begin(), excluded.end(), e.id) != excluded.end();
+  });
+  return navigation::TopologicalGraph(std::move(m));
+}
+
+}  // namespace
+
+MissionExecutor::MissionExecutor(navigation::TopologicalGraph graph,
+                                 std::shared_ptr<EdgeBehaviourFactory> factory,
+                                 MissionSettings settings)
+    : graph_(std::move(graph)), factory_(std::move(factory)), settings_(settings) {
+  if (!factory_) throw navigation::NavigationError("mission executor: no edge behaviour factory");
+}
+
+// ---- operator commands -------------------------------------------------------------------------
+
+void MissionExecutor::launch(std::vector<std::int64_t> goals) {
+  if (goals.empty()) throw navigation::NavigationError("mission: launch needs at least one goal");
+  for (auto g : goals)
+    if (!graph_.contains(g))
+      throw navigation::NavigationError("mission: goal node " + std::to_string(g) +
+                                        " is not in map '" + graph_.map().map.name + "'");
+  pending_.push_back(Pending{Pending::Kind::Launch, std::move(goals)});
+}
+
+void MissionExecutor::enqueue(std::int64_t goal) {
+  if (!graph_.contains(goal))
+    throw navigation::NavigationError("mission: goal node " + std::to_string(goal) +
+                                      " is not in map '" + graph_.map().map.name + "'");
+  pending_.push_back(Pending{Pending::Kind::Enqueue, {goal}});
+}
+
+void MissionExecutor::pause() {
+  pending_.push_back(Pending{Pending::Kind::Pause});
+}
+void MissionExecutor::resume() {
+  pending_.push_back(Pending{Pending::Kind::Resume});
+}
+void MissionExecutor::abort(std::string why) {
+  pending_.push_back(Pending{Pending::Kind::Abort, {}, std::move(why)});
+}
+void MissionExecutor::acknowledgeLost(std::int64_t node) {
+  if (node != 0 && !graph_.contains(node))
+    throw navigation::NavigationError("mission: node " + std::to_string(node) + " is not in map '" +
+                                      graph_.map().map.name + "'");
+  pending_.push_back(Pending{Pending::Kind::Acknowledge, {}, {}, node});
+}
+
+// ---- helpers -----------------------------------------------------------------------------------
+
+void MissionExecutor::event(const MissionInput& in, MissionCommand& out, EventLevel level,
+                            std::string text) {
+  MissionEvent e{in.time, level, std::move(text)};
+  status_.events.push_back(e);
+  out.newEvents.push_back(std::move(e));
+}
+
+void MissionExecutor::enter(MissionState next, const MissionInput& in, MissionCommand& out,
+                            std::string reason, EventLevel level) {
+  const auto prev = status_.state;
+  event(in, out, level,
+        std::string(stateName(prev)) + " -> " + std::string(stateName(next)) +
+            (reason.empty() ? "" : ": " + reason));
+  status_.state = next;
+  status_.reason = std::move(reason);
+  stateStart_ = in.time;
+  // Paused keeps the stack (the task only disables it, so behaviour memory survives).
+  if (!isDriving(next) && next != MissionState::Paused) setStack(nullptr, out);
+  if (isTerminal(next)) finishRun(in, out);
+}
+
+void MissionExecutor::setStack(std::shared_ptr<navigation::SubsumptionArbiter> stack,
+                               MissionCommand& out) {
+  if (stack == stack_) return;
+  stack_ = std::move(stack);
+  out.stackChanged = true;
+  out.stack = stack_;
+}
+
+std::string MissionExecutor::legName(int leg) const {
+  if (!route_ || leg < 0 || leg >= static_cast<int>(route_->legs.size())) return "no edge";
+  const auto& l = route_->legs[static_cast<std::size_t>(leg)];
+  return "edge " + std::to_string(leg + 1) + " of " + std::to_string(route_->legs.size()) + " (" +
+         graph_.describe(l.from) + " -> " + graph_.describe(l.to) + ")";
+}
+
+double MissionExecutor::legLength(const navigation::RouteLeg& leg) const {
+  const auto& a = graph_.node(leg.from).pose;
+  const auto& b = graph_.node(leg.to).pose;
+  return std::max(0.1, std::hypot(b.x - a.x, b.z - a.z));  // taught odometry, display only
+}
+
+std::optional<std::int64_t> MissionExecutor::recognisedNode(
+    const navigation::LocalizationStatus& s) const {
+  using navigation::LocalizationState;
+  if (s.state == LocalizationState::AtNode) return s.node;
+  if (s.state == LocalizationState::OnEdge)
+    return s.progress.value_or(0.0) > 0.5 ? s.edgeTo : s.edgeFrom;
+  return std::nullopt;
+}
+
+// ---- runs --------------------------------------------------------------------------------------
+
+void MissionExecutor::startRun(const MissionInput& in, MissionCommand& out,
+                               bool fromGoalOfLastRun) {
+  status_.goal = status_.queue.front();
+  status_.queue.erase(status_.queue.begin());
+  status_.events.clear();
+  status_.numbers = {};
+  status_.route.clear();
+  status_.leg = -1;
+  status_.legs = 0;
+  status_.replans = 0;
+  status_.edgeProgress = status_.routeProgress = 0.0;
+  status_.etaSeconds.reset();
+  route_.reset();
+  excludedEdges_.clear();
+  lostSince_.reset();
+  waitUntil_.reset();
+  runStart_ = in.time;
+  out.runStarted = true;
+  event(in, out, EventLevel::Info, "mission to " + graph_.describe(status_.goal));
+  if (fromGoalOfLastRun) {
+    status_.state = MissionState::Planning;
+    stateStart_ = in.time;
+    plan(lastGoalReached_, in, out);
+  } else {
+    enter(MissionState::Localizing, in, out, "waiting for a recognised node");
+  }
+}
+
+void MissionExecutor::finishRun(const MissionInput& in, MissionCommand& out) {
+  status_.numbers.durationSeconds = in.time - runStart_;
+  if (status_.state == MissionState::Done) lastGoalReached_ = status_.goal;
+  FinishedRun r;
+  r.goal = status_.goal;
+  r.state = status_.state;
+  r.numbers = status_.numbers;
+  r.reason = status_.reason;
+  r.events = status_.events;
+  r.startTime = runStart_;
+  status_.etaSeconds.reset();
+  if (status_.state == MissionState::Aborted) status_.queue.clear();
+  out.finished = std::move(r);
+}
+
+// ---- planning and legs -------------------------------------------------------------------------
+
+void MissionExecutor::plan(std::int64_t from, const MissionInput& in, MissionCommand& out) {
+  const auto g = excludedEdges_.empty() ? graph_ : without(graph_, excludedEdges_);
+  auto result = navigation::planRoute(g, from, status_.goal);
+  if (!result.ok()) {
+    enter(MissionState::Failed, in, out, result.error, EventLevel::Fault);
+    return;
+  }
+  route_ = std::move(result.route);
+  status_.route = route_->nodes();
+  status_.legs = static_cast<int>(route_->legs.size());
+  event(in, out, EventLevel::Info,
+        "route from " + graph_.describe(from) + ": " + std::to_string(status_.legs) + " edge(s)");
+  if (route_->legs.empty()) {
+    startFinalHoming(in, out);
+  } else {
+    startLeg(0, in, out);
+  }
+}
+
+void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& out) {
+  const auto& l = route_->legs[static_cast<std::size_t>(leg)];
+  const bool same = status_.state == MissionState::Traversing && status_.leg == leg;
+  if (!same) {
+    status_.edgeAttempt = 1;
+    waitedThisLeg_ = false;
+  }
+  status_.leg = leg;
+  status_.edgeFrom = l.from;
+  status_.edgeTo = l.to;
+  status_.behaviours = l.behaviours;
+  status_.edgeProgress = 0.0;
+  legStartDistance_ = status_.numbers.distanceMetres;
+  waitUntil_.reset();
+  lostSince_.reset();
+  std::string set;
+  for (const auto& b : l.behaviours) set += (set.empty() ? "" : ", ") + b;
+  enter(MissionState::Traversing, in, out,
+        legName(leg) + " [" + set + "]" +
+            (status_.edgeAttempt > 1 ? ", attempt " + std::to_string(status_.edgeAttempt) : ""));
+  auto stack = factory_->edgeStack(l, graph_.node(l.to).type);
+  if (!stack.arbiter) {
+    legFailed(in, out, "no layer stack: " + stack.reason);
+    return;
+  }
+  setStack(std::move(stack.arbiter), out);
+}
+
+void MissionExecutor::startFinalHoming(const MissionInput& in, MissionCommand& out) {
+  status_.leg = -1;
+  status_.edgeFrom = status_.edgeTo = 0;
+  status_.behaviours = {"homing"};
+  status_.edgeProgress = 0.0;
+  lostSince_.reset();
+  enter(MissionState::FinalHoming, in, out, "on " + graph_.describe(status_.goal));
+  auto stack = factory_->finalHomingStack(graph_.node(status_.goal));
+  if (!stack.arbiter) {
+    // Without a homing stack, arrival can only be confirmed by localization (stepFinalHoming).
+    event(in, out, EventLevel::Warning, "no final homing stack: " + stack.reason);
+    status_.behaviours.clear();
+    setStack(nullptr, out);
+    return;
+  }
+  setStack(std::move(stack.arbiter), out);
+}
+
+void MissionExecutor::legFailed(const MissionInput& in, MissionCommand& out,
+                                const std::string& why) {
+  const auto& l = route_->legs[static_cast<std::size_t>(status_.leg)];
+  const auto& p = l.failurePolicy;
+  event(in, out, EventLevel::Warning,
+        legName(status_.leg) + " failed: " + why + " (failure policy " + policyName(p) + ")");
+  setStack(nullptr, out);
+  using K = store::FailurePolicy::Kind;
+  switch (p.kind) {
+    case K::Abort:
+      enter(MissionState::Aborted, in, out,
+            "failure policy abort: " + legName(status_.leg) + ": " + why, EventLevel::Fault);
+      return;
+    case K::Retry:
+      if (status_.edgeAttempt <= p.retries) {
+        ++status_.edgeAttempt;
+        startLeg(status_.leg, in, out);
+        return;
+      }
+      replan(in, out, why + "; " + std::to_string(p.retries) + " retries used");
+      return;
+    case K::Wait:
+      if (!waitedThisLeg_) {
+        waitedThisLeg_ = true;
+        waitUntil_ = in.time + p.waitSeconds;
+        event(in, out, EventLevel::Info,
+              "waiting " + std::to_string(p.waitSeconds) + " s for the way to clear");
+        return;
+      }
+      enter(MissionState::Failed, in, out,
+            "failure policy wait: " + legName(status_.leg) + " failed again after waiting: " + why,
+            EventLevel::Fault);
+      return;
+    case K::Replan:
+      replan(in, out, why);
+      return;
+  }
+}
+
+void MissionExecutor::replan(const MissionInput& in, MissionCommand& out, const std::string& why) {
+  const auto& l = route_->legs[static_cast<std::size_t>(status_.leg)];
+  if (status_.replans >= settings_.maxReplans) {
+    enter(MissionState::Failed, in, out,
+          legName(status_.leg) + ": " + why + "; " + std::to_string(settings_.maxReplans) +
+              " replans used",
+          EventLevel::Fault);
+    return;
+  }
+  ++status_.replans;
+  excludedEdges_.push_back(l.edgeId);
+  std::int64_t from = l.from;
+  if (in.localization && in.localization->state == navigation::LocalizationState::AtNode)
+    from = in.localization->node;
+  enter(MissionState::Planning, in, out,
+        "replan " + std::to_string(status_.replans) + " without edge " + std::to_string(l.edgeId) +
+            " from " + graph_.describe(from));
+  plan(from, in, out);
+}
+
+// ---- the step ----------------------------------------------------------------------------------
+
+void MissionExecutor::applyCommands(const MissionInput& in, MissionCommand& out) {
+  auto cmds = std::move(pending_);
+  pending_.clear();
+  for (const auto& c : cmds) {
+    using K = Pending::Kind;
+    const auto s = status_.state;
+    const bool active = s != MissionState::Idle && !isTerminal(s);
+    switch (c.kind) {
+      case K::Launch:
+        if (active) enter(MissionState::Aborted, in, out, "replaced by a new launch");
+        status_.queue = c.goals;
+        startRun(in, out, false);
+        break;
+      case K::Enqueue:
+        status_.queue.push_back(c.goals.front());
+        if (!active) startRun(in, out, false);
+        break;
+      case K::Pause:
+        if (active && s != MissionState::Paused && s != MissionState::EStopped) {
+          status_.interrupted = s;
+          pausedAt_ = in.time;
+          startBeforePause_ = stateStart_;
+          enter(MissionState::Paused, in, out, "operator pause");
+        }
+        break;
+      case K::Resume:
+        if (s == MissionState::Paused) {
+          const double paused = in.time - pausedAt_;
+          const auto back = status_.interrupted;
+          enter(back, in, out, "operator resume after " + std::to_string(paused) + " s");
+          stateStart_ = startBeforePause_ + paused;  // timeouts do not count the pause
+          if (waitUntil_) *waitUntil_ += paused;
+          if (lostSince_) *lostSince_ += paused;
+        } else if (s == MissionState::EStopped) {
+          if (in.emergencyStopped) {
+            event(in, out, EventLevel::Warning, "resume refused: the e-stop is still latched");
+          } else {
+            enter(MissionState::Localizing, in, out, "e-stop released: relocalizing");
+            out.relocalize = RelocalizeRequest{0};
+            relocalizeSequence_ = in.localization ? in.localization->sequence : 0;
+          }
+        }
+        break;
+      case K::Abort:
+        if (active) enter(MissionState::Aborted, in, out, c.why, EventLevel::Warning);
+        status_.queue.clear();
+        break;
+      case K::Acknowledge:
+        if (s == MissionState::AwaitingOperator || s == MissionState::Lost) {
+          out.relocalize = RelocalizeRequest{c.node};
+          relocalizeSequence_ = in.localization ? in.localization->sequence : 0;
+          enter(MissionState::Localizing, in, out,
+                c.node == 0 ? "operator: relocalize here"
+                            : "operator: the robot is at " + graph_.describe(c.node));
+        }
+        break;
+    }
+  }
+}
+
+MissionCommand MissionExecutor::step(const MissionInput& in) {
+  MissionCommand out;
+  status_.time = in.time;
+  const bool active0 = status_.state != MissionState::Idle && !isTerminal(status_.state);
+  if (lastOdometry_ && active0 && status_.state != MissionState::Paused)
+    status_.numbers.distanceMetres += geometry::distance(*lastOdometry_, in.odometry);
+  lastOdometry_ = in.odometry;
+
+  // A finished run hands over to the next queued goal one step later, so the terminal state
+  // is observable.
+  if (isTerminal(status_.state) && !status_.queue.empty() && pending_.empty())
+    startRun(in, out, status_.state == MissionState::Done);
+  applyCommands(in, out);
+
+  const auto s = status_.state;
+  const bool active = s != MissionState::Idle && !isTerminal(s);
+  if (active && in.emergencyStopped && s != MissionState::EStopped) {
+    status_.interrupted = s == MissionState::Paused ? status_.interrupted : s;
+    enter(MissionState::EStopped, in, out, "emergency stop", EventLevel::Warning);
+  }
+  if (isDriving(status_.state) && in.minTtc &&
+      (!status_.numbers.minTtcSeconds || *in.minTtc < *status_.numbers.minTtcSeconds))
+    status_.numbers.minTtcSeconds = *in.minTtc;
+
+  switch (status_.state) {
+    case MissionState::Localizing:
+      stepLocalizing(in, out);
+      break;
+    case MissionState::Planning:
+      break;  // plan() runs on entry
+    case MissionState::Traversing:
+      stepTraversing(in, out);
+      break;
+    case MissionState::FinalHoming:
+      stepFinalHoming(in, out);
+      break;
+    case MissionState::Lost:
+      stepLost(in, out);
+      break;
+    default:
+      break;
+  }
+  updateProgress(in);
+  out.drive = isDriving(status_.state) && stack_ && !waitUntil_;
+  return out;
+}
+
+void MissionExecutor::stepLocalizing(const MissionInput& in, MissionCommand& out) {
+  const auto& loc = in.localization;
+  if (loc && loc->sequence > relocalizeSequence_) {
+    if (auto n = recognisedNode(*loc)) {
+      relocalizeSequence_ = 0;
+      enter(MissionState::Planning, in, out, "localized: " + loc->describe());
+      plan(*n, in, out);
+      return;
+    }
+  }
+  if (in.time - stateStart_ > settings_.localizeTimeout) {
+    status_.interrupted = MissionState::Localizing;
+    enter(MissionState::Lost, in, out,
+          "no node recognised within " + std::to_string(settings_.localizeTimeout) + " s",
+          EventLevel::Warning);
+    status_.relocalizationAttempt = 0;
+    stepLost(in, out);
+  }
+}
+
+bool MissionExecutor::lostTooLong(const MissionInput& in) {
+  if (!in.localization || in.localization->state != navigation::LocalizationState::Lost) {
+    lostSince_.reset();
+    return false;
+  }
+  if (!lostSince_) lostSince_ = in.time;
+  return in.time - *lostSince_ >= settings_.lostGrace;
+}
+
+void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out) {
+  if (waitUntil_) {
+    if (in.time < *waitUntil_) return;
+    waitUntil_.reset();
+    event(in, out, EventLevel::Info, "waited; trying " + legName(status_.leg) + " again");
+    ++status_.edgeAttempt;
+    startLeg(status_.leg, in, out);
+    return;
+  }
+  if (lostTooLong(in)) {
+    status_.interrupted = MissionState::Traversing;
+    enter(MissionState::Lost, in, out, "localization LOST on " + legName(status_.leg),
+          EventLevel::Warning);
+    status_.relocalizationAttempt = 0;
+    stepLost(in, out);
+    return;
+  }
+  const auto& l = route_->legs[static_cast<std::size_t>(status_.leg)];
+  bool arrived = false;
+  std::string how;
+  if (in.decision) {
+    const auto& d = *in.decision;
+    if (!d.fault.empty()) {
+      legFailed(in, out, d.fault);
+      return;
+    }
+    if (d.winner >= 0 && d.output.progress == navigation::BehaviourProgress::Failed) {
+      legFailed(in, out, d.describe());
+      return;
+    }
+    if (d.winner >= 0 && d.output.progress == navigation::BehaviourProgress::Done) {
+      arrived = true;
+      how = d.describe();
+    }
+  }
+  if (!arrived && settings_.arriveOnLocalization && in.localization) {
+    const auto& loc = *in.localization;
+    const bool atTarget = loc.state == navigation::LocalizationState::AtNode && loc.node == l.to;
+    const auto next = status_.leg + 1;
+    const bool onNext = next < status_.legs && loc.state == navigation::LocalizationState::OnEdge &&
+                        loc.edgeFrom == l.to &&
+                        loc.edgeTo == route_->legs[static_cast<std::size_t>(next)].to;
+    if (atTarget || onNext) {
+      arrived = true;
+      how = "localization: " + loc.describe();
+    }
+  }
+  if (arrived) {
+    event(in, out, EventLevel::Info, legName(status_.leg) + " done (" + how + ")");
+    if (status_.leg + 1 < status_.legs) {
+      startLeg(status_.leg + 1, in, out);
+    } else {
+      startFinalHoming(in, out);
+    }
+    return;
+  }
+  if (in.time - stateStart_ > settings_.edgeTimeout)
+    legFailed(in, out, "not done within " + std::to_string(settings_.edgeTimeout) + " s");
+}
+
+void MissionExecutor::stepFinalHoming(const MissionInput& in, MissionCommand& out) {
+  if (lostTooLong(in) && stack_) {
+    status_.interrupted = MissionState::FinalHoming;
+    enter(MissionState::Lost, in, out, "localization LOST during the final homing",
+          EventLevel::Warning);
+    status_.relocalizationAttempt = 0;
+    stepLost(in, out);
+    return;
+  }
+  if (stack_ && in.decision) {
+    const auto& d = *in.decision;
+    if (!d.fault.empty() ||
+        (d.winner >= 0 && d.output.progress == navigation::BehaviourProgress::Failed)) {
+      enter(MissionState::Failed, in, out, "final homing failed: " + d.describe(),
+            EventLevel::Fault);
+      return;
+    }
+    if (d.winner >= 0 && d.output.progress == navigation::BehaviourProgress::Done) {
+      enter(MissionState::Done, in, out,
+            "arrived at " + graph_.describe(status_.goal) + " (" + d.describe() + ")");
+      return;
+    }
+  }
+  if (!stack_ && in.localization &&
+      in.localization->state == navigation::LocalizationState::AtNode &&
+      in.localization->node == status_.goal) {
+    enter(MissionState::Done, in, out,
+          "at " + graph_.describe(status_.goal) + " by localization only (no final homing)",
+          EventLevel::Warning);
+    return;
+  }
+  if (in.time - stateStart_ > settings_.finalHomingTimeout)
+    enter(MissionState::Failed, in, out,
+          "final homing not done within " + std::to_string(settings_.finalHomingTimeout) + " s",
+          EventLevel::Fault);
+}
+
+void MissionExecutor::stepLost(const MissionInput& in, MissionCommand& out) {
+  const auto& loc = in.localization;
+  if (status_.relocalizationAttempt > 0 && loc && loc->sequence > relocalizeSequence_) {
+    if (auto n = recognisedNode(*loc)) {
+      enter(MissionState::Planning, in, out, "relocalized: " + loc->describe());
+      plan(*n, in, out);
+      return;
+    }
+  }
+  const bool timedOut =
+      status_.relocalizationAttempt == 0 || in.time - stateStart_ > settings_.relocalizationTimeout;
+  if (!timedOut) return;
+  if (status_.relocalizationAttempt >= settings_.relocalizationAttempts) {
+    enter(MissionState::AwaitingOperator, in, out,
+          std::to_string(settings_.relocalizationAttempts) +
+              " relocalization attempts failed; say where the robot is",
+          EventLevel::Warning);
+    return;
+  }
+  ++status_.relocalizationAttempt;
+  stateStart_ = in.time;
+  out.relocalize = RelocalizeRequest{0};
+  relocalizeSequence_ = loc ? loc->sequence : 0;
+  event(in, out, EventLevel::Info,
+        "relocalization attempt " + std::to_string(status_.relocalizationAttempt) + " of " +
+            std::to_string(settings_.relocalizationAttempts));
+}
+
+void MissionExecutor::updateProgress(const MissionInput& in) {
+  if (!route_ || status_.state == MissionState::Idle) return;
+  double total = 0.0, done = 0.0;
+  for (std::size_t i = 0; i < route_->legs.size(); ++i) {
+    const double len = legLength(route_->legs[i]);
+    total += len;
+    if (static_cast<int>(i) < status_.leg) done += len;
+  }
+  if (status_.state == MissionState::Traversing && status_.leg >= 0) {
+    const auto& l = route_->legs[static_cast<std::size_t>(status_.leg)];
+    const double len = legLength(l);
+    double p = std::clamp((status_.numbers.distanceMetres - legStartDistance_) / len, 0.0, 0.95);
+    const auto& loc = in.localization;
+    if (loc && loc->state == navigation::LocalizationState::OnEdge && loc->edgeFrom == l.from &&
+        loc->edgeTo == l.to && loc->progress)
+      p = std::clamp(*loc->progress, 0.0, 1.0);  // the views' own estimate wins (fig. 3.3)
+    status_.edgeProgress = p;
+    done += p * len;
+  } else if (status_.state == MissionState::FinalHoming || status_.state == MissionState::Done) {
+    done = total;
+    status_.edgeProgress = status_.state == MissionState::Done ? 1.0 : 0.0;
+  }
+  status_.routeProgress = total > 0.0 ? done / total : (status_.state == MissionState::Done);
+  if (!isTerminal(status_.state) && settings_.nominalSpeed > 0.0)
+    status_.etaSeconds = (total - done) / settings_.nominalSpeed;
+}
+
+}  // namespace visnav::mission

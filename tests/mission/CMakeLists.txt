@@ -1,0 +1,7 @@
+# core/mission tests: the executor's state machine on scripted inputs with test-only behaviour
+# doubles (every transition, pause/resume/abort, LOST -> bounded relocalization ->
+# AwaitingOperator, failure policies), and stored runs (rows in the database). No rendering.
+visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp mission_doubles.h
+  LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
+visnav_qtest(test_mission_store SOURCES test_mission_store.cpp mission_doubles.h
+  LIBS visnav::mission LABELS mission store TIMEOUT 30)
