@@ -1,16 +1,18 @@
 # Executables: visnav (the operator window, ui/) and visnav-cli (headless: demo, bench, plugins).
 add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp common/demo.cpp
   common/frame_digest.cpp common/profile_session.cpp common/localization_task.cpp
-  common/perception_control.cpp common/perception_task.cpp common/behaviour_task.cpp)
+  common/perception_control.cpp common/perception_task.cpp common/behaviour_task.cpp
+  common/mission_task.cpp common/mission_demo.cpp
+  common/mission_host.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::vision visnav::store visnav::navigation
-  visnav::teach nlohmann_json::nlohmann_json
+  visnav::mission visnav::teach nlohmann_json::nlohmann_json
   PRIVATE opencv_imgcodecs)
 target_compile_definitions(visnav_appcommon PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 
 add_executable(visnav-cli cli/main.cpp cli/demo_command.cpp cli/bench_command.cpp
   cli/plugins_command.cpp cli/cli_args.cpp cli/servo_command.cpp
-  cli/hardware_command.cpp cli/tune_command.cpp)
+  cli/hardware_command.cpp cli/tune_command.cpp cli/mission_command.cpp)
 target_link_libraries(visnav-cli PRIVATE visnav_appcommon visnav_bench)
 target_compile_definitions(visnav-cli PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 install(TARGETS visnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

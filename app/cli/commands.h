@@ -11,6 +11,8 @@ namespace visnav::cli {
 
 int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 int benchCommand(const std::vector<std::string>& args);
+/// mission --world office --demo docking: teach the route, run the mission; 0 arrived, 3 not.
+int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 /// One servo scenario run (docs/servo-scenarios.md); 0 converged, 3 not converged.
 int servoCommand(const std::vector<std::string>& args);
 /// Gain tuning by (model-assisted) CMA-ES on a scenario's tuning starts (docs/cli.md).

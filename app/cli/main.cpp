@@ -26,6 +26,10 @@ commands:
       --snapshot DIR        save the last image of each camera as DIR/<camera>.png
       --realtime            pace the engine by the wall clock instead of lock-step
       --no-render           kinematics only, no cameras
+  mission --world office --demo docking [--seed S] [--json OUT] [--database FILE] [--time-limit S]
+                            teach the docking route by a scripted drive, then run the mission with
+                            the executor from the seed's start offset (docs/cli.md, docs/missions.md);
+                            exits 3 when the robot does not arrive
   bench engine [--json OUT] [--check] [--cycles N]
                             render and engine-cycle benchmark; --check exits 4 below target
   bench servo [--json OUT] [--check]
@@ -90,6 +94,8 @@ int main(int argc, char** argv) {
       printVersion();
     } else if (cmd == "demo") {
       rc = visnav::cli::demoCommand(rest, interrupted);
+    } else if (cmd == "mission") {
+      rc = visnav::cli::missionCommand(rest, interrupted);
     } else if (cmd == "bench") {
       rc = visnav::cli::benchCommand(rest);
     } else if (cmd == "servo") {

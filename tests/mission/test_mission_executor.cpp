@@ -6,6 +6,7 @@
 
 #include "mission_doubles.h"
 #include "visnav/mission/mission_executor.h"
+#include "visnav/mission/registry_behaviour_factory.h"
 #include "visnav/navigation/navigation_error.h"
 
 using namespace visnav;
@@ -550,6 +551,44 @@ class TestMissionExecutor : public QObject {
     QCOMPARE(r.finished.size(), std::size_t(1));
     QVERIFY_THROWS_EXCEPTION(navigation::NavigationError, r.ex.launch({42}));
     QVERIFY_THROWS_EXCEPTION(navigation::NavigationError, r.ex.launch({}));
+  }
+
+  void registryStacksFollowTheSubsumptionOrder() {
+    navigation::TopologicalGraph g(lineMap(3));
+    RegistryBehaviourFactory f(g);
+    navigation::RouteLeg corridor;
+    corridor.from = 2;
+    corridor.to = 3;
+    corridor.behaviours = navigation::defaultBehaviours(store::EdgeType::Corridor);
+    QCOMPARE(f.layersFor(corridor, store::NodeType::Corridor),
+             (std::vector<std::string>{"turn_around", "obstacle_avoidance", "homing",
+                                       "corridor_following"}));
+    navigation::RouteLeg door = corridor;
+    door.behaviours = navigation::defaultBehaviours(store::EdgeType::Door);
+    QCOMPARE(f.layersFor(door, store::NodeType::Door),
+             (std::vector<std::string>{"obstacle_avoidance", "door_passing"}));
+    // Nothing registered (the state of main before the behaviours land): null with the names.
+    auto none = f.edgeStack(door, store::NodeType::Door);
+    QVERIFY(!none.arbiter);
+    QVERIFY2(QString::fromStdString(none.reason).contains("door_passing") &&
+                 QString::fromStdString(none.reason).contains("obstacle_avoidance"),
+             none.reason.c_str());
+    std::vector<BehaviourRequest> requests;
+    for (const char* name : {"obstacle_avoidance", "door_passing", "homing"})
+      f.add(name, [name, &requests](const BehaviourRequest& r) {
+        requests.push_back(r);
+        return std::make_shared<mission::testing::ScriptedBehaviour>(name);
+      });
+    auto stack = f.edgeStack(door, store::NodeType::Door);
+    QVERIFY(stack.arbiter);
+    QCOMPARE(stack.arbiter->layers().size(), std::size_t(2));
+    QCOMPARE(stack.arbiter->layers()[0]->name(), std::string("obstacle_avoidance"));
+    QCOMPARE(requests.back().target.id, std::int64_t(3));
+    QVERIFY(!f.edgeStack(corridor, store::NodeType::Corridor).arbiter);  // lacks 2 layers
+    auto homing = f.finalHomingStack(g.node(3));
+    QVERIFY(homing.arbiter);
+    QVERIFY(requests.back().finalHoming);
+    QCOMPARE(homing.arbiter->layers()[1]->name(), std::string("homing"));
   }
 
   void unreachableGoalFails() {

@@ -40,6 +40,10 @@ struct MissionStatus {
   RunNumbers numbers;
   std::string reason;                ///< of the last transition
   std::vector<MissionEvent> events;  ///< this run's log, oldest first
+  /// Set by whoever stores the runs (app/common/mission_task.h): the current or last run's row
+  /// id (0: not stored), and why storing failed.
+  std::int64_t runId = 0;
+  std::string storeError;
   /// The mission reached a terminal state and no queued goal follows.
   bool finished() const { return isTerminal(state) && queue.empty(); }
 };

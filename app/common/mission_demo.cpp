@@ -1,0 +1,385 @@
+#include "mission_demo.h"
+
+#include <unistd.h>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "mission_task.h"
+#include "visnav/engine/drive_script.h"
+#include "visnav/navigation/place_loader.h"
+#include "visnav/sim/simulator_oracle.h"
+#include "visnav/store/map_repository.h"
+
+namespace visnav::app {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kSpeed = 0.4;      // m/s while teaching
+constexpr double kTurnRate = 30.0;  // deg/s
+
+engine::DriveSegment forward(double metres) {
+  return {std::abs(metres) / kSpeed, {metres >= 0 ? kSpeed : -kSpeed, 0.0}, 0.0, 0.0};
+}
+engine::DriveSegment turn(double degrees) {
+  return {std::abs(degrees) / kTurnRate,
+          {0.0, (degrees >= 0 ? kTurnRate : -kTurnRate) * kDeg},
+          0.0,
+          0.0};
+}
+
+/// One stretch of the teach drive, then (optionally) a waypoint capture.
+struct TeachLeg {
+  std::vector<engine::DriveSegment> drive;
+  std::optional<teach::CaptureRequest> capture;
+};
+
+/// The docking route in the default world (resources/worlds/make_default_world.py): the robot
+/// starts at the origin facing +z (left = +x). Room 0 is behind door 0 (z = 2, left wall), the
+/// docking room behind door 4 (z = 16, left wall), the station against its far wall at x = 5.0.
+std::vector<TeachLeg> dockingRoute() {
+  using store::NodeType;
+  return {
+      // Into room 0 (not taught): 2 m up the corridor, left, through door 0, turn to face it.
+      {{forward(2.0), turn(90.0), forward(3.0), turn(180.0)},
+       teach::CaptureRequest{NodeType::Room, "room 0", {}}},
+      {{forward(1.8)}, teach::CaptureRequest{NodeType::Door, "door 0", {}}},
+      {{forward(1.2), turn(90.0)}, teach::CaptureRequest{NodeType::Corridor, "corridor z 2", {}}},
+      {{forward(7.0)}, teach::CaptureRequest{NodeType::Corridor, "corridor z 9", {}}},
+      {{forward(7.0), turn(90.0)}, teach::CaptureRequest{NodeType::Corridor, "corridor z 16", {}}},
+      {{forward(1.2)}, teach::CaptureRequest{NodeType::Door, "door 4", {}}},
+      {{forward(3.1)}, teach::CaptureRequest{NodeType::Room, "docking station", {}}},
+  };
+}
+
+/// Drives legs of teleop segments; captures after each leg when a teach session is given.
+class ScriptedDrive {
+ public:
+  ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach)
+      : eng_(eng), legs_(std::move(legs)), teach_(teach) {}
+
+  /// One engine cycle; true once every leg is driven (and captured).
+  bool step(const engine::CycleContext& c) {
+    if (leg_ >= legs_.size()) return true;
+    const double t = hardware::toSeconds(c.now);
+    if (!legStart_) legStart_ = t;
+    const auto& leg = legs_[leg_];
+    if (!waiting_) {
+      engine::DriveScript s{leg.drive};
+      if (auto seg = s.at(t - *legStart_)) {
+        eng_.post(engine::TeleopTwist{seg->twist});
+        return false;
+      }
+      if (t - *legStart_ < s.duration() + 0.6) return false;  // the dead-man stops the base
+      if (!leg.capture || !teach_) return nextLeg();
+      captureId_ = teach_->requestCapture(*leg.capture);
+      waiting_ = true;
+      return false;
+    }
+    const auto st = teach_->status();
+    if (st.lastCapture && st.lastCapture->requestId == captureId_) {
+      if (!st.lastCapture->ok)
+        error = "capture '" + leg.capture->name + "' failed: " + st.lastCapture->error;
+      captured.push_back(*st.lastCapture);
+      return nextLeg();
+    }
+    return false;
+  }
+  std::string error;
+  std::vector<teach::CaptureOutcome> captured;
+
+ private:
+  bool nextLeg() {
+    ++leg_;
+    legStart_.reset();
+    waiting_ = false;
+    return leg_ >= legs_.size();
+  }
+  engine::Engine& eng_;
+  std::vector<TeachLeg> legs_;
+  teach::TeachSession* teach_;
+  std::size_t leg_ = 0;
+  std::optional<double> legStart_;
+  bool waiting_ = false;
+  std::uint64_t captureId_ = 0;
+};
+
+/// Lock-step: a wall-clock device deadline would only measure the machine's load (the renderer
+/// and SIFT share the cores), not the simulated devices; 10 Hz cameras are plenty here.
+SimSessionOptions lockStep(SimSessionOptions so) {
+  if (!so.realtime) {
+    so.engine.deviceDeadline = std::chrono::seconds(5);
+    so.engine.cameraPeriod = std::chrono::milliseconds(100);
+  }
+  return so;
+}
+
+nlohmann::json poseJson(const geometry::RobotPose& p) {
+  return {{"x", p.x}, {"z", p.z}, {"theta_deg", p.theta / kDeg}};
+}
+
+std::string outcomeName(mission::MissionState s) {
+  if (s == mission::MissionState::Done) return "arrived";
+  if (s == mission::MissionState::Aborted) return "aborted";
+  return "failed";
+}
+
+struct Taught {
+  std::int64_t mapId = 0;
+  std::vector<std::int64_t> nodes;
+  geometry::RobotPose goalTruth;  ///< ground truth when the goal waypoint was captured
+  double wallSeconds = 0.0;
+};
+
+Taught teachRoute(const MissionDemoOptions& o, const std::filesystem::path& dbPath) {
+  auto db = store::Database::open(dbPath);
+  store::MapRepository maps(db);
+  Taught out;
+  const auto name = maps.freeMapName("docking route");
+  out.mapId = maps.createMap(name, "taught by visnav-cli mission --demo docking");
+
+  SimSessionOptions so = lockStep(o.session);
+  so.seed = 1;  // the same taught route for every seed
+  so.teachDatabase = dbPath;
+  so.teach.storeImages = false;
+  so.engine.stopAfter = hardware::fromSeconds(400.0);
+  auto s = openSimSession(so);
+  auto& eng = *s.engine;
+  s.teach->startTeaching({out.mapId, name, std::nullopt});
+  sim::SimulatorOracle oracle(*s.simulation);
+  ScriptedDrive drive(eng, dockingRoute(), s.teach.get());
+  const auto* interrupted = o.interrupted;
+  bool done = false;
+  eng.addTask("teach-drive", hardware::Duration(0), [&](const engine::CycleContext& c) {
+    if (done) return;
+    if ((interrupted && interrupted->load()) || !drive.error.empty()) {
+      eng.emergencyStop();
+      eng.post(engine::Shutdown{});
+      done = true;
+      return;
+    }
+    const auto before = drive.captured.size();
+    const bool finished = drive.step(c);
+    if (drive.captured.size() > before) {
+      out.goalTruth = oracle.groundTruth().pose;
+      const auto& k = drive.captured.back();
+      std::cerr << "teach: waypoint " << drive.captured.size() << " '" << k.name << "' node "
+                << k.nodeId << (k.ok ? "" : " FAILED: " + k.error) << "\n";
+    }
+    if (finished) {
+      done = true;
+      eng.post(engine::Shutdown{});
+    }
+  });
+  const auto wall0 = std::chrono::steady_clock::now();
+  eng.start();
+  eng.waitUntilStopped();
+  out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  s.teach->stopTeaching();
+  if (!drive.error.empty()) throw std::runtime_error("mission demo: teaching: " + drive.error);
+  if (interrupted && interrupted->load()) throw std::runtime_error("mission demo: interrupted");
+  if (drive.captured.size() != dockingRoute().size())
+    throw std::runtime_error(
+        "mission demo: teaching ended after " + std::to_string(drive.captured.size()) + " of " +
+        std::to_string(dockingRoute().size()) + " waypoints (" + eng.report().stopReason + ")");
+  for (const auto& c : drive.captured) out.nodes.push_back(c.nodeId);
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json runMissionDemo(const MissionDemoOptions& o) {
+  if (o.demo != "docking")
+    throw std::runtime_error("mission: unknown demo '" + o.demo + "' (known: docking)");
+  const bool temporary = o.database.empty();
+  const auto dbPath = temporary ? std::filesystem::temp_directory_path() /
+                                      ("visnav-mission-" + std::to_string(::getpid()) + "-" +
+                                       std::to_string(o.session.seed) + ".db")
+                                : o.database;
+  struct Cleanup {
+    std::filesystem::path p;
+    bool on;
+    ~Cleanup() {
+      if (!on) return;
+      std::error_code ec;
+      for (const char* suffix : {"", "-wal", "-shm"})
+        std::filesystem::remove(p.string() + suffix, ec);
+    }
+  } cleanup{dbPath, temporary};
+
+  const auto taught = teachRoute(o, dbPath);
+
+  // The start offset of this seed near the first waypoint: lateral (along z, the waypoint faces
+  // -x) and heading.
+  std::mt19937_64 rng(o.session.seed);
+  std::uniform_real_distribution<double> lateral(-0.5, 0.5), heading(-15.0, 15.0);
+  const double dLat = lateral(rng), dHead = heading(rng);
+  std::vector<TeachLeg> approach{
+      {{forward(2.0 + dLat), turn(90.0), forward(3.0), turn(180.0 + dHead)}, std::nullopt}};
+
+  auto db = store::Database::open(dbPath, store::OpenMode::MustExist);
+  const auto graph = store::MapRepository(db).graph(taught.mapId);
+  auto places = navigation::loadPlaces(db, taught.mapId);
+  const auto goal = taught.nodes.back();
+
+  SimSessionOptions so = lockStep(o.session);
+  so.teachDatabase.clear();
+  so.engine.stopAfter = hardware::fromSeconds(o.missionTimeLimit + 200.0);
+  auto s = openSimSession(so);
+  auto& eng = *s.engine;
+  auto localization = std::make_shared<LocalizationTask>(
+      navigation::Localizer(navigation::TopologicalGraph(graph), std::move(places.places)));
+  eng.addTask("localization", std::chrono::milliseconds(200),
+              [localization](const engine::CycleContext& c) { (*localization)(c); });
+  auto behaviour = std::make_shared<BehaviourTask>(
+      eng, std::make_shared<navigation::SubsumptionArbiter>(), "mission");
+  eng.addTask("navigation", std::chrono::milliseconds(100),
+              [behaviour](const engine::CycleContext& c) { (*behaviour)(c); });
+  auto factory =
+      std::make_shared<mission::RegistryBehaviourFactory>(navigation::TopologicalGraph(graph));
+  if (o.behaviours) o.behaviours(*factory);
+  auto executor =
+      std::make_unique<mission::MissionExecutor>(navigation::TopologicalGraph(graph), factory);
+  auto recorder = std::make_unique<mission::MissionRunRecorder>(
+      store::Database::open(dbPath, store::OpenMode::MustExist), taught.mapId);
+  auto* recorderPtr = recorder.get();
+  auto missionTask = std::make_shared<MissionTask>(eng, behaviour, localization,
+                                                   std::move(executor), std::move(recorder));
+  eng.addTask("mission", std::chrono::milliseconds(100),
+              [missionTask](const engine::CycleContext& c) { (*missionTask)(c); });
+
+  sim::SimulatorOracle oracle(*s.simulation);
+  ScriptedDrive drive(eng, approach, nullptr);
+  enum class Phase { Approach, Running, Finished } phase = Phase::Approach;
+  double launchedAt = 0.0;
+  std::uint64_t collisions0 = 0;
+  double trueDistance0 = 0.0;
+  sim::GroundTruth final;
+  std::shared_ptr<const mission::MissionStatus> status;
+  bool limitHit = false;
+  std::size_t eventsPrinted = 0;
+  const auto* interrupted = o.interrupted;
+  eng.addTask("mission-demo", hardware::Duration(0), [&](const engine::CycleContext& c) {
+    if (phase == Phase::Finished) return;
+    const double t = hardware::toSeconds(c.now);
+    if (interrupted && interrupted->load() && phase == Phase::Approach) {
+      eng.emergencyStop();
+      eng.post(engine::Shutdown{});
+      phase = Phase::Finished;
+      return;
+    }
+    if (phase == Phase::Approach) {
+      if (!drive.step(c)) return;
+      const auto gt = oracle.groundTruth();
+      collisions0 = gt.collisions;
+      trueDistance0 = gt.distanceDriven;
+      s.perception->require("mission", true);
+      missionTask->launch({goal});
+      launchedAt = t;
+      phase = Phase::Running;
+      return;
+    }
+    if (interrupted && interrupted->load()) missionTask->abort("interrupted (SIGINT)");
+    if (!limitHit && t - launchedAt > o.missionTimeLimit) {
+      limitHit = true;
+      missionTask->abort("demo time limit of " + std::to_string(o.missionTimeLimit) + " s");
+    }
+    status = c.products.get<mission::MissionStatus>(kMissionProduct);
+    if (status && status->goal == goal) {  // progress on stderr
+      for (; eventsPrinted < status->events.size(); ++eventsPrinted)
+        std::cerr << "mission: " << status->events[eventsPrinted].line() << "\n";
+    }
+    // No operator in the CLI: relocalization that gave up ends the run.
+    if (status && status->state == mission::MissionState::AwaitingOperator && !limitHit) {
+      limitHit = true;
+      missionTask->abort("awaiting the operator after failed relocalization (none in the CLI)");
+    }
+    if (status && status->goal == goal && mission::isTerminal(status->state) &&
+        !missionTask->storedRuns().empty()) {
+      final = oracle.groundTruth();
+      phase = Phase::Finished;
+      eng.post(engine::Shutdown{});
+    }
+  });
+  const auto wall0 = std::chrono::steady_clock::now();
+  eng.start();
+  eng.waitUntilStopped();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() +
+      taught.wallSeconds;
+  if (phase != Phase::Finished || !status)
+    throw std::runtime_error("mission demo: the mission did not end (" + eng.report().stopReason +
+                             ")");
+
+  // Ground truth (SimulatorOracle only): the final pose against the pose the goal was taught at.
+  const auto& g = taught.goalTruth;
+  const double dx = final.pose.x - g.x, dz = final.pose.z - g.z;
+  // Heading theta turns +z towards +x (docs/frames.md); lateral = across the taught heading.
+  const double lateralError = std::abs(dx * std::cos(g.theta) - dz * std::sin(g.theta));
+  const double headingError = std::abs(geometry::wrapAngle(final.pose.theta - g.theta)) / kDeg;
+  const auto collisions = final.collisions - collisions0;
+  const auto runId = missionTask->storedRuns().back();
+  store::MissionRunNumbers measured;
+  measured.finalLateralErrorMetres = lateralError;
+  measured.finalHeadingErrorDegrees = headingError;
+  measured.collisions = static_cast<std::int64_t>(collisions);
+  recorderPtr->addMeasuredNumbers(runId, measured);
+
+  nlohmann::json out;
+  out["demo"] = o.demo;
+  out["world"] = o.session.world.empty() ? "office" : o.session.world.filename().string();
+  out["seed"] = o.session.seed;
+  out["outcome"] = outcomeName(status->state);
+  out["reason"] = status->reason;
+  out["duration_s"] = status->numbers.durationSeconds;
+  out["distance_m"] = status->numbers.distanceMetres;
+  out["distance_true_m"] = final.distanceDriven - trueDistance0;
+  out["final_lateral_error_m"] = lateralError;
+  out["final_heading_error_deg"] = headingError;
+  out["collisions"] = collisions;
+  out["min_ttc_s"] = status->numbers.minTtcSeconds ? nlohmann::json(*status->numbers.minTtcSeconds)
+                                                   : nlohmann::json(nullptr);
+  out["start_offset"] = {{"lateral_m", dLat}, {"heading_deg", dHead}};
+  out["edges"] = status->legs;
+  out["edges_done"] = std::max(0, status->leg);
+  out["taught_nodes"] = taught.nodes.size();
+  out["goal_taught_pose"] = poseJson(g);
+  out["final_pose"] = poseJson(final.pose);
+  out["behaviours_available"] = factory->names();
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : status->events) events.push_back(e.line());
+  out["events"] = events;
+  out["run_id"] = runId;
+  out["stored"] = status->storeError.empty();
+  out["wall_time_s"] = wall;
+  out["database"] = temporary ? "" : dbPath.string();
+  return out;
+}
+
+std::string missionDemoSummary(const nlohmann::json& r) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  s << "VisNav mission demo '" << r["demo"].get<std::string>() << "' in "
+    << r["world"].get<std::string>() << " (seed " << r["seed"] << ")\n";
+  s << "  outcome          " << r["outcome"].get<std::string>() << ": "
+    << r["reason"].get<std::string>() << "\n";
+  s << "  edges            " << r["edges_done"] << " of " << r["edges"] << " done\n";
+  s << "  duration         " << r["duration_s"].get<double>() << " s, distance "
+    << r["distance_m"].get<double>() << " m (odometry)\n";
+  s << "  final error      " << r["final_lateral_error_m"].get<double>() << " m lateral, "
+    << std::setprecision(2) << r["final_heading_error_deg"].get<double>()
+    << " deg heading, collisions " << r["collisions"] << "  (simulator ground truth)\n";
+  std::string avail;
+  for (const auto& b : r["behaviours_available"])
+    avail += (avail.empty() ? "" : ", ") + b.get<std::string>();
+  s << "  behaviours       " << (avail.empty() ? "none in this build" : avail) << "\n";
+  return s.str();
+}
+
+}  // namespace visnav::app

@@ -1,0 +1,79 @@
+#pragma once
+// The engine task that runs the mission executor (core/mission) next to the BehaviourTask and
+// the LocalizationTask: each run it gathers the executor's input (odometry, the newest
+// "localization" status, the running stack's "navigation" decision, the e-stop, the smallest
+// ttc of the newest "perception" frame), steps the executor, and applies its command: the
+// edge's layer stack goes to BehaviourTask::setArbiter, drive/stop to setEnabled, relocalize
+// requests to the LocalizationTask. Runs are stored through a MissionRunRecorder (a row when a
+// run starts, log + numbers + outcome when it ends; a few writes per run, never per cycle). It
+// publishes the executor's MissionStatus under the task-product key "mission".
+//
+//   auto mission = std::make_shared<MissionTask>(engine, behaviour, localization, executor, rec);
+//   engine.addTask("mission", 100ms, [mission](const engine::CycleContext& c) { (*mission)(c); });
+//   mission->launch({goal});  // any thread
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "behaviour_task.h"
+#include "localization_task.h"
+#include "visnav/mission/mission_executor.h"
+#include "visnav/mission/mission_run_recorder.h"
+
+namespace visnav::app {
+
+inline constexpr const char* kMissionProduct = "mission";
+
+class MissionTask {
+ public:
+  /// `localization` and `recorder` may be null (no relocalization requests / runs not stored).
+  MissionTask(engine::Engine& engine, std::shared_ptr<BehaviourTask> behaviour,
+              std::shared_ptr<LocalizationTask> localization,
+              std::unique_ptr<mission::MissionExecutor> executor,
+              std::unique_ptr<mission::MissionRunRecorder> recorder = nullptr);
+
+  /// One step on the engine thread.
+  void operator()(const engine::CycleContext& c);
+
+  // Operator commands from any thread, applied at the next step. NavigationError for a node
+  // that is not in the mission's map.
+  void launch(std::vector<std::int64_t> goals);
+  void enqueue(std::int64_t goal);
+  void pause();
+  void resume();
+  void abort(std::string why = "operator abort");
+  void acknowledgeLost(std::int64_t node = 0);
+
+  /// The map the executor plans on (immutable).
+  const navigation::TopologicalGraph& graph() const { return executor_->graph(); }
+  /// Row ids of the runs stored so far, oldest first (any thread).
+  std::vector<std::int64_t> storedRuns() const;
+  /// The database connection of the recorder (for reading past runs on the engine thread only;
+  /// the GUI opens its own). Null without a recorder.
+  mission::MissionRunRecorder* recorder() { return recorder_.get(); }
+
+ private:
+  void checkNode(std::int64_t node) const;
+  void store(const mission::MissionCommand& cmd);
+
+  engine::Engine& engine_;
+  std::shared_ptr<BehaviourTask> behaviour_;
+  std::shared_ptr<LocalizationTask> localization_;
+  std::unique_ptr<mission::MissionExecutor> executor_;
+  std::unique_ptr<mission::MissionRunRecorder> recorder_;
+  mutable std::mutex mutex_;
+  std::vector<std::function<void(mission::MissionExecutor&)>> commands_;
+  std::vector<std::int64_t> storedRuns_;
+  double stackSince_ = -1.0;  ///< clock time the current stack was handed to the BehaviourTask
+  std::int64_t runId_ = 0;
+  std::string storeError_;
+};
+
+/// The smallest finite, positive column ttc of a perception frame's grid (s), if any.
+std::optional<double> minimumTimeToContact(const engine::CycleContext& c);
+
+}  // namespace visnav::app

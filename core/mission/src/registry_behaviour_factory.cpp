@@ -1,0 +1,62 @@
+#include "visnav/mission/registry_behaviour_factory.h"
+
+#include <algorithm>
+
+#include "visnav/navigation/topological_graph.h"
+
+namespace visnav::mission {
+
+int layerPriority(const std::string& b) {
+  static const char* order[] = {"turn_around", "obstacle_avoidance", "door_passing", "homing",
+                                "corridor_following"};
+  for (int i = 0; i < 5; ++i)
+    if (b == order[i]) return i;
+  return 5;
+}
+
+std::vector<std::string> RegistryBehaviourFactory::names() const {
+  std::vector<std::string> out;
+  for (const auto& [n, m] : makers_) out.push_back(n);
+  return out;
+}
+
+std::vector<std::string> RegistryBehaviourFactory::layersFor(const navigation::RouteLeg& leg,
+                                                             store::NodeType toType) const {
+  auto layers = leg.behaviours;
+  if (toType != store::NodeType::Door &&
+      std::find(layers.begin(), layers.end(), "homing") == layers.end())
+    layers.push_back("homing");
+  std::stable_sort(layers.begin(), layers.end(), [](const auto& a, const auto& b) {
+    return layerPriority(a) < layerPriority(b);
+  });
+  layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
+  return layers;
+}
+
+EdgeStack RegistryBehaviourFactory::build(const std::vector<std::string>& layers,
+                                          const BehaviourRequest& request) {
+  std::string missing;
+  for (const auto& l : layers)
+    if (!has(l)) missing += (missing.empty() ? "" : ", ") + l;
+  if (!missing.empty()) return {nullptr, "behaviour(s) not in this build: " + missing};
+  auto arbiter = std::make_shared<navigation::SubsumptionArbiter>();
+  for (const auto& l : layers) {
+    auto b = makers_.at(l)(request);
+    if (!b)
+      return {nullptr,
+              "behaviour " + l + " could not be made for " + graph_.describe(request.target.id)};
+    arbiter->addLayer(std::move(b));
+  }
+  return {std::move(arbiter), {}};
+}
+
+EdgeStack RegistryBehaviourFactory::edgeStack(const navigation::RouteLeg& leg,
+                                              store::NodeType toType) {
+  return build(layersFor(leg, toType), {leg, graph_.node(leg.to), false});
+}
+
+EdgeStack RegistryBehaviourFactory::finalHomingStack(const store::NodeRecord& goal) {
+  return build({"obstacle_avoidance", "homing"}, {std::nullopt, goal, true});
+}
+
+}  // namespace visnav::mission
