@@ -16,6 +16,7 @@ add_library(visnav_ui STATIC
   map_painting.cpp
   map_panel.cpp
   map_view.cpp
+  mission_panel.cpp
   operator_key_filter.cpp
   operator_status_bar.cpp
   orbit_camera.cpp

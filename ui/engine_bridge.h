@@ -21,7 +21,8 @@
 
 namespace visnav::app {
 class PerceptionControl;
-}
+class MissionHost;
+}  // namespace visnav::app
 
 namespace visnav::ui {
 
@@ -51,6 +52,9 @@ class EngineBridge : public QObject {
     perception_ = std::move(control);
   }
   const std::shared_ptr<app::PerceptionControl>& perception() const { return perception_; }
+  /// Missions: the engine's MissionHost task (null when the session runs no missions).
+  void setMissionHost(std::shared_ptr<app::MissionHost> host) { missionHost_ = std::move(host); }
+  const std::shared_ptr<app::MissionHost>& missionHost() const { return missionHost_; }
   /// The last snapshot emitted by telemetryUpdated (never null).
   TelemetryPtr latest() const { return latest_; }
   /// The engine's newest snapshot right now, without emitting anything.
@@ -103,6 +107,7 @@ class EngineBridge : public QObject {
 
   std::unique_ptr<engine::Engine> engine_;
   std::shared_ptr<app::PerceptionControl> perception_;
+  std::shared_ptr<app::MissionHost> missionHost_;
   std::shared_ptr<teach::TeachSession> teach_;
   QTimer poll_, resend_;
   TelemetryPtr latest_;

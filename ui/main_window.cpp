@@ -18,7 +18,10 @@
 #include "camera_panel.h"
 #include "engine_bridge.h"
 #include "estop_banner.h"
+#include "map_document.h"
 #include "map_panel.h"
+#include "map_view.h"
+#include "mission_panel.h"
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
 #include "perception_panel.h"
@@ -212,11 +215,55 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   if (!info_.databasePath.isEmpty()) map_->openDatabase(info_.databasePath);
   connect(&bridge_, &EngineBridge::telemetryUpdated, map_, &MapPanel::showTelemetry);
 
+  // The mission console, a tab behind Perception; goals come from the map's context menu.
+  if (bridge_.missionHost()) {
+    mission_ = new MissionPanel(bridge_.missionHost(), this);
+    addPanel(mission_, tr("Mission"), "missionDock", Qt::RightDockWidgetArea, {},
+             dock("perceptionDock"));
+    map_->setMissionActionsEnabled(true);
+    auto useShownMap = [this] {
+      return mission_->useMap(map_->document().databasePath().toStdString(),
+                              map_->document().mapId());
+    };
+    connect(map_, &MapPanel::goHereRequested, this,
+            [this, useShownMap](qint64 node, const QString& name) {
+              if (!useShownMap()) return;
+              mission_->clearGoals();
+              mission_->addGoal(node, name);
+              mission_->launchQueue();
+              dock("missionDock")->raise();
+            });
+    connect(map_, &MapPanel::queueHereRequested, this,
+            [this, useShownMap](qint64 node, const QString& name) {
+              if (!useShownMap()) return;
+              mission_->addGoal(node, name);
+              dock("missionDock")->raise();
+            });
+    connect(
+        mission_, &MissionPanel::routeChanged, this,
+        [this](const std::vector<std::int64_t>& nodes) { map_->view()->setPlannedPath(nodes); });
+    connect(mission_, &MissionPanel::message, status_, &QStatusBar::showMessage);
+    auto showShownMap = [this] {
+      mission_->showMap(map_->document().databasePath().toStdString(), map_->document().mapId());
+    };
+    connect(&map_->document(), &MapDocument::graphChanged, this, showShownMap);
+    showShownMap();
+    connect(&bridge_, &EngineBridge::telemetryUpdated, mission_, &MissionPanel::showTelemetry);
+  }
+
   connect(&bridge_, &EngineBridge::telemetryUpdated, scene_, &SceneView3D::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, panTiltCamera_, &CameraPanel::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, omniCamera_, &CameraPanel::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, teleop_, &TeleopPanel::showTelemetry);
   connect(&bridge_, &EngineBridge::telemetryUpdated, status_, &OperatorStatusBar::showTelemetry);
+}
+
+void MainWindow::launchMission(qint64 nodeId) {
+  if (!mission_) return;
+  const auto* n = map_->document().node(nodeId);
+  emit map_->goHereRequested(
+      nodeId, n ? QStringLiteral("node %1 '%2'").arg(nodeId).arg(QString::fromStdString(n->name))
+                : QStringLiteral("node %1").arg(nodeId));
 }
 
 void MainWindow::buildMenus() {
@@ -336,6 +383,7 @@ void MainWindow::applyDefaultLayout() {
   }
   tabifyDockWidget(dock("sceneDock"), dock("servoDock"));  // servo shares the large left area
   dock("sceneDock")->raise();
+  if (mission_) dock("perceptionDock")->raise();  // the mission console is the tab behind it
   operatorBar_->show();
   sizeDefaultDocks();
 }

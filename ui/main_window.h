@@ -37,6 +37,7 @@ class OperatorStatusBar;
 class PerceptionPanel;
 class SceneView3D;
 class TeachPanel;
+class MissionPanel;
 class ServoPanel;
 class TeleopPanel;
 
@@ -68,6 +69,9 @@ class MainWindow : public QMainWindow {
   PerceptionPanel* perceptionPanel() const { return perception_; }
   /// The Teach panel, null when the session has no teach mode.
   TeachPanel* teachPanel() const { return teach_; }
+  MissionPanel* missionPanel() const { return mission_; }
+  /// Launch a mission to `nodeId` of the map shown in the map dock (as its "Go here" does).
+  void launchMission(qint64 nodeId);
   /// The visual-servoing panel; app/gui gives it the renderer factory and the map database.
   ServoPanel* servoPanel() const { return servo_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
@@ -124,6 +128,7 @@ class MainWindow : public QMainWindow {
   MapPanel* map_ = nullptr;
   PerceptionPanel* perception_ = nullptr;
   TeachPanel* teach_ = nullptr;
+  MissionPanel* mission_ = nullptr;
   ServoPanel* servo_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   bool defaultSizesPending_ = false;

@@ -270,6 +270,18 @@ void MapPanel::deleteSelected() {
 void MapPanel::showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globalPos) {
   QMenu menu(this);
   if (nodeId) {
+    if (missionActions_) {
+      const auto* n = doc_->node(nodeId);
+      const QString name =
+          n ? QStringLiteral("node %1 '%2'").arg(nodeId).arg(QString::fromStdString(n->name))
+            : QStringLiteral("node %1").arg(nodeId);
+      menu.addAction(tr("&Go here"), this,
+                     [this, nodeId, name] { emit goHereRequested(nodeId, name); })
+          ->setObjectName("mapGoHere");
+      menu.addAction(tr("Add to goal &queue"), this,
+                     [this, nodeId, name] { emit queueHereRequested(nodeId, name); });
+      menu.addSeparator();
+    }
     menu.addAction(rename_);
     auto* types = menu.addMenu(tr("Node &type"));
     const auto* node = doc_->node(nodeId);

@@ -55,6 +55,8 @@ class MapPanel : public QWidget {
   QAction* fitAction() const { return fit_; }
   /// For the window's Edit menu, in order (nullptr: separator).
   QList<QAction*> editActions() const;
+  /// Offer "Go here" / "Add to goal queue" in the node context menu (a mission console exists).
+  void setMissionActionsEnabled(bool enabled) { missionActions_ = enabled; }
 
  public slots:
   /// The robot's odometry pose on the map.
@@ -65,6 +67,9 @@ class MapPanel : public QWidget {
  signals:
   /// A line for the status bar (edits done, refused, hints).
   void message(const QString& text, int timeoutMs);
+  /// Context menu "Go here" (launch a mission to the node) / "Add to goal queue".
+  void goHereRequested(qint64 nodeId, const QString& name);
+  void queueHereRequested(qint64 nodeId, const QString& name);
 
  private:
   void buildActions();
@@ -87,6 +92,7 @@ class MapPanel : public QWidget {
   QAction *undo_ = nullptr, *redo_ = nullptr, *rename_ = nullptr, *delete_ = nullptr,
           *addEdge_ = nullptr, *fit_ = nullptr, *resetPosition_ = nullptr;
   bool filling_ = false;
+  bool missionActions_ = false;
 };
 
 }  // namespace visnav::ui

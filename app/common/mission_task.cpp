@@ -72,15 +72,20 @@ std::vector<std::int64_t> MissionTask::storedRuns() const {
   return storedRuns_;
 }
 
-void MissionTask::store(const mission::MissionCommand& cmd) {
+void MissionTask::store(const mission::MissionCommand& cmd, double now) {
   if (!recorder_) return;
+  // A run can start and end in the same step (no route, no stack for the first edge); a run
+  // that ended as a new one started (a launch replacing a mission) began before this step.
+  const bool endsNewRun = cmd.finished && cmd.runStarted && cmd.finished->startTime == now;
+  auto finish = [this](const mission::FinishedRun& run) {
+    recorder_->finish(runId_, run);
+    std::lock_guard lock(mutex_);
+    storedRuns_.push_back(runId_);
+  };
   try {
-    if (cmd.finished && runId_ != 0) {
-      recorder_->finish(runId_, *cmd.finished);
-      std::lock_guard lock(mutex_);
-      storedRuns_.push_back(runId_);
-    }
+    if (cmd.finished && !endsNewRun && runId_ != 0) finish(*cmd.finished);
     if (cmd.runStarted) runId_ = recorder_->begin(executor_->graph(), executor_->status().goal);
+    if (endsNewRun) finish(*cmd.finished);
   } catch (const store::StoreError& e) {
     storeError_ = e.what();  // the mission goes on; the console shows why it is not stored
   }
@@ -118,7 +123,8 @@ void MissionTask::operator()(const engine::CycleContext& c) {
     else
       localization_->requestRelocalizeAt(cmd.relocalize->node);
   }
-  if (cmd.finished || cmd.runStarted) store(cmd);  // the ended run keeps its id in the status
+  if (cmd.finished || cmd.runStarted)
+    store(cmd, in.time);  // the ended run keeps its id in the status
   auto status = std::make_shared<mission::MissionStatus>(executor_->status());
   status->runId = recorder_ ? runId_ : 0;
   status->storeError = storeError_;

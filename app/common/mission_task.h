@@ -58,7 +58,7 @@ class MissionTask {
 
  private:
   void checkNode(std::int64_t node) const;
-  void store(const mission::MissionCommand& cmd);
+  void store(const mission::MissionCommand& cmd, double now);
 
   engine::Engine& engine_;
   std::shared_ptr<BehaviourTask> behaviour_;

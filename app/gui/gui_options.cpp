@@ -33,7 +33,12 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                  "(resources/scenarios) and start it; with --screenshot the "
                                  "panel is floated and grabbed alone.",
                                  "FILE");
-  p.addOptions({world, profile, database, seed, screenshot, delay, servo});
+  const QCommandLineOption missionGoal(
+      "mission-goal",
+      "Show the mission console and launch a mission to this node of the map shown in the map "
+      "dock; with --screenshot the console is floated and grabbed alone.",
+      "NODE");
+  p.addOptions({world, profile, database, seed, screenshot, delay, servo, missionGoal});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
@@ -48,6 +53,14 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
   o.screenshot = p.value(screenshot);
   o.servoScenario = p.value(servo);
   bool ok = false;
+  if (p.isSet(missionGoal)) {
+    o.missionGoal = p.value(missionGoal).toLongLong(&ok);
+    if (!ok || o.missionGoal <= 0) {
+      error = QStringLiteral("--mission-goal wants a node id (> 0), not \"%1\"")
+                  .arg(p.value(missionGoal));
+      return std::nullopt;
+    }
+  }
   o.seed = p.value(seed).toULongLong(&ok);
   if (!ok) {
     error = QStringLiteral("--seed wants a non-negative integer, not \"%1\"").arg(p.value(seed));

@@ -15,7 +15,8 @@ struct GuiOptions {
   std::uint64_t seed = 1;
   QString screenshot;  ///< grab the window into this PNG and quit
   double screenshotDelayS = 6.0;
-  QString servoScenario;  ///< open the servo panel on this scenario and start it
+  QString servoScenario;         ///< open the servo panel on this scenario and start it
+  std::int64_t missionGoal = 0;  ///< > 0: launch a mission to this node at start
 };
 
 /// Parses QCoreApplication's arguments; prints help/version and exits for --help/--version.

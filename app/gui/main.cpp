@@ -15,6 +15,7 @@
 #include "engine_bridge.h"
 #include "gui_options.h"
 #include "main_window.h"
+#include "mission_host.h"
 #include "osg_render_service.h"
 #include "profile_session.h"
 #include "servo_panel.h"
@@ -100,12 +101,16 @@ int main(int argc, char** argv) {
     info.simulated = true;
   }
   info.databasePath = QString::fromStdString(database->path().string());
+  // Missions: one engine task, the map chosen later in the mission console (mission_host.h).
+  auto missionHost = std::make_shared<app::MissionHost>(*session.engine);
+  app::MissionHost::addTask(missionHost, *session.engine);
 
   int code = 0;
   {
     auto bridge = std::make_unique<ui::EngineBridge>(std::move(session.engine));
     bridge->setPerception(session.perception);
     bridge->setTeachSession(session.teach);
+    bridge->setMissionHost(missionHost);
     {
       QSettings settings;  // ~/.config/VisNav/visnav.conf
       ui::MainWindow window(*bridge, session.renderer, info, settings);
@@ -128,6 +133,15 @@ int main(int argc, char** argv) {
         }
         if (window.servoPanel()->loadScenarioFile(options->servoScenario))
           window.servoPanel()->start();
+      }
+      if (options->missionGoal > 0 && window.missionPanel()) {
+        servoDock = window.dock("missionDock");  // grabbed alone like the servo panel
+        servoDock->raise();
+        if (!options->screenshot.isEmpty()) {
+          servoDock->setFloating(true);
+          servoDock->resize(900, 1000);
+        }
+        window.launchMission(options->missionGoal);
       }
       if (!options->screenshot.isEmpty() && servoDock) {
         QTimer::singleShot(static_cast<int>(options->screenshotDelayS * 1000), servoDock,

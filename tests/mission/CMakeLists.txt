@@ -5,3 +5,10 @@ visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp mission_dou
   LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
 visnav_qtest(test_mission_store SOURCES test_mission_store.cpp mission_doubles.h
   LIBS visnav::mission LABELS mission store TIMEOUT 30)
+# The mission console offscreen against the simulator (wall clock, no rendering) with
+# test-double behaviours: launch, progress, pause, resume, completion, the stored run.
+if(TARGET visnav_ui)
+  visnav_qtest(test_mission_console SOURCES test_mission_console.cpp LIBS visnav_ui Qt6::Widgets
+    LABELS mission ui TIMEOUT 60)
+  add_dependencies(test_mission_console visnav-plugin-sim-osg)
+endif()

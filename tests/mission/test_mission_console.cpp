@@ -1,0 +1,208 @@
+// The mission console offscreen against the simulator (wall clock, kinematics only): a short
+// mission on a three-node map launched from the console, its progress watched, paused (the
+// robot stops, progress holds), resumed and completed; the run appears in the past-runs table
+// and as a row in the database. The behaviours are test-only doubles (the real ones are built
+// on other branches) and a test double publishes localization at the first node.
+
+#include <QAction>
+#include <QLabel>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "engine_bridge.h"
+#include "mission_host.h"
+#include "mission_panel.h"
+#include "session.h"
+#include "visnav/mission/mission_status.h"
+#include "visnav/store/map_repository.h"
+#include "visnav/store/mission_repository.h"
+
+using namespace visnav;
+
+namespace {
+
+/// Drives forward until the odometry has moved `metres` since its first step, then Done.
+class DriveDistance : public navigation::Behaviour {
+ public:
+  explicit DriveDistance(double metres) : metres_(metres) {}
+  std::string name() const override { return "homing"; }
+  navigation::BehaviourOutput step(const navigation::BehaviourInput& in) override {
+    if (!start_) start_ = in.odometry;
+    navigation::BehaviourOutput o;
+    o.active = true;
+    const double d = geometry::distance(*start_, in.odometry);
+    o.twist = {d < metres_ ? 0.25 : 0.0, 0.0};
+    o.progress =
+        d < metres_ ? navigation::BehaviourProgress::Running : navigation::BehaviourProgress::Done;
+    o.reason = "test double: " + std::to_string(d) + " m";
+    return o;
+  }
+  void reset() override { start_.reset(); }
+
+ private:
+  double metres_;
+  std::optional<geometry::RobotPose> start_;
+};
+
+/// A layer that never claims the motors (stands in for obstacle avoidance and the others).
+class Passive : public navigation::Behaviour {
+ public:
+  explicit Passive(std::string n) : n_(std::move(n)) {}
+  std::string name() const override { return n_; }
+  navigation::BehaviourOutput step(const navigation::BehaviourInput&) override {
+    return {false, {}, std::nullopt, "test double: clear", {}};
+  }
+
+ private:
+  std::string n_;
+};
+
+template <typename Pred>
+bool waitFor(Pred pred, int ms) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < ms) {
+    if (pred()) return true;
+    QTest::qWait(20);
+  }
+  return pred();
+}
+
+}  // namespace
+
+class TestMissionConsole : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void launchWatchPauseResumeComplete() {
+    QTemporaryDir dir;
+    const std::filesystem::path dbPath = (dir.path() + "/console.db").toStdString();
+    std::int64_t mapId = 0, goal = 0, start = 0;
+    {
+      auto db = store::Database::open(dbPath);
+      store::MapRepository maps(db);
+      mapId = maps.createMap("console");
+      std::vector<std::int64_t> n;
+      for (int i = 0; i < 3; ++i) {
+        store::NodeRecord r;
+        r.mapId = mapId;
+        r.type = store::NodeType::Corridor;
+        r.name = "c" + std::to_string(i);
+        r.pose = {0.0, 0.4 * i, 0.0};
+        n.push_back(maps.addNode(r));
+      }
+      for (int i = 0; i < 2; ++i) {
+        store::EdgeRecord e;
+        e.mapId = mapId;
+        e.fromNode = n[std::size_t(i)];
+        e.toNode = n[std::size_t(i + 1)];
+        maps.addEdge(e);
+      }
+      start = n[0];
+      goal = n[2];
+    }
+
+    app::SimSessionOptions so;
+    so.render = false;
+    so.realtime = true;
+    so.seed = 5;
+    auto session = app::openSimSession(so);
+    auto host = std::make_shared<app::MissionHost>(*session.engine);
+    app::MissionHost::addTask(host, *session.engine);
+    // Localization double: the robot is at the first node.
+    session.engine->addTask("localization", std::chrono::milliseconds(200),
+                            [start, seq = std::uint64_t(0)](const engine::CycleContext& c) mutable {
+                              auto l = std::make_shared<navigation::LocalizationStatus>();
+                              l->state = navigation::LocalizationState::AtNode;
+                              l->node = start;
+                              l->sequence = ++seq;
+                              c.products.put<navigation::LocalizationStatus>("localization",
+                                                                             std::move(l));
+                            });
+    app::MissionSetup setup;
+    {
+      auto db = store::Database::open(dbPath);
+      setup.map = store::MapRepository(db).graph(mapId);
+    }
+    auto factory = std::make_shared<mission::RegistryBehaviourFactory>(
+        navigation::TopologicalGraph(setup.map));
+    factory->add("homing", [](const mission::BehaviourRequest& r) {
+      return std::make_shared<DriveDistance>(r.finalHoming ? 0.15 : 0.35);
+    });
+    for (const char* n : {"turn_around", "obstacle_avoidance", "corridor_following"})
+      factory->add(n,
+                   [n](const mission::BehaviourRequest&) { return std::make_shared<Passive>(n); });
+    setup.factory = factory;
+    setup.database = dbPath;
+    setup.settings.arriveOnLocalization = false;
+    host->install(std::move(setup));
+
+    ui::EngineBridge bridge(std::move(session.engine));
+    bridge.setMissionHost(host);
+    ui::MissionPanel panel(host);
+    panel.resize(600, 700);
+    panel.show();
+    QObject::connect(&bridge, &ui::EngineBridge::telemetryUpdated, &panel,
+                     &ui::MissionPanel::showTelemetry);
+    panel.attachInstalled(dbPath, mapId);
+    bridge.start();
+
+    QVERIFY(!panel.launchAction()->isEnabled());  // no goal yet
+    panel.addGoal(goal, "node c2");
+    QVERIFY(panel.launchAction()->isEnabled());
+    panel.launchAction()->trigger();
+    auto state = [&panel] { return panel.stateLabel()->text(); };
+    QVERIFY2(waitFor([&] { return state().contains("traversing"); }, 5000), qPrintable(state()));
+    QVERIFY2(waitFor([&] { return panel.routeProgress()->value() > 100; }, 5000),
+             qPrintable(QString::number(panel.routeProgress()->value())));
+    // The subsumption view lights the holding layer.
+    QVERIFY(waitFor(
+        [&] {
+          for (int i = 0; i < panel.layerList()->count(); ++i)
+            if (panel.layerList()->item(i)->text().startsWith("homing") &&
+                panel.layerList()->item(i)->background().color().isValid() &&
+                panel.layerList()->item(i)->background().style() != Qt::NoBrush)
+              return true;
+          return false;
+        },
+        3000));
+
+    QVERIFY(panel.pauseAction()->isEnabled());
+    panel.pauseAction()->trigger();
+    QVERIFY2(waitFor([&] { return state().contains("paused"); }, 3000), qPrintable(state()));
+    QTest::qWait(600);  // the dead-man stops the base
+    const auto z0 = bridge.snapshot()->odometry.pose.z;
+    const int progress0 = panel.routeProgress()->value();
+    QTest::qWait(1500);
+    // Negative control for "completes": while paused nothing moves and the mission does not end.
+    QVERIFY2(std::abs(bridge.snapshot()->odometry.pose.z - z0) < 0.01,
+             qPrintable(QString::number(bridge.snapshot()->odometry.pose.z - z0)));
+    QCOMPARE(panel.routeProgress()->value(), progress0);
+    QVERIFY(state().contains("paused"));
+    QVERIFY(panel.resumeAction()->isEnabled());
+
+    panel.resumeAction()->trigger();
+    QVERIFY2(waitFor([&] { return state().startsWith("done"); }, 20000), qPrintable(state()));
+    QCOMPARE(panel.routeProgress()->value(), 1000);
+    QVERIFY(panel.runLog()->toPlainText().contains("operator pause"));
+    QVERIFY(panel.runLog()->toPlainText().contains("operator resume"));
+    QVERIFY(waitFor([&] { return panel.runsTable()->rowCount() == 1; }, 3000));
+    QCOMPARE(panel.runsTable()->item(0, 2)->text(), QString("arrived"));
+    QVERIFY(panel.runsTable()->item(0, 4)->text().toDouble() > 0.5);  // distance m
+
+    auto db = store::Database::open(dbPath);
+    store::MissionRepository repo(db);
+    const auto runs = repo.runs(repo.missions(mapId).at(0).id);
+    QCOMPARE(runs.size(), std::size_t(1));
+    QCOMPARE(runs[0].outcome.value(), store::MissionOutcome::Succeeded);
+    QVERIFY(*runs[0].numbers.distanceMetres > 0.5);
+    QVERIFY(*runs[0].numbers.durationSeconds > 2.0);  // includes the pause
+  }
+};
+
+QTEST_MAIN(TestMissionConsole)
+#include "test_mission_console.moc"

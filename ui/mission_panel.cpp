@@ -1,0 +1,399 @@
+#include "mission_panel.h"
+
+#include <QAction>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QPainter>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "behaviour_task.h"
+#include "mission_host.h"
+#include "perception_overlays.h"
+#include "status_colours.h"
+#include "visnav/mission/mission_status.h"
+#include "visnav/store/database.h"
+#include "visnav/store/mission_repository.h"
+#include "visnav/store/store_error.h"
+
+namespace visnav::ui {
+
+/// The ttc grid of the newest perception frame (perception_overlays), with the eq. 3.6 heading.
+class TtcMiniView : public QWidget {
+ public:
+  explicit TtcMiniView(QWidget* parent) : QWidget(parent) {
+    setMinimumSize(200, 90);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    setFixedHeight(100);
+  }
+  void show(std::shared_ptr<const vision::PerceptionFrame> f) {
+    frame_ = std::move(f);
+    update();
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    p.fillRect(rect(), QColor(40, 42, 46));
+    const auto* m =
+        frame_ && frame_->motion && frame_->motion->omni ? frame_->motion.get() : nullptr;
+    if (!m) {
+      p.setPen(QColor(190, 190, 190));
+      p.drawText(rect(), Qt::AlignCenter, tr("no ttc grid (perception off)"));
+      return;
+    }
+    paintTtcGrid(p, m->ttc, size());
+    if (m->ttc.headingColumn >= 0) {
+      const double x = (m->ttc.headingColumn + 0.5) * width() / std::max(1, m->ttc.cols);
+      p.setPen(QPen(QColor(80, 200, 255), 2));
+      p.drawLine(QPointF(x, height()), QPointF(x, height() * 0.55));
+    }
+  }
+
+ private:
+  std::shared_ptr<const vision::PerceptionFrame> frame_;
+};
+
+namespace {
+
+QString fmt(const std::optional<double>& v, int decimals) {
+  return v ? QString::number(*v, 'f', decimals) : QStringLiteral("—");
+}
+
+QString outcomeLabel(const std::optional<store::MissionOutcome>& o) {
+  if (!o) return QObject::tr("running / no end");
+  switch (*o) {
+    case store::MissionOutcome::Succeeded:
+      return QObject::tr("arrived");
+    case store::MissionOutcome::Failed:
+      return QObject::tr("failed");
+    case store::MissionOutcome::Aborted:
+      return QObject::tr("aborted");
+  }
+  return {};
+}
+
+QColor stateColour(mission::MissionState s) {
+  using mission::MissionState;
+  switch (s) {
+    case MissionState::Done:
+      return status::ok();
+    case MissionState::Failed:
+    case MissionState::Aborted:
+    case MissionState::EStopped:
+      return status::emergencyRed();
+    case MissionState::Paused:
+    case MissionState::Lost:
+    case MissionState::AwaitingOperator:
+      return status::warning();
+    default:
+      return QColor(96, 100, 110);
+  }
+}
+
+}  // namespace
+
+MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* parent)
+    : QWidget(parent), host_(std::move(host)) {
+  setObjectName("missionPanel");
+  auto action = [this](const QString& text, Qt::Key key, const QString& name) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    a->setShortcut(QKeySequence(key));
+    a->setShortcutContext(Qt::WindowShortcut);
+    a->setToolTip(text + QStringLiteral(" (") + QKeySequence(key).toString() + ")");
+    addAction(a);
+    return a;
+  };
+  launch_ = action(tr("Launch"), Qt::Key_F5, "missionLaunch");
+  pause_ = action(tr("Pause"), Qt::Key_F6, "missionPause");
+  resume_ = action(tr("Resume"), Qt::Key_F7, "missionResume");
+  abort_ = action(tr("Abort"), Qt::Key_F8, "missionAbort");
+  connect(launch_, &QAction::triggered, this, &MissionPanel::launchQueue);
+  connect(pause_, &QAction::triggered, this, [this] {
+    if (auto m = host_->mission()) m->pause();
+  });
+  connect(resume_, &QAction::triggered, this, [this] {
+    if (auto m = host_->mission()) m->resume();
+  });
+  connect(abort_, &QAction::triggered, this, [this] {
+    if (auto m = host_->mission()) m->abort("operator abort (mission console)");
+  });
+
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(4, 4, 4, 4);
+
+  // Goal queue and the mission buttons.
+  auto* top = new QHBoxLayout;
+  queue_ = new QListWidget(this);
+  queue_->setObjectName("missionGoalQueue");
+  queue_->setMaximumHeight(fontMetrics().height() * 4);
+  queue_->setToolTip(
+      tr("Goals in order; add them with \"Go here\" / \"Add to goal queue\" in "
+         "the map's context menu"));
+  top->addWidget(queue_, 1);
+  auto* buttons = new QVBoxLayout;
+  auto *row1 = new QHBoxLayout, *row2 = new QHBoxLayout;
+  for (auto [a, row] : {std::pair{launch_, row1}, std::pair{pause_, row1}, std::pair{resume_, row2},
+                        std::pair{abort_, row2}}) {
+    auto* b = new QToolButton(this);
+    b->setDefaultAction(a);
+    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    b->setMinimumWidth(fontMetrics().horizontalAdvance("Resume") * 3 / 2);
+    b->setFocusPolicy(Qt::NoFocus);
+    row->addWidget(b);
+  }
+  auto* clear = new QToolButton(this);
+  clear->setText(tr("Clear"));
+  clear->setToolTip(tr("Empty the goal queue"));
+  connect(clear, &QToolButton::clicked, this, &MissionPanel::clearGoals);
+  row2->addWidget(clear);
+  buttons->addLayout(row1);
+  buttons->addLayout(row2);
+  top->addLayout(buttons);
+  outer->addLayout(top);
+
+  // Live state.
+  auto* live = new QGroupBox(tr("Live"), this);
+  auto* form = new QFormLayout(live);
+  state_ = new QLabel(tr("idle"), live);
+  state_->setObjectName("missionState");
+  QFont bold = state_->font();
+  bold.setBold(true);
+  state_->setFont(bold);
+  edge_ = new QLabel(tr("—"), live);
+  edge_->setWordWrap(true);
+  eta_ = new QLabel(tr("—"), live);
+  routeBar_ = new QProgressBar(live);
+  routeBar_->setObjectName("missionRouteProgress");
+  routeBar_->setRange(0, 1000);
+  routeBar_->setFormat("%p %");
+  edgeBar_ = new QProgressBar(live);
+  edgeBar_->setRange(0, 1000);
+  edgeBar_->setFormat("%p %");
+  form->addRow(tr("State"), state_);
+  form->addRow(tr("Edge"), edge_);
+  form->addRow(tr("Route"), routeBar_);
+  form->addRow(tr("Edge progress"), edgeBar_);
+  form->addRow(tr("ETA"), eta_);
+  outer->addWidget(live);
+
+  auto* middle = new QHBoxLayout;
+  layers_ = new QListWidget(this);
+  layers_->setObjectName("missionLayers");
+  layers_->setToolTip(
+      tr("Subsumption view: layers of the running stack, highest first; green "
+         "holds the motors, amber claims them too"));
+  layers_->setMaximumHeight(fontMetrics().height() * 6);
+  middle->addWidget(layers_, 1);
+  ttc_ = new TtcMiniView(this);
+  middle->addWidget(ttc_, 1);
+  outer->addLayout(middle);
+
+  auto* split = new QSplitter(Qt::Vertical, this);
+  log_ = new QPlainTextEdit(split);
+  log_->setObjectName("missionLog");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(2000);
+  log_->setPlaceholderText(tr("Run log"));
+  runs_ = new QTableWidget(0, 8, split);
+  runs_->setObjectName("missionRuns");
+  runs_->setHorizontalHeaderLabels({tr("Started"), tr("Goal"), tr("Outcome"), tr("Duration s"),
+                                    tr("Distance m"), tr("Min ttc s"), tr("Lateral m"),
+                                    tr("Heading °")});
+  runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  runs_->horizontalHeader()->setStretchLastSection(true);
+  runs_->verticalHeader()->hide();
+  runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  split->addWidget(log_);
+  split->addWidget(runs_);
+  outer->addWidget(split, 1);
+  refreshQueue();
+}
+
+MissionPanel::~MissionPanel() = default;
+
+void MissionPanel::showMap(const std::filesystem::path& database, std::int64_t mapId) {
+  if (database == database_ && mapId == mapId_) return;
+  database_ = database;
+  mapId_ = mapId;
+  reloadRuns();
+}
+
+bool MissionPanel::useMap(const std::filesystem::path& database, std::int64_t mapId) {
+  if (database == installedDatabase_ && mapId == installedMap_ && host_->mission()) return true;
+  try {
+    host_->install(app::missionSetupFor(database, mapId, {}));
+  } catch (const std::exception& e) {
+    logLine(tr("cannot run missions on map %1: %2").arg(mapId).arg(e.what()));
+    return false;
+  }
+  installedDatabase_ = database_ = database;
+  installedMap_ = mapId_ = mapId;
+  clearGoals();
+  eventsShown_ = 0;
+  reloadRuns();
+  return true;
+}
+
+void MissionPanel::attachInstalled(const std::filesystem::path& database, std::int64_t mapId) {
+  installedDatabase_ = database_ = database;
+  installedMap_ = mapId_ = mapId;
+  eventsShown_ = 0;
+  refreshQueue();
+  reloadRuns();
+}
+
+void MissionPanel::addGoal(std::int64_t nodeId, const QString& name) {
+  goals_.push_back(nodeId);
+  goalNames_.push_back(name);
+  refreshQueue();
+}
+
+void MissionPanel::clearGoals() {
+  goals_.clear();
+  goalNames_.clear();
+  refreshQueue();
+}
+
+void MissionPanel::refreshQueue() {
+  queue_->clear();
+  for (std::size_t i = 0; i < goals_.size(); ++i)
+    queue_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(goalNames_[i]));
+  launch_->setEnabled(!goals_.empty() && host_->mission());
+}
+
+void MissionPanel::launchQueue() {
+  auto m = host_->mission();
+  if (!m || goals_.empty()) return;
+  try {
+    m->launch(goals_);
+  } catch (const std::exception& e) {
+    logLine(tr("launch refused: %1").arg(e.what()));
+    return;
+  }
+  log_->clear();
+  eventsShown_ = 0;
+  emit message(tr("Mission launched: %n goal(s)", nullptr, int(goals_.size())), 4000);
+  clearGoals();
+}
+
+void MissionPanel::logLine(const QString& line) {
+  log_->appendPlainText(line);
+}
+
+void MissionPanel::showTelemetry(const TelemetryPtr& t) {
+  if (!t) return;
+  ttc_->show(perceptionOf(t));
+  const auto st = t->products.get<mission::MissionStatus>(app::kMissionProduct);
+  const auto nav = t->products.get<app::NavigationDecision>(app::kNavigationProduct);
+  pause_->setEnabled(st && !mission::isTerminal(st->state) &&
+                     st->state != mission::MissionState::Idle &&
+                     st->state != mission::MissionState::Paused);
+  resume_->setEnabled(st && (st->state == mission::MissionState::Paused ||
+                             st->state == mission::MissionState::EStopped));
+  abort_->setEnabled(st && !mission::isTerminal(st->state) &&
+                     st->state != mission::MissionState::Idle);
+  if (!st) return;
+
+  QString state = QString::fromUtf8(mission::stateName(st->state).data());
+  if (st->state == mission::MissionState::Traversing)
+    state += tr(" — edge %1 of %2").arg(st->leg + 1).arg(st->legs);
+  if (st->state == mission::MissionState::Paused || st->state == mission::MissionState::Lost)
+    state += tr(" (was %1)").arg(QString::fromUtf8(mission::stateName(st->interrupted).data()));
+  if (st->state == mission::MissionState::Lost)
+    state += tr(", attempt %1").arg(st->relocalizationAttempt);
+  state_->setText(state);
+  state_->setStyleSheet(status::badgeStyle(stateColour(st->state)));
+  QString edge = st->edgeFrom ? tr("node %1 → node %2").arg(st->edgeFrom).arg(st->edgeTo)
+                              : QStringLiteral("—");
+  if (!st->behaviours.empty()) {
+    QStringList b;
+    for (const auto& s : st->behaviours) b << QString::fromStdString(s);
+    edge += QStringLiteral(" [") + b.join(", ") + "]";
+  }
+  edge_->setText(edge);
+  routeBar_->setValue(int(std::lround(st->routeProgress * 1000)));
+  edgeBar_->setValue(int(std::lround(st->edgeProgress * 1000)));
+  eta_->setText(st->etaSeconds ? tr("%1 s").arg(*st->etaSeconds, 0, 'f', 0) : QStringLiteral("—"));
+
+  // Subsumption view.
+  layers_->clear();
+  if (nav && nav->enabled) {
+    for (const auto& l : nav->decision.layers) {
+      auto* item = new QListWidgetItem(
+          QString::fromStdString(l.name) +
+              (l.reason.empty() ? QString()
+                                : QStringLiteral(": ") + QString::fromStdString(l.reason)),
+          layers_);
+      const QColor c = l.winner ? status::ok() : l.active ? status::warning() : QColor();
+      if (c.isValid()) {
+        item->setBackground(c);
+        item->setForeground(status::badgeText());
+      }
+    }
+    if (!nav->decision.fault.empty())
+      new QListWidgetItem(QStringLiteral("FAULT: ") + QString::fromStdString(nav->decision.fault),
+                          layers_);
+  } else {
+    new QListWidgetItem(tr("(no layer stack running)"), layers_);
+  }
+
+  // Run log: the new events of this run.
+  if (st->events.size() < eventsShown_) eventsShown_ = 0;  // a new run began
+  for (; eventsShown_ < st->events.size(); ++eventsShown_)
+    logLine(QString::fromStdString(st->events[eventsShown_].line()));
+  if (!st->storeError.empty() && lastRunId_ != -1) {
+    logLine(tr("run not stored: %1").arg(QString::fromStdString(st->storeError)));
+    lastRunId_ = -1;
+  }
+  if (st->route != lastRoute_) {
+    lastRoute_ = st->route;
+    emit routeChanged(lastRoute_);
+  }
+  const bool finished = mission::isTerminal(st->state);
+  if (finished && !lastFinished_) reloadRuns();  // the run row was just written
+  lastFinished_ = finished;
+}
+
+void MissionPanel::reloadRuns() {
+  runs_->setRowCount(0);
+  if (database_.empty() || !mapId_) return;
+  try {
+    auto db = store::Database::open(database_, store::OpenMode::MustExist);
+    store::MissionRepository repo(db);
+    std::vector<std::pair<store::MissionRecord, store::MissionRunRecord>> rows;
+    for (const auto& m : repo.missions(mapId_))
+      for (const auto& r : repo.runs(m.id)) rows.emplace_back(m, r);
+    std::sort(rows.begin(), rows.end(),
+              [](const auto& a, const auto& b) { return a.second.id > b.second.id; });
+    for (const auto& [m, r] : rows) {
+      const int row = runs_->rowCount();
+      runs_->insertRow(row);
+      const auto& n = r.numbers;
+      const QStringList cells{QString::fromStdString(r.startedAt).replace('T', ' ').left(19),
+                              QString::fromStdString(m.name),
+                              outcomeLabel(r.outcome),
+                              fmt(n.durationSeconds, 1),
+                              fmt(n.distanceMetres, 2),
+                              fmt(n.minTtcSeconds, 1),
+                              fmt(n.finalLateralErrorMetres, 3),
+                              fmt(n.finalHeadingErrorDegrees, 1)};
+      for (int c = 0; c < cells.size(); ++c) runs_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    }
+  } catch (const store::StoreError& e) {
+    logLine(tr("past runs: %1").arg(e.what()));
+  }
+}
+
+}  // namespace visnav::ui

@@ -1,0 +1,101 @@
+#pragma once
+// The mission console (issue 7): pick a goal or a queue of goals on the map ("Go here" /
+// "Add to goal queue" in the map's context menu), launch; live: the state, current edge and its
+// behaviour set, route and edge progress, ETA, the subsumption view (the running stack's layers
+// from the "navigation" product: the winner lit green, other claiming layers amber), the ttc grid
+// (perception_overlays), the run log; pause / resume / abort with shortcuts (F6 / F7 / F8, F5
+// launches); past runs of the map with their numbers from the store. The e-stop stays in the
+// operator tool bar. Missions run in the engine through app::MissionHost.
+
+#include <QWidget>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "telemetry_ptr.h"
+
+class QAction;
+class QLabel;
+class QListWidget;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace visnav::app {
+class MissionHost;
+}
+
+namespace visnav::ui {
+
+class TtcMiniView;
+
+class MissionPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// `mapProvider` returns the database and map the operator has open in the map dock.
+  MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* parent = nullptr);
+  ~MissionPanel() override;
+
+  /// The map missions run on: installs a mission setup for it when it differs from the current.
+  /// False with the reason in the log when the map cannot be loaded.
+  bool useMap(const std::filesystem::path& database, std::int64_t mapId);
+  std::int64_t mapId() const { return mapId_; }
+  /// The map shown in the map dock: its past runs (no mission setup is installed yet).
+  void showMap(const std::filesystem::path& database, std::int64_t mapId);
+  /// The host already runs a setup for this map (e.g. with a factory wired elsewhere): show it
+  /// and its past runs without installing anything.
+  void attachInstalled(const std::filesystem::path& database, std::int64_t mapId);
+
+  void addGoal(std::int64_t nodeId, const QString& name);
+  void clearGoals();
+  std::vector<std::int64_t> goals() const { return goals_; }
+
+  QAction* launchAction() const { return launch_; }
+  QAction* pauseAction() const { return pause_; }
+  QAction* resumeAction() const { return resume_; }
+  QAction* abortAction() const { return abort_; }
+  QLabel* stateLabel() const { return state_; }
+  QProgressBar* routeProgress() const { return routeBar_; }
+  QListWidget* layerList() const { return layers_; }
+  QTableWidget* runsTable() const { return runs_; }
+  QPlainTextEdit* runLog() const { return log_; }
+  QList<QAction*> missionActions() const { return {launch_, pause_, resume_, abort_}; }
+
+ public slots:
+  void showTelemetry(const TelemetryPtr& t);
+  void launchQueue();
+  void reloadRuns();
+
+ signals:
+  /// The planned route of the running mission, for the map view (empty: none).
+  void routeChanged(const std::vector<std::int64_t>& nodes);
+  void message(const QString& text, int timeoutMs);
+
+ private:
+  void refreshQueue();
+  void logLine(const QString& line);
+
+  std::shared_ptr<app::MissionHost> host_;
+  std::filesystem::path database_;
+  std::int64_t mapId_ = 0;
+  std::filesystem::path installedDatabase_;
+  std::int64_t installedMap_ = 0;
+  std::vector<std::int64_t> goals_;
+  std::vector<QString> goalNames_;
+  QAction *launch_ = nullptr, *pause_ = nullptr, *resume_ = nullptr, *abort_ = nullptr;
+  QLabel *state_ = nullptr, *edge_ = nullptr, *eta_ = nullptr;
+  QProgressBar *routeBar_ = nullptr, *edgeBar_ = nullptr;
+  QListWidget *queue_ = nullptr, *layers_ = nullptr;
+  QPlainTextEdit* log_ = nullptr;
+  QTableWidget* runs_ = nullptr;
+  TtcMiniView* ttc_ = nullptr;
+  std::size_t eventsShown_ = 0;
+  std::int64_t lastRunId_ = 0;
+  std::vector<std::int64_t> lastRoute_;
+  bool lastFinished_ = false;
+};
+
+}  // namespace visnav::ui
