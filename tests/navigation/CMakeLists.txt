@@ -13,3 +13,5 @@ visnav_qtest(test_subsumption SOURCES test_subsumption.cpp LIBS visnav::navigati
   LABELS navigation TIMEOUT 30)
 visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_appcommon
   LABELS navigation engine TIMEOUT 30)
+visnav_qtest(test_door_ekf SOURCES test_door_ekf.cpp LIBS visnav::navigation
+  LABELS navigation TIMEOUT 30)
