@@ -9,7 +9,8 @@ target_link_libraries(visnav_servo_scenario PUBLIC visnav::servo visnav::sim
                       nlohmann_json::nlohmann_json)
 add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_bench.cpp
             perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp
-            tune_problem.cpp tune_bench.cpp servo_bench_rendered.cpp navigation_bench.cpp)
+            tune_problem.cpp tune_bench.cpp servo_bench_rendered.cpp navigation_bench.cpp
+            navigation_bench_doors.cpp door_dataset.cpp)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_bench PUBLIC visnav_servo_scenario visnav_appcommon nlohmann_json::nlohmann_json
                       visnav::vision visnav::navigation visnav::tuning visnav_osg_render)

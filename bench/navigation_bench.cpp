@@ -7,12 +7,15 @@
 #include <stdexcept>
 
 #include "bench_machine.h"
+#include "navigation_bench_doors.h"
 
 namespace visnav::bench {
 
 const std::vector<NavigationBenchPart>& navigationBenchParts() {
   // One row per part; each part's functions are declared in its navigation_bench_<part>.h.
-  static const std::vector<NavigationBenchPart> parts = {};
+  static const std::vector<NavigationBenchPart> parts = {
+      {"doors", runDoorsPart, checkDoorsPart},
+  };
   return parts;
 }
 

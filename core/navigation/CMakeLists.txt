@@ -4,4 +4,4 @@
 file(GLOB _src CONFIGURE_DEPENDS src/*.cpp)
 visnav_core_module(navigation SOURCES ${_src}
   PUBLIC_DEPS visnav::vision visnav::store
-  PRIVATE_DEPS opencv_core opencv_features2d opencv_flann)
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_features2d opencv_flann)
