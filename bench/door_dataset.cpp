@@ -27,6 +27,9 @@ constexpr double kFaceOffset = 0.07;  // the frame's face in front of the wall's
 constexpr double kMaxRangeOmni = 5.0, kMaxRangePanTilt = 7.0;  // m, camera to door centre
 constexpr double kMaxObliqueDeg = 60.0;                        // door normal vs the line of sight
 constexpr double kMinAngularWidthDeg = 4.0;
+// Wider doors (closer than about 1.9 m to a double door) do not fit into one reconstructed omni
+// view with their neighbours' overlap of 50 deg.
+constexpr double kMaxAngularWidthDegOmni = 48.0;
 constexpr double kLintelMarginDeg = 1.5;  // below the omni's upper rim
 constexpr int kImageMarginPx = 4;         // inside the pan-tilt image
 constexpr double kInViewRange = 12.0;
@@ -460,6 +463,8 @@ DoorImageLabels labelDoors(const DoorLayout& layout, DoorCamera camera,
       why = "too oblique";
     else if (angWidth < kMinAngularWidthDeg * kDeg)
       why = "too narrow";
+    else if (camera == DoorCamera::Omni && angWidth > kMaxAngularWidthDegOmni * kDeg)
+      why = "too close";
     else if (occluded)
       why = "occluded";
     lab.visible = why.empty();
@@ -615,8 +620,11 @@ DoorSetResult runDoorSet(const std::vector<DoorLayout>& layouts, const DoorSetOp
           cv::Mat canvas = image.clone();
           std::string text;
           for (const auto& d : det)
-            text += "D " + std::to_string(int(std::lround(d.bearingLeft / kDeg))) + "/" +
-                    std::to_string(int(std::lround(d.bearingRight / kDeg))) + " " + d.view + "; ";
+            text += std::string(matchDoors(labels, {d}).falsePositives ? "FP " : "D ") +
+                    std::to_string(int(std::lround(d.bearingLeft / kDeg))) + "/" +
+                    std::to_string(int(std::lround(d.bearingRight / kDeg))) + " " + d.view + " w " +
+                    std::to_string(d.width).substr(0, 4) + " r " +
+                    std::to_string(d.range).substr(0, 4) + "; ";
           for (const auto& l : labels.doors)
             text += std::string(l.visible ? "L " : "x ") +
                     std::to_string(int(std::lround(l.bearingLeft / kDeg))) + "/" +

@@ -59,7 +59,12 @@ struct DoorMatchCounts {
   int images = 0, labelled = 0, detections = 0, truePositives = 0, falsePositives = 0,
       falseNegatives = 0, ignored = 0, imagesWithFalsePositive = 0;
   void add(const DoorMatchCounts& o);
-  double fpRate() const { return detections ? double(falsePositives) / detections : 0.0; }
+  /// False positives among the scored detections (those not excused by the visibility rule).
+  double fpRate() const {
+    return truePositives + falsePositives
+               ? double(falsePositives) / (truePositives + falsePositives)
+               : 0.0;
+  }
   double fnRate() const { return labelled ? double(falseNegatives) / labelled : 0.0; }
 };
 

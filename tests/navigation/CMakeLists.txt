@@ -15,3 +15,8 @@ visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_app
   LABELS navigation engine TIMEOUT 30)
 visnav_qtest(test_door_ekf SOURCES test_door_ekf.cpp LIBS visnav::navigation
   LABELS navigation TIMEOUT 30)
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  # test_door_detection: 100 rendered, labelled images plus rendered control scenes (20-36 s).
+  visnav_qtest(test_door_detection SOURCES test_door_detection.cpp
+    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 120)
+endif()

@@ -119,16 +119,28 @@ std::vector<DoorDetection> detectDoors(const cv::Mat& image, const LevelCamera& 
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (!posts[i].ok) continue;
     for (std::size_t j = i + 1; j < lines.size(); ++j) {
-      if (!posts[j].ok || lines[j].u - lines[i].u < 4) continue;
+      if (!posts[j].ok || lines[j].u - lines[i].u < o.minSeparationPx) continue;
       const auto &l = lines[i], &r = lines[j];
       const Post &pl = posts[i], &pr = posts[j];
       if (std::abs(pl.topHeight - pr.topHeight) > 0.25) continue;
-      const double width =
-          (floorPoint(pl.range, pl.azimuth) - floorPoint(pr.range, pr.azimuth)).norm();
+      const Eigen::Vector2d fl = floorPoint(pl.range, pl.azimuth),
+                            fr = floorPoint(pr.range, pr.azimuth);
+      const double width = (fl - fr).norm();
+      // Obliqueness: the angle between the door's normal and the line of sight to its centre.
+      const Eigen::Vector2d centre = 0.5 * (fl + fr), along = (fl - fr) / std::max(1e-9, width);
+      const double oblique =
+          std::acos(std::min(1.0, std::abs(along.x() * centre.y() - along.y() * centre.x()) /
+                                      std::max(1e-9, centre.norm())));
+      if (oblique > o.maxObliqueDeg * kDeg) continue;
       const bool single = width >= o.minSingleWidth && width <= o.maxSingleWidth;
       const bool dbl = width >= o.minDoubleWidth && width <= o.maxDoubleWidth;
       if (!single && !dbl) continue;
-      const double support = detail::edgeSupport(edges, {l.u + 2, l.vTop}, {r.u - 2, r.vTop}, 2);
+      // The top segment joins the posts' upper ends (either end may stop short of it).
+      const double hi = std::min(l.vTop, r.vTop), lo = std::max(l.vTop, r.vTop);
+      const double support =
+          std::max({detail::edgeSupport(edges, {l.u + 2, l.vTop}, {r.u - 2, r.vTop}, 2),
+                    detail::edgeSupport(edges, {l.u + 2, hi}, {r.u - 2, hi}, 2),
+                    detail::edgeSupport(edges, {l.u + 2, lo}, {r.u - 2, lo}, 2)});
       if (support < o.minTopSupport) continue;
       DoorDetection d;
       d.view = "pan-tilt";
@@ -152,11 +164,27 @@ std::vector<DoorDetection> detectDoors(const cv::Mat& image, const LevelCamera& 
       candidates.push_back(d);
     }
   }
+  // A double frame is two leaves under one lintel: a single frame that shares one post with it
+  // must end at its middle (the seam). Otherwise the wide pair is a door plus something beside
+  // it.
+  std::erase_if(candidates, [&](const DoorDetection& d) {
+    if (!d.isDouble) return false;
+    const double mid = 0.5 * (d.uLeft + d.uRight), span = d.uRight - d.uLeft;
+    return std::any_of(candidates.begin(), candidates.end(), [&](const DoorDetection& s) {
+      if (s.isDouble) return false;
+      const bool left = std::abs(s.uLeft - d.uLeft) <= 3,
+                 right = std::abs(s.uRight - d.uRight) <= 3;
+      if (left == right) return false;
+      const double inner = left ? s.uRight : s.uLeft;
+      return inner < d.uRight - 3 && inner > d.uLeft + 3 && std::abs(inner - mid) > 0.15 * span;
+    });
+  });
   // One frame per door: double patterns first (a double door also contains single-width
-  // pairs), then by confidence; overlapping candidates are suppressed.
+  // pairs), then the widest (a door's posts beat a post paired with an open leaf's edge or a
+  // room corner seen through the doorway); overlapping candidates are suppressed.
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     if (a.isDouble != b.isDouble) return a.isDouble;
-    return a.confidence > b.confidence;
+    return a.uRight - a.uLeft > b.uRight - b.uLeft;
   });
   std::vector<DoorDetection> out;
   for (const auto& c : candidates)
@@ -217,19 +245,22 @@ std::vector<DoorDetection> OmniDoorDetector::detect(const cv::Mat& omni) const {
       all.push_back(d);
     }
   }
-  // The same door seen in two overlapping views: keep the more confident detection.
-  std::sort(all.begin(), all.end(),
-            [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
-  const double tol = impl_->options.mergeDeg * kDeg;
+  // The same door seen in two overlapping views, or a part of it: keep the widest detection
+  // (the part is a post paired with a line inside the doorway).
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
+    if (a.isDouble != b.isDouble) return a.isDouble;
+    return a.bearingLeft - a.bearingRight > b.bearingLeft - b.bearingRight;
+  });
   std::vector<DoorDetection> out;
   for (const auto& d : all) {
     const bool same = std::any_of(out.begin(), out.end(), [&](const DoorDetection& k) {
-      const double dl =
-          std::abs(std::remainder(d.bearingLeft - k.bearingLeft, 2 * std::numbers::pi));
-      const double dr =
-          std::abs(std::remainder(d.bearingRight - k.bearingRight, 2 * std::numbers::pi));
-      return (dl < tol && dr < tol) ||
-             std::abs(std::remainder(d.bearing - k.bearing, 2 * std::numbers::pi)) < tol;
+      // Compare in k's frame of angles (both intervals are shorter than pi).
+      DoorDetection shifted = d;
+      const double shift =
+          std::remainder(d.bearing - k.bearing, 2 * std::numbers::pi) - (d.bearing - k.bearing);
+      shifted.bearingLeft += shift;
+      shifted.bearingRight += shift;
+      return intervalOverlap(shifted, k) > 0.4;
     });
     if (!same) out.push_back(d);
   }

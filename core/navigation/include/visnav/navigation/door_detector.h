@@ -33,15 +33,17 @@ struct DoorDetectorOptions {
   int minSegmentPx = 8;          ///< shorter segments are pruned
   double verticalToleranceDeg = 5.0;
   double mergeGapPx = 12;  ///< gap bridging between collinear vertical segments
-  double mergeOffsetPx = 2.0;
+  double mergeOffsetPx = 3.0;
   int minPostPx = 24;             ///< a post line must span at least this many pixels
   double minPostCoverage = 0.65;  ///< fraction of a post line's span backed by edge segments
-  double minTopHeight = 1.85, maxTopHeight = 2.35;  ///< lintel height above the floor, m
+  double minTopHeight = 1.9, maxTopHeight = 2.25;  ///< lintel height above the floor, m
   double assumedTopHeight = 2.06;  ///< used for the range when the post's foot is out of view
   double minSingleWidth = 0.65, maxSingleWidth = 1.1;  ///< m, simple door frame
   double minDoubleWidth = 1.35, maxDoubleWidth = 2.1;  ///< m, double door frame
   double minTopSupport = 0.6;  ///< fraction of the top segment backed by edge pixels
-  double maxRange = 8.0;       ///< m
+  double maxRange = 7.0;       ///< m
+  double minSeparationPx = 8;  ///< posts closer than this are no door frame
+  double maxObliqueDeg = 72;   ///< door normal against the line of sight
 };
 
 /// One door frame found in one image.
