@@ -10,6 +10,7 @@
 #include "navigation_bench_homing.h"
 #include "navigation_bench_docking_final.h"
 #include "navigation_bench_obstacles.h"
+#include "navigation_bench_doors.h"
 
 namespace visnav::bench {
 
@@ -19,6 +20,7 @@ const std::vector<NavigationBenchPart>& navigationBenchParts() {
       {"homing", runHomingBench, checkHomingBench},
       {"docking_final", runDockingFinal, checkDockingFinal},
       {"obstacles", runObstaclesPart, checkObstaclesPart},
+      {"doors", runDoorsPart, checkDoorsPart},
   };
   return parts;
 }

@@ -5,5 +5,5 @@
 file(GLOB _src CONFIGURE_DEPENDS src/*.cpp)
 visnav_core_module(navigation SOURCES ${_src}
   PUBLIC_DEPS visnav::vision visnav::store
-  PRIVATE_DEPS visnav::servo opencv_core opencv_features2d opencv_flann
-               opencv_calib3d)  # homing: homography on the virtual camera plane
+  PRIVATE_DEPS visnav::servo opencv_core opencv_imgproc opencv_features2d opencv_flann
+               opencv_calib3d)  # homing: homography on the virtual camera plane; doors: edges
