@@ -2,14 +2,17 @@
 # VisNav developer entry point: installs what is missing, builds, and runs or tests.
 #   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), open the operator
 #                   window (build/bin/visnav); extra arguments go to visnav (--world, --seed, ...)
-#   ./dev.sh test   the same set-up, then the whole test suite through CTest
-#   ./dev.sh safety the safety stages (docs/safety.md): core tests under AddressSanitizer +
-#                   UBSan (build-asan), engine tests under ThreadSanitizer (build-tsan), and
-#                   every libFuzzer target for FUZZ_SECONDS (default 10) each (build-fuzz,
-#                   clang). They join `test` once they have run clean here (docs/safety.md).
+#   ./dev.sh test   the same set-up, the whole test suite through CTest (extra arguments go to
+#                   ctest), then the safety stages (docs/safety.md): core tests under
+#                   AddressSanitizer + UBSan and the libFuzzer targets (one clang tree,
+#                   build-asan), engine and render-service tests under ThreadSanitizer
+#                   (build-tsan), then every fuzz target for FUZZ_SECONDS (default 10) each.
+#                   Prints the time of every stage.
+#   ./dev.sh safety the safety stages alone
 #   ./dev.sh asan | tsan | fuzz [SECONDS]   one safety stage alone; `./dev.sh fuzz 600` is the
 #                   long fuzzing run (docs/safety.md)
-# Environment: BUILD_DIR (default: build), JOBS (default: nproc), FUZZ_SECONDS.
+# Environment: BUILD_DIR (default: build), JOBS (default: nproc), FUZZ_SECONDS,
+#   VISNAV_SAFETY=0 (`test` without the safety stages, for a quick local run; CI keeps them).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -47,22 +50,35 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# The time each stage took, printed as it ends and again together by `summary`.
+stage_times=()
+stage_done() {
+  stage_times+=("$1: $2 s")
+  echo "dev.sh: $1 took $2 s"
+}
+summary() {
+  echo "dev.sh: stage times:"
+  local line
+  for line in "${stage_times[@]}"; do echo "dev.sh:   $line"; done
+}
+
 configure_and_build() {
   local t0=$SECONDS
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
   cmake --build "$build" -j "$jobs"
-  echo "dev.sh: build took $((SECONDS - t0)) s"
+  stage_done build $((SECONDS - t0))
 }
 
-# A sanitizer stage: configure build-<name> with extra CMake options, build one target, run the
-# tests listed in <build dir>/<list>. Every sanitizer finding is fatal (halt_on_error).
+# A sanitizer stage: configure build-<name> with extra CMake options, build the given targets,
+# run the tests listed in <build dir>/<list>. Every sanitizer finding is fatal (halt_on_error).
 sanitizer_stage() {
-  local name=$1 list=$2 target=$3
+  local name=$1 list=$2 targets=$3
   shift 3
   local dir=$root/build-$name t0=$SECONDS
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
-  cmake --build "$dir" -j "$jobs" --target "$target"
-  local regex
+  configure_sanitizer_tree "$dir" "$@"
+  # shellcheck disable=SC2086 # targets is a list
+  cmake --build "$dir" -j "$jobs" --target $targets
+  local build_s=$((SECONDS - t0)) regex
   regex="^($(paste -sd'|' "$dir/$list"))\$"
   (cd "$dir" &&
     ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1 \
@@ -70,11 +86,23 @@ sanitizer_stage() {
     TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/cmake/sanitizers/tsan.supp" \
     LSAN_OPTIONS="suppressions=$root/cmake/sanitizers/lsan.supp" \
     ctest --output-on-failure -j "$jobs" -R "$regex")
-  echo "dev.sh: stage $name took $((SECONDS - t0)) s"
+  stage_done "stage $name (build $build_s s, tests $((SECONDS - t0 - build_s)) s)" $((SECONDS - t0))
 }
 
+configure_sanitizer_tree() {
+  local dir=$1
+  shift
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+}
+
+# One clang tree for AddressSanitizer + UBSan and for the fuzzers, so core is compiled once for
+# both: everything is instrumented with -fsanitize=fuzzer-no-link,address,undefined
+# (cmake/VisNavSanitize.cmake); the core tests link ASan + UBSan, the fuzz_* targets libFuzzer.
+asan_dir=$root/build-asan
+asan_options=(-DVISNAV_FUZZ=ON -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14)
 asan_stage() {
-  sanitizer_stage asan core-tests.txt visnav_core_tests -DVISNAV_SANITIZE=address,undefined
+  sanitizer_stage asan core-tests.txt "visnav_core_tests visnav_fuzzers make_map_seed" \
+    "${asan_options[@]}"
 }
 tsan_stage() {
   sanitizer_stage tsan engine-tests.txt visnav_engine_tests -DVISNAV_SANITIZE=thread
@@ -82,12 +110,12 @@ tsan_stage() {
 
 # Every libFuzzer target of tests/fuzz: first the fixed crashes (tests/fuzz/regressions/<t>/),
 # then `seconds` of fuzzing from the seeds (tests/fuzz/corpus/<t>/) and what earlier runs found
-# (build-fuzz/corpus/<t>/). A crash leaves its input in build-fuzz/artifacts/.
+# (build-asan/corpus/<t>/). A crash leaves its input in build-asan/artifacts/.
 fuzz_stage() {
-  local seconds=$1 dir=$root/build-fuzz t0=$SECONDS
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVISNAV_FUZZ=ON \
-    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
+  local seconds=$1 dir=$asan_dir t0=$SECONDS
+  configure_sanitizer_tree "$dir" "${asan_options[@]}"
   cmake --build "$dir" -j "$jobs" --target visnav_fuzzers
+  local build_s=$((SECONDS - t0))
   mkdir -p "$dir/artifacts"
   local t
   while read -r t; do
@@ -107,10 +135,10 @@ fuzz_stage() {
       { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
     local runs cov
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/artifacts/$t.log")
-    cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1)
+    cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1 | tr -dc 0-9)
     echo "dev.sh: $t: $runs executions in $seconds s, $cov edges, no crash"
   done <"$dir/fuzz-targets.txt"
-  echo "dev.sh: stage fuzz took $((SECONDS - t0)) s"
+  stage_done "stage fuzz (build $build_s s, $seconds s per target)" $((SECONDS - t0))
 }
 
 case "$mode" in
@@ -128,10 +156,15 @@ case "$mode" in
   test)
     install_missing
     configure_and_build
-    cd "$build"
     t0=$SECONDS
-    ctest --output-on-failure -j "$jobs" "$@"
-    echo "dev.sh: tests took $((SECONDS - t0)) s"
+    (cd "$build" && ctest --output-on-failure -j "$jobs" "$@")
+    stage_done tests $((SECONDS - t0))
+    if [ "${VISNAV_SAFETY:-1}" != 0 ]; then
+      asan_stage
+      tsan_stage
+      fuzz_stage "${FUZZ_SECONDS:-10}"
+    fi
+    summary
     echo "dev.sh: build and tests took $((SECONDS - start)) s"
     ;;
   safety)
@@ -139,6 +172,7 @@ case "$mode" in
     asan_stage
     tsan_stage
     fuzz_stage "${FUZZ_SECONDS:-10}"
+    summary
     echo "dev.sh: safety stages took $((SECONDS - start)) s"
     ;;
   asan) asan_stage ;;

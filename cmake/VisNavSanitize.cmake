@@ -24,6 +24,12 @@ if(VISNAV_FUZZ)
   set(VISNAV_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 if(VISNAV_SANITIZER_FLAGS)
+  # Line tables only (-g1) instead of full debug info: enough for the symbolized stack of every
+  # finding, and these trees build much faster cold (docs/safety.md, stage times). -O2 as in
+  # RelWithDebInfo: the servo and tuning tests are Eigen-heavy and crawl at -O1.
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  endforeach()
   add_compile_options(${VISNAV_SANITIZER_FLAGS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   string(REPLACE "fuzzer-no-link," "" _visnav_link "${VISNAV_SANITIZER_FLAGS}")
   add_link_options(${_visnav_link})

@@ -1,10 +1,9 @@
 # libFuzzer targets for every parser of untrusted files (docs/safety.md), built with
 # -DVISNAV_FUZZ=ON and clang (cmake/VisNavSanitize.cmake). Seeds: corpus/<target>/.
-#   ./dev.sh test        runs each for a few seconds
-#   ./dev.sh fuzz 600    runs each for 600 s (corpus growth goes to build-fuzz/corpus/<target>)
-# No hardware-profile format exists yet; when it does, it gets a target here.
-# Without VISNAV_FUZZ each target is instead built with replay_main.cpp as the CTest
-# test_fuzz_<corpus>, which replays corpus/<corpus>/ and regressions/<corpus>/ (every kept crash).
+#   ./dev.sh test        runs each for a few seconds (build-asan, which also holds the ASan tests)
+#   ./dev.sh fuzz 600    runs each for 600 s (corpus growth goes to build-asan/corpus/<target>)
+# Without VISNAV_FUZZ each target is instead built with replay_main.cpp. Either way the CTest
+# test_fuzz_<corpus> replays corpus/<corpus>/ and regressions/<corpus>/ (every kept crash).
 function(visnav_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   string(REGEX REPLACE "^fuzz_" "" corpus ${name})
@@ -17,13 +16,15 @@ function(visnav_fuzz_target name)
   target_compile_definitions(${name} PRIVATE VISNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(VISNAV_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  else()
-    file(GLOB inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}/*
-         ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${corpus}/*)
-    if(inputs)
-      add_test(NAME ${name} COMMAND ${name} ${inputs})
-      set_tests_properties(${name} PROPERTIES TIMEOUT 60 LABELS fuzz)
-    endif()
+  endif()
+  # Every seed and every kept crash, once: libFuzzer's binary runs the files it is given, the
+  # replay binary does the same without libFuzzer.
+  file(GLOB inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}/*
+       ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${corpus}/*)
+  if(inputs)
+    add_test(NAME test_fuzz_${corpus} COMMAND ${name} ${inputs})
+    set_tests_properties(test_fuzz_${corpus} PROPERTIES TIMEOUT 60 LABELS fuzz)
+    set_property(GLOBAL APPEND PROPERTY VISNAV_FUZZ_REPLAY_TESTS test_fuzz_${corpus})
   endif()
   set(_target ${name})
   list(APPEND VISNAV_FUZZ_TARGETS ${name})
@@ -36,6 +37,7 @@ visnav_fuzz_target(fuzz_world SOURCES fuzz_world.cpp LIBS visnav::sim)
 visnav_fuzz_target(fuzz_drive_script SOURCES fuzz_drive_script.cpp LIBS visnav::engine)
 visnav_fuzz_target(fuzz_calibration SOURCES fuzz_calibration.cpp LIBS visnav::vision)
 visnav_fuzz_target(fuzz_map_import SOURCES fuzz_map_import.cpp LIBS visnav::store)
+visnav_fuzz_target(fuzz_hardware_profile SOURCES fuzz_hardware_profile.cpp LIBS visnav::hardware)
 # The scenario reader lives with the servo bench; compiled here without the bench's renderer.
 visnav_fuzz_target(fuzz_servo_scenario
   SOURCES fuzz_servo_scenario.cpp ${CMAKE_SOURCE_DIR}/bench/servo_bench_scenario.cpp

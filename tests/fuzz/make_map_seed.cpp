@@ -1,6 +1,9 @@
 // Writes the seed of the map-import fuzzer: a small taught map (three waypoints, two views
-// each with a few features, edges between them) exported with store::exportMap.
+// each with a few features, edges between them) exported with store::exportMap, then rewritten
+// with 512-byte pages (VACUUM) so the fuzzer mutates a small file: about 6x faster per input.
 //   make_map_seed OUT.visnav-map
+#include <sqlite3.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -67,6 +70,14 @@ int main(int argc, char** argv) {
   auto db = Database::open(work, OpenMode::MustExist);
   std::filesystem::remove(out);
   const auto counts = exportMap(db, map, out);
+  sqlite3* raw = nullptr;
+  if (sqlite3_open(out.c_str(), &raw) != SQLITE_OK ||
+      sqlite3_exec(raw, "PRAGMA page_size = 512; VACUUM;", nullptr, nullptr, nullptr) !=
+          SQLITE_OK) {
+    std::cerr << "shrinking " << out.string() << " failed: " << sqlite3_errmsg(raw) << "\n";
+    return 1;
+  }
+  sqlite3_close(raw);
   std::cout << out.string() << ": " << counts.nodes << " nodes, " << counts.views << " views, "
             << counts.edges << " edges, " << std::filesystem::file_size(out) << " bytes\n";
   std::filesystem::remove(work);
