@@ -354,6 +354,27 @@ class TestMapStore : public QObject {
     QCOMPARE(MissionRepository(target).missions(imported.mapId).front().goalNode, gb.nodes[2].id);
   }
 
+  // The map-import fuzzer's seed (tests/fuzz/corpus/map_import, written by make_map_seed) must
+  // stay a file this build imports, or the fuzzer only explores refusals: regenerate it with
+  // build-fuzz/bin/make_map_seed when the schema changes (docs/safety.md).
+  void fuzzSeedStillImports() {
+    const fs::path seed =
+        fs::path(VISNAV_SOURCE_DIR) / "tests/fuzz/corpus/map_import/seed.visnav-map";
+    QVERIFY2(fs::exists(seed), seed.c_str());
+    auto target = Database::open(p(file("seed-dst.db")));
+    const auto imported = importMap(target, seed);
+    QCOMPARE(imported.name, std::string("seed"));
+    QCOMPARE(imported.counts, (MapFileCounts{3, 6, 6, 2, 0, 0}));
+    // Negative control: the seed cut short is refused.
+    QFile in(QString::fromStdString(seed.string()));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QFile cut(file("seed-cut.visnav-map"));
+    QVERIFY(cut.open(QIODevice::WriteOnly));
+    cut.write(in.readAll().left(int(in.size() / 2)));
+    cut.close();
+    QVERIFY(!storeErrorOf([&] { importMap(target, p(cut.fileName())); }).isEmpty());
+  }
+
   void brokenImportChangesNothing() {
     auto source = Database::open(p(file("broken-src.db")));
     const auto map = buildMap(source, "to break");
@@ -401,7 +422,8 @@ class TestMapStore : public QObject {
         {foreign, "another application"},
         {file("missing.visnavmap"), "does not exist"},
     };
-    for (const auto& [f, expected] : cases) {
+    for (const auto& [name, expected] : cases) {
+      const QString f = name;  // clang 14 cannot capture a structured binding in a lambda
       const QString message = storeErrorOf([&] { importMap(target, p(f)); });
       QVERIFY2(!message.isEmpty(), qPrintable(f + " was imported"));
       QVERIFY2(message.contains(QFileInfo(f).fileName()) && message.contains(expected),
