@@ -1,7 +1,8 @@
 # Sanitizer and fuzzing builds (docs/safety.md). Each uses its own build directory:
 #   -DVISNAV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)
 #   -DVISNAV_SANITIZE=thread              ThreadSanitizer (build-tsan)
-#   -DVISNAV_FUZZ=ON                      libFuzzer targets in tests/fuzz, clang only (build-fuzz)
+#   -DVISNAV_FUZZ=ON                      libFuzzer targets in tests/fuzz + ASan/UBSan, clang only
+#                                         (build-asan: also the ASan + UBSan core tests)
 # Every finding is fatal (-fno-sanitize-recover=all), so a test that trips one fails.
 # `visnav_core_tests` / `visnav_engine_tests` (cmake/VisNavCoreTests.cmake) build only the test
 # executables that need nothing beyond core, so these builds skip the GUI, the app and OSG.

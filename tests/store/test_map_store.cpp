@@ -356,7 +356,7 @@ class TestMapStore : public QObject {
 
   // The map-import fuzzer's seed (tests/fuzz/corpus/map_import, written by make_map_seed) must
   // stay a file this build imports, or the fuzzer only explores refusals: regenerate it with
-  // build-fuzz/bin/make_map_seed when the schema changes (docs/safety.md).
+  // build-asan/bin/make_map_seed when the schema changes (docs/safety.md).
   void fuzzSeedStillImports() {
     const fs::path seed =
         fs::path(VISNAV_SOURCE_DIR) / "tests/fuzz/corpus/map_import/seed.visnav-map";
