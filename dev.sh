@@ -75,9 +75,10 @@ sanitizer_stage() {
   local name=$1 list=$2 targets=$3
   shift 3
   local dir=$root/build-$name t0=$SECONDS
-  configure_sanitizer_tree "$dir" "$@"
+  # Explicit `|| return 1`: the stages also run as `stage || failed+=...` (errexit is off there).
+  configure_sanitizer_tree "$dir" "$@" || return 1
   # shellcheck disable=SC2086 # targets is a list
-  cmake --build "$dir" -j "$jobs" --target $targets
+  cmake --build "$dir" -j "$jobs" --target $targets || return 1
   local build_s=$((SECONDS - t0)) regex
   regex="^($(paste -sd'|' "$dir/$list"))\$"
   (cd "$dir" &&
@@ -85,14 +86,14 @@ sanitizer_stage() {
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/cmake/sanitizers/tsan.supp" \
     LSAN_OPTIONS="suppressions=$root/cmake/sanitizers/lsan.supp" \
-    ctest --output-on-failure -j "$jobs" -R "$regex")
+    ctest --output-on-failure -j "$jobs" -R "$regex") || return 1
   stage_done "stage $name (build $build_s s, tests $((SECONDS - t0 - build_s)) s)" $((SECONDS - t0))
 }
 
 configure_sanitizer_tree() {
   local dir=$1
   shift
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null || return 1
 }
 
 # One clang tree for AddressSanitizer + UBSan and for the fuzzers, so core is compiled once for
@@ -113,15 +114,15 @@ tsan_stage() {
 # (build-asan/corpus/<t>/). A crash leaves its input in build-asan/artifacts/.
 fuzz_stage() {
   local seconds=$1 dir=$asan_dir t0=$SECONDS
-  configure_sanitizer_tree "$dir" "${asan_options[@]}"
-  cmake --build "$dir" -j "$jobs" --target visnav_fuzzers
+  configure_sanitizer_tree "$dir" "${asan_options[@]}" || return 1
+  cmake --build "$dir" -j "$jobs" --target visnav_fuzzers || return 1
   local build_s=$((SECONDS - t0))
-  mkdir -p "$dir/artifacts"
+  mkdir -p "$dir/artifacts" || return 1
   local t
   while read -r t; do
     [ -n "$t" ] || continue
     local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
-    mkdir -p "$dir/corpus/$t"
+    mkdir -p "$dir/corpus/$t" || return 1
     [ -d "$seeds" ] || seeds=$dir/corpus/$t
     if compgen -G "$regressions/*" >/dev/null; then
       "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
@@ -141,6 +142,14 @@ fuzz_stage() {
   stage_done "stage fuzz (build $build_s s, $seconds s per target)" $((SECONDS - t0))
 }
 
+# All three, each even when an earlier one failed, so one run reports every finding.
+failed=()
+run_safety_stages() {
+  asan_stage || failed+=(asan)
+  tsan_stage || failed+=(tsan)
+  fuzz_stage "${FUZZ_SECONDS:-10}" || failed+=(fuzz)
+}
+
 case "$mode" in
   run)
     install_missing
@@ -157,23 +166,21 @@ case "$mode" in
     install_missing
     configure_and_build
     t0=$SECONDS
-    (cd "$build" && ctest --output-on-failure -j "$jobs" "$@")
+    (cd "$build" && ctest --output-on-failure -j "$jobs" "$@") || failed+=(tests)
     stage_done tests $((SECONDS - t0))
     if [ "${VISNAV_SAFETY:-1}" != 0 ]; then
-      asan_stage
-      tsan_stage
-      fuzz_stage "${FUZZ_SECONDS:-10}"
+      run_safety_stages
     fi
     summary
     echo "dev.sh: build and tests took $((SECONDS - start)) s"
+    [ ${#failed[@]} -eq 0 ] || { echo "dev.sh: FAILED stages: ${failed[*]}" >&2; exit 1; }
     ;;
   safety)
     install_missing
-    asan_stage
-    tsan_stage
-    fuzz_stage "${FUZZ_SECONDS:-10}"
+    run_safety_stages
     summary
     echo "dev.sh: safety stages took $((SECONDS - start)) s"
+    [ ${#failed[@]} -eq 0 ] || { echo "dev.sh: FAILED stages: ${failed[*]}" >&2; exit 1; }
     ;;
   asan) asan_stage ;;
   tsan) tsan_stage ;;

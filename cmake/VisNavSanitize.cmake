@@ -1,5 +1,5 @@
 # Sanitizer and fuzzing builds (docs/safety.md). Each uses its own build directory:
-#   -DVISNAV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)
+#   -DVISNAV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang)
 #   -DVISNAV_SANITIZE=thread              ThreadSanitizer (build-tsan)
 #   -DVISNAV_FUZZ=ON                      libFuzzer targets in tests/fuzz + ASan/UBSan, clang only
 #                                         (build-asan: also the ASan + UBSan core tests)
