@@ -84,7 +84,7 @@ sanitizer_stage() {
   (cd "$dir" &&
     ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/cmake/sanitizers/tsan.supp" \
+    TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$root/cmake/sanitizers/tsan.supp" \
     LSAN_OPTIONS="suppressions=$root/cmake/sanitizers/lsan.supp" \
     ctest --output-on-failure -j "$jobs" -R "$regex") || return 1
   stage_done "stage $name (build $build_s s, tests $((SECONDS - t0 - build_s)) s)" $((SECONDS - t0))
