@@ -1,7 +1,8 @@
 # Sanitizer and fuzzing builds (docs/safety.md). Each uses its own build directory:
-#   -DVISNAV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)
+#   -DVISNAV_SANITIZE=address,undefined   AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang)
 #   -DVISNAV_SANITIZE=thread              ThreadSanitizer (build-tsan)
-#   -DVISNAV_FUZZ=ON                      libFuzzer targets in tests/fuzz, clang only (build-fuzz)
+#   -DVISNAV_FUZZ=ON                      libFuzzer targets in tests/fuzz + ASan/UBSan, clang only
+#                                         (build-asan: also the ASan + UBSan core tests)
 # Every finding is fatal (-fno-sanitize-recover=all), so a test that trips one fails.
 # `visnav_core_tests` / `visnav_engine_tests` (cmake/VisNavCoreTests.cmake) build only the test
 # executables that need nothing beyond core, so these builds skip the GUI, the app and OSG.
@@ -24,6 +25,12 @@ if(VISNAV_FUZZ)
   set(VISNAV_SANITIZER_FLAGS -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 if(VISNAV_SANITIZER_FLAGS)
+  # Line tables only (-g1) instead of full debug info: enough for the symbolized stack of every
+  # finding, and these trees build much faster cold (docs/safety.md, stage times). -O2 as in
+  # RelWithDebInfo: the servo and tuning tests are Eigen-heavy and crawl at -O1.
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  endforeach()
   add_compile_options(${VISNAV_SANITIZER_FLAGS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   string(REPLACE "fuzzer-no-link," "" _visnav_link "${VISNAV_SANITIZER_FLAGS}")
   add_link_options(${_visnav_link})
