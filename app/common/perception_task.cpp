@@ -93,14 +93,17 @@ struct PerceptionTaskState {
                                   : f.camera == config.omniCamera  ? &in.omni
                                                                    : nullptr;
       if (!slot || f.frame.image.empty()) continue;
-      *slot = {f.frame.image, hardware::toSeconds(f.frame.stamp), f.frame.sequence, {}, {}, {}};
+      vision::CameraImage image{
+          f.frame.image, hardware::toSeconds(f.frame.stamp), f.frame.sequence, {}, {}, {}};
       // The robot state at the image's own stamp, not the cycle's (camera latency).
-      if (!c.history) continue;
-      if (const auto odo = c.history->odometryAt(f.frame.stamp)) slot->robotYaw = odo->pose.theta;
-      if (const auto pt = c.history->panTiltAt(f.frame.stamp)) {
-        slot->pan = pt->pan;
-        slot->tilt = pt->tilt;
+      if (c.history) {
+        if (const auto odo = c.history->odometryAt(f.frame.stamp)) image.robotYaw = odo->pose.theta;
+        if (const auto pt = c.history->panTiltAt(f.frame.stamp)) {
+          image.pan = pt->pan;
+          image.tilt = pt->tilt;
+        }
       }
+      *slot = std::move(image);
     }
     in.robotYaw = c.odometry.pose.theta;
     in.pan = c.panTilt.pan;

@@ -170,7 +170,7 @@ std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) co
   std::vector<MissionRunRecord> out;
   while (st.step()) {
     MissionRunRecord r{st.columnInt64(0), st.columnInt64(1), st.columnText(2), {}, {},
-                       st.columnText(5)};
+                       st.columnText(5), {}};
     if (!st.columnIsNull(3)) r.endedAt = st.columnText(3);
     if (!st.columnIsNull(4)) r.outcome = missionOutcomeFromName(st.columnText(4));
     auto real = [&st](int i) -> std::optional<double> {
