@@ -1,5 +1,7 @@
 #include "map_panel.h"
 
+#include <map>
+
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
@@ -15,6 +17,7 @@
 #include "map_document.h"
 #include "map_node_details.h"
 #include "map_view.h"
+#include "visnav/navigation/localization_status.h"
 #include "visnav/teach/edge_rules.h"
 
 namespace visnav::ui {
@@ -204,7 +207,18 @@ void MapPanel::reloadMap() {
 }
 
 void MapPanel::showTelemetry(const TelemetryPtr& t) {
-  if (t) view_->setRobotPose(t->odometry.pose);
+  if (!t) return;
+  view_->setRobotPose(t->odometry.pose);
+  // Topological localization, when a task runs it (a mission): the current node and the
+  // candidates' activations (fig. 3.3 b-d). Node ids are unique across maps, so a status about
+  // another map highlights nothing here.
+  const auto loc = t->products.get<navigation::LocalizationStatus>("localization");
+  if (!loc || loc->sequence == localizationShown_) return;
+  localizationShown_ = loc->sequence;
+  view_->setCurrentNode(loc->state == navigation::LocalizationState::AtNode ? loc->node : 0);
+  std::map<std::int64_t, double> activations;
+  for (const auto& a : loc->candidates) activations[a.nodeId] = a.similarity;
+  view_->setActivations(activations);
 }
 
 void MapPanel::graphChanged() {

@@ -81,6 +81,7 @@ class MapPanel : public QWidget {
   void deleteSelected();
   void showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globalPos);
 
+  std::uint64_t localizationShown_ = 0;  ///< sequence of the last localization status drawn
   MapDocument* doc_ = nullptr;
   MapView* view_ = nullptr;
   MapNodeDetails* details_ = nullptr;

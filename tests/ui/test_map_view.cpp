@@ -23,6 +23,8 @@
 #include "map_panel.h"
 #include "map_test_fixtures.h"
 #include "map_view.h"
+#include "visnav/engine/telemetry.h"
+#include "visnav/navigation/localization_status.h"
 #include "visnav/store/database.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/store/row_snapshot.h"
@@ -122,6 +124,36 @@ class TestMapView : public QObject {
     auto& maps = *db_;
     otherMap_ = MapRepository(maps).createMap("basement");
     MapRepository(maps).addNode({0, otherMap_, store::NodeType::Room, "boiler", {5, 5, 0}});
+  }
+
+  void localizationFeedsTheView() {
+    // The "localization" product of telemetry (a mission's LocalizationTask) marks the current
+    // node and the candidates' activations; on an edge or LOST no node is current; a repeated
+    // status (same sequence) is not redrawn.
+    auto panel = openPanel();
+    auto t = std::make_shared<engine::Telemetry>();
+    auto status = std::make_shared<navigation::LocalizationStatus>();
+    status->state = navigation::LocalizationState::AtNode;
+    status->node = m_.b;
+    status->candidates = {{m_.b, 0.42}, {m_.a, 0.11}};
+    status->sequence = 1;
+    t->products.put<navigation::LocalizationStatus>("localization", status);
+    panel->showTelemetry(t);
+    QCOMPARE(panel->view()->currentNode(), m_.b);
+    QCOMPARE(panel->view()->activations().size(), std::size_t(2));
+    QCOMPARE(panel->view()->activations().at(m_.a), 0.11);
+    auto lost = std::make_shared<navigation::LocalizationStatus>();
+    lost->sequence = 2;  // LOST, no candidates
+    auto t2 = std::make_shared<engine::Telemetry>();
+    t2->products.put<navigation::LocalizationStatus>("localization", lost);
+    panel->showTelemetry(t2);
+    QCOMPARE(panel->view()->currentNode(), std::int64_t(0));
+    QVERIFY(panel->view()->activations().empty());
+    panel->showTelemetry(t);  // a different step (sequence 1 after 2) is drawn
+    QCOMPARE(panel->view()->currentNode(), m_.b);
+    panel->view()->setCurrentNode(0);
+    panel->showTelemetry(t);  // the same step again: not redrawn
+    QCOMPARE(panel->view()->currentNode(), std::int64_t(0));
   }
 
   void chooserListsTheMaps() {
