@@ -1,6 +1,5 @@
 #include "visnav/navigation/docking_template.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,30 +8,24 @@ namespace visnav::navigation {
 
 namespace {
 
-// Camera (OpenCV axes: x right, y down) -> pan-tilt frame P (x left, y up) at (pan, tilt):
-// rMp = R_y(pan) R_x(-tilt), pMc = R_z(180 deg) (docs/frames.md; eq. 4.6 in these axes).
-Eigen::Matrix3d virtualFromCamera(double pan, double tilt) {
-  const Eigen::Matrix3d flip = Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal();
-  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
-  return flip * rotation * flip;  // V (camera at pan = tilt = 0, OpenCV axes) <- C
-}
+// The docking code's threshold for a ray meeting the plane (its own since the detector's
+// template fit works close to the plane's edge).
+constexpr double kParallel = 1e-9;
 
-bool intersect(const Eigen::Vector3d& ray, PlanePoint& out) {
-  if (!(ray.z() > 1e-9)) return false;
-  out = {ray.x() / ray.z(), ray.y() / ray.z()};  // eq. 4.4: scale the ray onto z = 1
-  return std::isfinite(out.x) && std::isfinite(out.y);
+bool assign(const std::optional<PlanePoint>& p, PlanePoint& out) {
+  if (!p || !std::isfinite(p->x) || !std::isfinite(p->y)) return false;
+  out = *p;
+  return true;
 }
 
 }  // namespace
 
 bool toVerticalVirtualPlane(double xn, double yn, double pan, double tilt, PlanePoint& out) {
-  return intersect(virtualFromCamera(pan, tilt) * Eigen::Vector3d(xn, yn, 1.0), out);
+  return assign(normalisedToVirtual(xn, yn, pan, tilt, VirtualPlaneKind::Vertical, kParallel), out);
 }
 
 bool fromVerticalVirtualPlane(const PlanePoint& p, double pan, double tilt, PlanePoint& out) {
-  return intersect(virtualFromCamera(pan, tilt).transpose() * Eigen::Vector3d(p.x, p.y, 1.0), out);
+  return assign(virtualToNormalised(p, pan, tilt, VirtualPlaneKind::Vertical, kParallel), out);
 }
 
 DockingTemplate DockingTemplate::fromMarkers(const std::vector<PlanePoint>& markers,

@@ -43,24 +43,35 @@ std::optional<PlanePoint> VirtualCameraPlane::toVirtual(double u, double v, doub
     x = out[0].x;
     y = out[0].y;
   }
-  const Eigen::Vector3d b = refFromCamera(pan, tilt) * Eigen::Vector3d(x, y, 1.0);  // eq. 4.5
-  if (kind_ == VirtualPlaneKind::Vertical) {
-    if (!(b.z() > kParallel)) return std::nullopt;
-    return PlanePoint{b.x() / b.z(), b.y() / b.z()};
-  }
-  const double up = -b.y();  // the component along z_V (eq. 4.4's -b . z_V)
-  if (!(up > kParallel)) return std::nullopt;
-  return PlanePoint{b.x() / up, b.z() / up};
+  return normalisedToVirtual(x, y, pan, tilt, kind_);
 }
 
 std::optional<PlanePoint> VirtualCameraPlane::toImage(const PlanePoint& p, double pan,
                                                       double tilt) const {
-  const Eigen::Vector3d b = kind_ == VirtualPlaneKind::Vertical ? Eigen::Vector3d(p.x, p.y, 1.0)
-                                                                : Eigen::Vector3d(p.x, -1.0, p.y);
+  const auto c = virtualToNormalised(p, pan, tilt, kind_);
+  if (!c) return std::nullopt;
+  return PlanePoint{camera_.cx + camera_.fx * c->x, camera_.cy + camera_.fy * c->y};
+}
+
+std::optional<PlanePoint> normalisedToVirtual(double xn, double yn, double pan, double tilt,
+                                              VirtualPlaneKind kind, double parallel) {
+  const Eigen::Vector3d b = refFromCamera(pan, tilt) * Eigen::Vector3d(xn, yn, 1.0);  // eq. 4.5
+  if (kind == VirtualPlaneKind::Vertical) {
+    if (!(b.z() > parallel)) return std::nullopt;
+    return PlanePoint{b.x() / b.z(), b.y() / b.z()};
+  }
+  const double up = -b.y();  // the component along z_V (eq. 4.4's -b . z_V)
+  if (!(up > parallel)) return std::nullopt;
+  return PlanePoint{b.x() / up, b.z() / up};
+}
+
+std::optional<PlanePoint> virtualToNormalised(const PlanePoint& p, double pan, double tilt,
+                                              VirtualPlaneKind kind, double parallel) {
+  const Eigen::Vector3d b = kind == VirtualPlaneKind::Vertical ? Eigen::Vector3d(p.x, p.y, 1.0)
+                                                               : Eigen::Vector3d(p.x, -1.0, p.y);
   const Eigen::Vector3d c = refFromCamera(pan, tilt).transpose() * b;
-  if (!(c.z() > kParallel) || !c.allFinite()) return std::nullopt;
-  return PlanePoint{camera_.cx + camera_.fx * c.x() / c.z(),
-                    camera_.cy + camera_.fy * c.y() / c.z()};
+  if (!(c.z() > parallel) || !c.allFinite()) return std::nullopt;
+  return PlanePoint{c.x() / c.z(), c.y() / c.z()};
 }
 
 }  // namespace visnav::navigation

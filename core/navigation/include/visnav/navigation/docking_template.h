@@ -11,13 +11,9 @@
 #include <string>
 #include <vector>
 
-namespace visnav::navigation {
+#include "visnav/navigation/virtual_camera_plane.h"  // PlanePoint, eq. 4.3-4.6
 
-/// A point on the vertical virtual camera plane, normalised (x = X/Z right, y = Y/Z down; the
-/// optical axis is the robot's heading, the origin the pan-tilt point), or a pixel (u, v).
-struct PlanePoint {
-  double x = 0.0, y = 0.0;
-};
+namespace visnav::navigation {
 
 struct DockingTemplate {
   /// Marker centres on the front face, metres from its centre: x to the right when facing the
@@ -37,7 +33,7 @@ struct DockingTemplate {
 /// virtual camera plane of the robot (pan = tilt = 0): the rotation of eq. 4.6 about the
 /// pan-tilt point (assumption 1 of sec. 4.2), then the intersection with the plane (eq. 4.4-4.5).
 /// pan > 0 turns the camera left, tilt > 0 up (docs/frames.md). Returns false when the ray does
-/// not hit the plane in front of the robot.
+/// not hit the plane in front of the robot. (normalisedToVirtual on the vertical plane.)
 bool toVerticalVirtualPlane(double xn, double yn, double pan, double tilt, PlanePoint& out);
 /// Inverse: the ray through a virtual-plane point as a normalised point of the camera at
 /// (pan, tilt); false when it lies behind that camera.

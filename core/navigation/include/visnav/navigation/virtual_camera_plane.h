@@ -28,6 +28,16 @@ struct PlanePoint {
 /// exceeds 45 degrees, else vertical (sec. 4.2).
 VirtualPlaneKind choosePlane(double tilt);
 
+/// eq. 4.4-4.6 on a normalised, undistorted point (xn, yn) of the camera at (pan, tilt):
+/// normalised virtual coordinates, nullopt when the ray does not meet the plane in front of the
+/// virtual camera (or within `parallel` of it).
+std::optional<PlanePoint> normalisedToVirtual(double xn, double yn, double pan, double tilt,
+                                              VirtualPlaneKind kind, double parallel = 1e-6);
+/// The inverse: the normalised point of the camera at (pan, tilt) on the ray through a virtual
+/// point; nullopt when it lies behind that camera.
+std::optional<PlanePoint> virtualToNormalised(const PlanePoint& p, double pan, double tilt,
+                                              VirtualPlaneKind kind, double parallel = 1e-6);
+
 class VirtualCameraPlane {
  public:
   VirtualCameraPlane(const geometry::CameraIntrinsics& camera, VirtualPlaneKind kind)
