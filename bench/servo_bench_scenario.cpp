@@ -63,6 +63,12 @@ class Fields {
                       "], got " + std::to_string(x));
     return int(x);
   }
+  bool boolean(const std::string& k, bool fallback) {
+    const Json* v = get(k);
+    if (!v) return fallback;
+    if (!v->is_boolean()) fail(at(k), "expected true or false");
+    return v->get<bool>();
+  }
   std::string choice(const std::string& k, const std::string& fallback,
                      const std::vector<std::string>& allowed) {
     const Json* v = get(k);
@@ -251,6 +257,10 @@ ServoScenario loadServoScenario(const std::filesystem::path& file) {
     tu.heldOutOffset = t->vec<3>("held_out_offset", tu.heldOutOffset);
     tu.heldOutRotationDeg = t->vec<3>("held_out_rotation_deg", tu.heldOutRotationDeg);
     tu.horizon = t->number("horizon_s", tu.horizon, 0.04, 3600.0);
+    tu.piecewiseLinear =
+        t->choice("quadrature", tu.piecewiseLinear ? "piecewise_linear" : "left_rectangle",
+                  {"piecewise_linear", "left_rectangle"}) == "piecewise_linear";
+    tu.convergencePenalty = t->number("convergence_penalty", tu.convergencePenalty, 0.0, 100.0);
     tu.tuneKd = t->choice("parameters", tu.tuneKd ? "kp+kd" : "kp", {"kp", "kp+kd"}) == "kp+kd";
     const auto range = t->vec<2>("derivative_time_range",
                                  Eigen::Vector2d(tu.minDerivativeTime, tu.maxDerivativeTime));

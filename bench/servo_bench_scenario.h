@@ -35,6 +35,14 @@ struct ServoTuningSpec {
   Eigen::Vector3d heldOutOffset{0.025, 0.025, 0.025};  ///< m, half-widths of the box
   Eigen::Vector3d heldOutRotationDeg{4, 4, 4};
   double horizon = 4.0;  ///< s, T of eq. 5.24
+  /// How int_0^T e^2 dt is taken from one image per iteration (bench/tune_problem.h Quadrature):
+  /// true = the error moving linearly between images (the continuous integral under the constant
+  /// twist of an iteration, the default), false = each image's error held for its iteration.
+  bool piecewiseLinear = true;
+  /// Candidate gains should meet the iteration protocol's convergence rule (oracle, < 1 mm and
+  /// < 0.1 deg held for 10 iterations) on every tuning start: each start that does not adds this
+  /// fraction of the scenario gains' cost to the candidate's (0: pure eq. 5.24).
+  double convergencePenalty = 0.1;
   bool tuneKd = true;    ///< kp and kd of every active DOF, else kp only
   /// Range of the derivative time kd / (kp dt) in iterations that the search may reach; a
   /// negative one averages the last two errors (a lag), 0 is a pure P law.

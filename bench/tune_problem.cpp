@@ -28,7 +28,7 @@ double integrate(const std::vector<std::vector<double>>& e, int d, double dt, Qu
   for (std::size_t k = 0; k < e.size(); ++k) {
     if (q == Quadrature::LeftRectangle || k + 1 == e.size()) {
       f += at(k) * at(k) * dt;  // eq. 5.24, the image's error held for its iteration
-    } else {
+    } else {  // eq. 5.24, exact for an error moving linearly from image k to image k+1
       f += dt * (at(k) * at(k) + at(k) * at(k + 1) + at(k + 1) * at(k + 1)) / 3.0;
     }
   }
@@ -53,6 +53,9 @@ ServoTuningProblem::ServoTuningProblem(ServoScenario s) : scenario_(std::move(s)
                                  servo::kAlpha, servo::kBeta, servo::kGamma};
   if (scenario_.tuning.starts.empty())
     throw std::runtime_error("tuning: the scenario names no tuning starts");
+  if (scenario_.tuning.convergencePenalty > 0.0)  // penalty_ is 0 while the raw cost is taken
+    penalty_ = scenario_.tuning.convergencePenalty *
+               breakdown(scenario_.gains, scenario_.tuning.starts).total;
 }
 
 int ServoTuningProblem::dimension() const {
@@ -88,18 +91,7 @@ servo::MomentGains ServoTuningProblem::decode(const Eigen::VectorXd& x) const {
 
 double ServoTuningProblem::cost(const servo::MomentGains& gains,
                                 const std::vector<ServoStart>& starts) const {
-  ServoScenario s = scenario_;
-  s.gains = gains;
-  s.episode.keepTrace = true;
-  s.episode.stopAfterConverged = 0;
-  s.episode.maxIterations = std::max(1, int(std::lround(s.tuning.horizon / s.episode.dt)));
-  double sum = 0.0;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    s.seed = scenario_.seed + 101 * i;  // the same noise stream per start for every candidate
-    const auto run = runServoScenario(s, starts[i]);
-    sum += integratedSquaredError(run.result, dofs_, s.episode.dt);
-  }
-  return starts.empty() ? 0.0 : sum / double(starts.size());
+  return breakdown(gains, starts).total;
 }
 
 CostBreakdown ServoTuningProblem::breakdown(const servo::MomentGains& gains,
@@ -115,30 +107,39 @@ CostBreakdown ServoTuningProblem::breakdown(const servo::MomentGains& gains,
   for (std::size_t i = 0; i < starts.size(); ++i) {
     s.seed = scenario_.seed + 101 * i;  // as cost()
     const auto run = runServoScenario(s, starts[i]);
+    if (!run.result.converged) {
+      ++b.unconverged;
+      b.penalty += penalty_ / n;
+    }
     const auto e = errorSamples(run.result);
+    const bool linear = quadrature() == Quadrature::PiecewiseLinear;
     for (std::size_t k = 0; k < dofs_.size(); ++k) {
-      const double c = integrate(e, dofs_[k], dt, Quadrature::LeftRectangle) / n;
-      b.perDof[k] += c;
-      b.total += c;
-      b.piecewiseLinear += integrate(e, dofs_[k], dt, Quadrature::PiecewiseLinear) / n;
+      const double left = integrate(e, dofs_[k], dt, Quadrature::LeftRectangle) / n;
+      const double pl = integrate(e, dofs_[k], dt, Quadrature::PiecewiseLinear) / n;
+      b.perDof[k] += linear ? pl : left;
+      b.total += linear ? pl : left;
+      b.leftRectangle += left;
+      b.piecewiseLinear += pl;
       if (!e.empty())
-        b.firstImage += e[0][std::size_t(dofs_[k])] * e[0][std::size_t(dofs_[k])] * dt / n;
+        b.firstImage += e[0][std::size_t(dofs_[k])] * e[0][std::size_t(dofs_[k])] * dt /
+                        (linear ? 3.0 : 1.0) / n;
     }
   }
+  b.total += b.penalty;
   return b;
 }
 
-int ServoTuningProblem::convergedCount(const servo::MomentGains& gains,
-                                       const std::vector<ServoStart>& starts) const {
+std::vector<sim::ServoEpisodeResult> ServoTuningProblem::oracleRuns(
+    const servo::MomentGains& gains, const std::vector<ServoStart>& starts) const {
   ServoScenario s = scenario_;
   s.gains = gains;
   s.episode.keepTrace = false;
-  int n = 0;
+  std::vector<sim::ServoEpisodeResult> out;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     s.seed = scenario_.seed + 101 * i;
-    n += runServoScenario(s, starts[i]).result.converged ? 1 : 0;
+    out.push_back(runServoScenario(s, starts[i]).result);
   }
-  return n;
+  return out;
 }
 
 std::vector<ServoStart> ServoTuningProblem::heldOutStarts() const {

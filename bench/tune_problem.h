@@ -14,10 +14,10 @@
 
 namespace visnav::bench {
 
-/// How int_0^T e^2 dt is taken from the samples of one image per iteration: LeftRectangle (the
-/// cost that is optimised: each image's error held for its iteration, sum e_k^2 dt) or
-/// PiecewiseLinear (the error moving linearly between images, as under the constant twist of an
-/// iteration: dt (e_k^2 + e_k e_k+1 + e_k+1^2) / 3; reported as a diagnostic only).
+/// How int_0^T e^2 dt is taken from the samples of one image per iteration: PiecewiseLinear (the
+/// error moving linearly between images, as under the constant twist of an iteration:
+/// dt (e_k^2 + e_k e_k+1 + e_k+1^2) / 3, the continuous integral of eq. 5.24 and the default) or
+/// LeftRectangle (each image's error held for its iteration, sum e_k^2 dt; `tuning.quadrature`).
 enum class Quadrature { LeftRectangle, PiecewiseLinear };
 
 /// eq. 5.24 of one run: sum over `dofs` of the integrated squared normalised moment error over
@@ -26,12 +26,17 @@ double integratedSquaredError(const sim::ServoEpisodeResult& run, const std::vec
                               double dt, Quadrature q = Quadrature::LeftRectangle);
 
 /// eq. 5.24 of the gains on the starts split up: per controlled DOF, the share of the first image
-/// (which no gain can change) and the whole, mean over the starts.
+/// (which no gain can change) and the whole, mean over the starts; total and perDof in the
+/// scenario's quadrature, the two quadratures beside.
 struct CostBreakdown {
   double total = 0.0;
-  double firstImage = 0.0;  ///< sum over the DOFs of e_0^2 dt
-  double piecewiseLinear = 0.0;
+  /// the part of the first iteration no gain can remove: e_0^2 dt (left rectangle) or
+  /// e_0^2 dt / 3 (piecewise linear, reached when e_1 = 0), summed over the DOFs
+  double firstImage = 0.0;
+  double leftRectangle = 0.0, piecewiseLinear = 0.0;
   std::vector<double> perDof;  ///< in the order of ServoTuningProblem::dofs()
+  int unconverged = 0;         ///< starts that miss the oracle convergence rule
+  double penalty = 0.0;        ///< in total: unconverged x the penalty per start, / starts
 };
 
 class ServoTuningProblem {
@@ -45,22 +50,31 @@ class ServoTuningProblem {
   Eigen::VectorXd encode(const servo::MomentGains& gains) const;
   servo::MomentGains decode(const Eigen::VectorXd& x) const;
 
-  /// Mean of eq. 5.24 over `starts` (fixed horizon, no early stop; seeded noise per start).
+  /// Mean of eq. 5.24 over `starts` (fixed horizon, no early stop; seeded noise per start), plus
+  /// penaltyPerStart() for every start that misses the convergence rule (convergence_penalty).
   double cost(const servo::MomentGains& gains, const std::vector<ServoStart>& starts) const;
   double cost(const Eigen::VectorXd& x) const { return cost(decode(x), scenario_.tuning.starts); }
   CostBreakdown breakdown(const servo::MomentGains& gains,
                           const std::vector<ServoStart>& starts) const;
   /// The held-out starts: uniform in the tuning block's box, seeded.
   std::vector<ServoStart> heldOutStarts() const;
-  /// Oracle check of one gain set on `starts`: how many converge.
-  int convergedCount(const servo::MomentGains& gains, const std::vector<ServoStart>& starts) const;
+  /// Oracle check of one gain set on `starts`: the run of each (converged, residual).
+  std::vector<sim::ServoEpisodeResult> oracleRuns(const servo::MomentGains& gains,
+                                                  const std::vector<ServoStart>& starts) const;
 
   const ServoScenario& scenario() const { return scenario_; }
   const std::vector<int>& dofs() const { return dofs_; }
+  /// tuning.convergence_penalty x the scenario gains' eq. 5.24 on the tuning starts.
+  double penaltyPerStart() const { return penalty_; }
+  Quadrature quadrature() const {
+    return scenario_.tuning.piecewiseLinear ? Quadrature::PiecewiseLinear
+                                            : Quadrature::LeftRectangle;
+  }
 
  private:
   ServoScenario scenario_;
   std::vector<int> dofs_;
+  double penalty_ = 0.0;
 };
 
 struct TuningGeneration {

@@ -119,6 +119,7 @@ int tuneCommand(const std::vector<std::string>& args) {
       {"cost", "eq. 5.24, mean over the tuning starts"},
       {"tuning_starts", scenario.tuning.starts.size()},
       {"horizon_s", scenario.tuning.horizon},
+      {"quadrature", scenario.tuning.piecewiseLinear ? "piecewise_linear" : "left_rectangle"},
       {"initial_gains", bench::gainsJson(initial)},
       {"initial_cost", initialCost},
       {"best_gains", bench::gainsJson(best)},

@@ -41,7 +41,7 @@ class TestGainTuning : public QObject {
         hand, detuned, es.evaluations(), tuned, hand / tuned);
     QVERIFY(detuned > 1.5 * hand);
     QCOMPARE(tuned, es.bestCost());
-    QVERIFY(tuned < hand / 1.15);
+    QVERIFY(tuned < hand / 2.0);  // the bar, already on this short run
     QVERIFY(h.size() >= 5 && h.back().best <= h.front().best);
   }
 
@@ -52,11 +52,14 @@ class TestGainTuning : public QObject {
                                       "/resources/scenarios/tune-6dof.json");
     s.features = 60;
     s.tuning.horizon = 2.0;
+    s.tuning.piecewiseLinear = false;  // the left-rectangle sum first: its bound is 1/(1 - 0.8^2)
+    s.tuning.convergencePenalty = 0.0;  // pure eq. 5.24
     const bench::ServoTuningProblem p(s);
     const auto b = p.breakdown(s.gains, s.tuning.starts);
     double sum = 0;
     for (double c : b.perDof) sum += c;
     QCOMPARE(int(b.perDof.size()), 6);
+    QCOMPARE(b.penalty, 0.0);
     QVERIFY(std::abs(sum - b.total) <= 1e-12 * b.total);
     QVERIFY(std::abs(b.total - p.cost(s.gains, s.tuning.starts)) <= 1e-12 * b.total);
     const std::vector<bench::ServoStart> atGoal(4, bench::ServoStart{});
@@ -68,7 +71,31 @@ class TestGainTuning : public QObject {
     // a first-order loop at 5 /s with 40 ms images: sum e^2 = e0^2 / (1 - 0.8^2) = 2.78 e0^2
     QVERIFY(b.total / b.firstImage > 2.2 && b.total / b.firstImage < 3.2);
     QVERIFY(b.piecewiseLinear < b.total);
+    QCOMPARE(b.leftRectangle, b.total);
     QVERIFY(floor.total < 0.1 * b.total);
+    // the default, the continuous integral: the first iteration's irreducible part is e_0^2 dt / 3
+    // (e_1 = 0), and the first-order loop pays dt e_0^2 (1 + 0.8 + 0.64) / 3 / (1 - 0.64) = 6.8 of it
+    auto sl = s;
+    sl.tuning.piecewiseLinear = true;
+    const bench::ServoTuningProblem pl(sl);
+    const auto bl = pl.breakdown(s.gains, s.tuning.starts);
+    qInfo("piecewise linear: total %.3e, first images %.3e (bound %.2fx)", bl.total, bl.firstImage,
+          bl.total / bl.firstImage);
+    QCOMPARE(bl.total, b.piecewiseLinear);
+    QVERIFY(std::abs(bl.total - pl.cost(s.gains, s.tuning.starts)) <= 1e-12 * bl.total);
+    QVERIFY(std::abs(bl.firstImage - b.firstImage / 3.0) <= 1e-12 * bl.firstImage);
+    QVERIFY(bl.total / bl.firstImage > 5.0 && bl.total / bl.firstImage < 8.5);
+    // the convergence penalty: with 60 features and 2 s some starts miss < 0.1 deg held for 10
+    // iterations; each adds the fraction of the scenario gains' own cost, nothing else changes
+    auto sp = sl;
+    sp.tuning.convergencePenalty = 0.5;
+    const bench::ServoTuningProblem pp(sp);
+    const auto bp = pp.breakdown(s.gains, s.tuning.starts);
+    qInfo("penalty: %d of 4 starts unconverged, penalty per start %.3e", bp.unconverged,
+          pp.penaltyPerStart());
+    QCOMPARE(pp.penaltyPerStart(), 0.5 * bl.total);
+    QVERIFY(std::abs(bp.total - bl.total - bp.unconverged * pp.penaltyPerStart() / 4.0) <=
+            1e-12 * bp.total);
     // negative control: a start displaced twice as far costs about four times as much
     auto twice = s.tuning.starts;
     for (auto& st : twice) {
