@@ -43,7 +43,7 @@ struct ServoTuningSpec {
   /// < 0.1 deg held for 10 iterations) on every tuning start: each start that does not adds this
   /// fraction of the scenario gains' cost to the candidate's (0: pure eq. 5.24).
   double convergencePenalty = 0.1;
-  bool tuneKd = true;    ///< kp and kd of every active DOF, else kp only
+  bool tuneKd = true;  ///< kp and kd of every active DOF, else kp only
   /// Range of the derivative time kd / (kp dt) in iterations that the search may reach; a
   /// negative one averages the last two errors (a lag), 0 is a pure P law.
   double minDerivativeTime = 0.0, maxDerivativeTime = 100.0;

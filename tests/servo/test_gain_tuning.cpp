@@ -52,7 +52,7 @@ class TestGainTuning : public QObject {
                                       "/resources/scenarios/tune-6dof.json");
     s.features = 60;
     s.tuning.horizon = 2.0;
-    s.tuning.piecewiseLinear = false;  // the left-rectangle sum first: its bound is 1/(1 - 0.8^2)
+    s.tuning.piecewiseLinear = false;   // the left-rectangle sum first: its bound is 1/(1 - 0.8^2)
     s.tuning.convergencePenalty = 0.0;  // pure eq. 5.24
     const bench::ServoTuningProblem p(s);
     const auto b = p.breakdown(s.gains, s.tuning.starts);
@@ -74,7 +74,8 @@ class TestGainTuning : public QObject {
     QCOMPARE(b.leftRectangle, b.total);
     QVERIFY(floor.total < 0.1 * b.total);
     // the default, the continuous integral: the first iteration's irreducible part is e_0^2 dt / 3
-    // (e_1 = 0), and the first-order loop pays dt e_0^2 (1 + 0.8 + 0.64) / 3 / (1 - 0.64) = 6.8 of it
+    // (e_1 = 0), and the first-order loop pays dt e_0^2 (1 + 0.8 + 0.64) / 3 / (1 - 0.64) = 6.8 of
+    // it
     auto sl = s;
     sl.tuning.piecewiseLinear = true;
     const bench::ServoTuningProblem pl(sl);
