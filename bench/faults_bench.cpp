@@ -14,20 +14,23 @@
 #include "bench_statistics.h"
 #include "visnav/engine/engine.h"
 #include "visnav/faults/fault_devices.h"
+#include "visnav/faults/wall_wait.h"
 
 namespace visnav::bench {
 
 namespace {
 
 using namespace std::chrono_literals;
+using faults::cyclesPerSecond;
 using faults::Steady;
+using faults::waitFor;
 using MsD = std::chrono::duration<double, std::milli>;
 using Mode = faults::FailingPanTilt::Mode;
 
 constexpr double kBoundMs = 100.0;      // issue 10: every stop within 100 ms
 constexpr double kResponsiveHz = 20.0;  // engine cycles/s while a fault persists (30 nominal)
 constexpr auto kOverrunWork = 500ms;    // a controller stuck this long in one cycle
-enum Controller { Normal, NaN, Huge, Overrun };
+enum Controller { Normal, NaN, Huge, OverLimit, Overrun };
 
 /// The engine configuration the bench measures (docs/safety.md): the deadlines and silence
 /// limits a deployment sets so that every stop fits in 100 ms at 30 Hz.
@@ -71,6 +74,7 @@ struct Rig {
       }
       if (f == NaN) twist.v = std::numeric_limits<double>::quiet_NaN();
       if (f == Huge) twist.v = 1e6;
+      if (f == OverLimit) twist.v = 3.0 * hardware::BaseLimits{}.maxV;
       if (f == Overrun) std::this_thread::sleep_for(kOverrunWork);
       engine->post(engine::AutonomousMotion{twist, false, 0.0, 0.0, "bench faults"});
     });
@@ -99,30 +103,12 @@ struct Rig {
   }
 };
 
-bool waitFor(const std::function<bool()>& cond, std::chrono::milliseconds timeout = 2000ms) {
-  const auto until = Steady::now() + timeout;
-  while (Steady::now() < until) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(1ms);
-  }
-  return cond();
-}
-
 bool moving(Rig& rig) {
-  const auto e = rig.base->last();
-  return e && e->cmd.v > 0.1;
+  return faults::moving(*rig.base);
 }
 
 bool stopped(const engine::Telemetry& t) {
   return t.safeStop || t.emergencyStop;
-}
-
-double cyclesPerSecond(engine::Engine& eng, std::chrono::milliseconds window) {
-  const auto c0 = eng.telemetry()->cycle;
-  const auto t0 = Steady::now();
-  std::this_thread::sleep_for(window);
-  const auto c1 = eng.telemetry()->cycle;
-  return static_cast<double>(c1 - c0) / std::chrono::duration<double>(Steady::now() - t0).count();
 }
 
 /// The operator resumes until the robot drives again (a released device call may still be
@@ -183,8 +169,12 @@ std::vector<Fault> faultList() {
        [](Rig& r) { return r.controllerFault(NaN); },
        none},
       {"controller out of range (v = 1e6 m/s)",
-       {},
+       {"out-of-range linear velocity"},
        [](Rig& r) { return r.controllerFault(Huge); },
+       none},
+      {"controller over the limit (v = 3 x maxV)",
+       {},
+       [](Rig& r) { return r.controllerFault(OverLimit); },
        none},
       {"plugin throws from every call",
        {"pantilt-head: ", "threw: injected failure"},
@@ -269,7 +259,7 @@ nlohmann::json measure(const Fault& fault, int injections) {
       const auto it = std::find_if(log.begin(), log.end(), [&](auto& e) { return e.wall >= *at; });
       const double maxV = hardware::BaseLimits{}.maxV;
       if (it == log.end() || it->cmd.v != maxV || stopped(*rig.engine->telemetry()))
-        wrong = "the out-of-range command was not saturated to maxV";
+        wrong = "the over-limit command was not saturated to maxV";
       else
         stops.push_back(MsD(it->wall - *at).count());
       minRate = std::min(minRate, cyclesPerSecond(*rig.engine, 300ms));

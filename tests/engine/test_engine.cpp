@@ -250,13 +250,18 @@ class TestEngine : public QObject {
   void safetyStageSaturatesAndRefusesNonFinite() {
     Rig rig(lockStep(1.0));
     auto& eng = *rig.engine;
+    const hardware::BaseLimits lim;
+    // over the limit (within outOfRangeFactor x it: saturated), then NaN (refused, latched);
+    // beyond the factor is tests/reliability outOfRangeCommandIsAFault
     eng.addTask("controller", 0ns, [&](const engine::CycleContext& c) {
-      const double v = c.cycle < 10 ? 1e9 : std::nan("");
-      eng.post(engine::TeleopTwist{{v, -1e300}});
+      const double v = c.cycle < 10 ? 3.0 * lim.maxV : std::nan("");
+      eng.post(engine::TeleopTwist{{v, -3.0 * lim.maxOmega}});
     });
     eng.start();
     eng.waitUntilStopped();
-    const hardware::BaseLimits lim;
+    QVERIFY(rig.base->entries().size() >= 10);
+    QCOMPARE(rig.base->entries()[5].cmd.v, lim.maxV);
+    QCOMPARE(rig.base->entries()[5].cmd.omega, -lim.maxOmega);
     for (const auto& e : rig.base->entries()) {
       QVERIFY(std::isfinite(e.cmd.v) && std::isfinite(e.cmd.omega));
       QVERIFY(std::abs(e.cmd.v) <= lim.maxV && std::abs(e.cmd.omega) <= lim.maxOmega);

@@ -213,6 +213,58 @@ class TestCommandBounds : public QObject {
     QCOMPARE(log[20].cmd.v, 0.5);  // reached maxV after 15 cycles
     QCOMPARE(log[40].cmd.v, 0.0);  // the e-stop is not ramped
   }
+
+  void outOfRangeCommandIsAFault() {
+    // Within outOfRangeFactor x the limit a command is saturated; beyond it the controller is
+    // faulty: safe stop in the same cycle, with a reason naming the component. Factor 0
+    // (saturate always) is the negative control.
+    struct Case {
+      double factor, v, pan;
+      bool stops;
+      const char* reason;
+    };
+    const double maxV = hardware::BaseLimits{}.maxV;
+    const double maxPan = hardware::PanTiltLimits{}.maxPanRate;
+    for (const Case& k : {Case{10, 9.9 * maxV, 0.0, false, ""},
+                          Case{10, 10.1 * maxV, 0.0, true, "out-of-range linear velocity"},
+                          Case{10, 0.1, 10.5 * maxPan, true, "out-of-range pan rate"},
+                          Case{0, 1e6, 1e6, false, ""}}) {
+      auto base = std::make_shared<FaultBase>();
+      auto head = std::make_shared<RecordingPanTilt>();
+      engine::EngineConfig cfg;
+      cfg.stopAfter = 20 * cfg.period;
+      cfg.outOfRangeFactor = k.factor;
+      engine::DeviceSet d;
+      d.base = base;
+      d.panTilt = head;
+      engine::Engine eng(cfg, std::make_shared<hardware::SimulatedClock>(), std::move(d));
+      eng.addTask("controller", 0ns, [&](const engine::CycleContext& c) {
+        eng.post(engine::TeleopTwist{{c.cycle < 10 ? 0.1 : k.v, 0.0}});
+        eng.post(engine::PanTiltRates{c.cycle < 10 ? 0.0 : k.pan, 0.0});
+      });
+      eng.start();
+      eng.waitUntilStopped();
+      const auto t = eng.telemetry();
+      const auto log = base->log();
+      qInfo("factor %.0f, v %.3g, pan %.3g: stop %d (%s), last v %.3f", k.factor, k.v, k.pan,
+            int(t->safeStop), t->stopReason.c_str(), log[15].cmd.v);
+      QCOMPARE(t->safeStop, k.stops);
+      QVERIFY(log.size() >= 20);
+      QCOMPARE(log[9].cmd.v, 0.1);
+      if (k.stops) {
+        QVERIFY2(t->stopReason.find(k.reason) != std::string::npos, t->stopReason.c_str());
+        // the faulty command's own cycle sends its device zero (the base is actuated before the
+        // pan-tilt, so a pan-tilt fault reaches the base one cycle later)
+        const bool panFault = k.pan != 0.0;
+        QCOMPARE(head->log()[10].pan, 0.0);
+        QCOMPARE(log[panFault ? 11 : 10].cmd.v, 0.0);
+        QCOMPARE(log[15].cmd.v, 0.0);  // latched (the last entry is the shutdown's zero)
+      } else {
+        QCOMPARE(log[10].cmd.v, std::min(k.v, maxV));  // saturated
+        QCOMPARE(log[15].cmd.v, std::min(k.v, maxV));
+      }
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestCommandBounds)

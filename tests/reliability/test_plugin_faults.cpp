@@ -10,6 +10,7 @@
 
 #include "visnav/engine/engine.h"
 #include "visnav/faults/fault_devices.h"
+#include "visnav/faults/wall_wait.h"
 
 using namespace visnav;
 using namespace visnav::faults;
@@ -40,29 +41,6 @@ struct Rig {
     engine->stop();
   }
 };
-
-bool waitFor(const std::function<bool()>& cond, std::chrono::milliseconds timeout = 3000ms) {
-  const auto until = Steady::now() + timeout;
-  while (Steady::now() < until) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return cond();
-}
-
-bool moving(FaultBase& base) {
-  const auto e = base.last();
-  return e && e->cmd.v > 0.1;
-}
-
-/// Cycles the engine completed in `window` (telemetry cycle counter).
-double cyclesPerSecond(engine::Engine& eng, std::chrono::milliseconds window) {
-  const auto c0 = eng.telemetry()->cycle;
-  const auto t0 = Steady::now();
-  std::this_thread::sleep_for(window);
-  const auto c1 = eng.telemetry()->cycle;
-  return static_cast<double>(c1 - c0) / std::chrono::duration<double>(Steady::now() - t0).count();
-}
 
 struct Injection {
   double stopMs = -1;  ///< first zero command after the first misbehaving call

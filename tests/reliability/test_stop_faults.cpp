@@ -9,6 +9,7 @@
 
 #include "visnav/engine/engine.h"
 #include "visnav/faults/fault_devices.h"
+#include "visnav/faults/wall_wait.h"
 
 using namespace visnav;
 using namespace visnav::faults;
@@ -37,20 +38,6 @@ struct Rig {
     });
   }
 };
-
-bool waitFor(const std::function<bool()>& cond, std::chrono::milliseconds timeout = 3000ms) {
-  const auto until = Steady::now() + timeout;
-  while (Steady::now() < until) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return cond();
-}
-
-bool moving(FaultBase& base) {
-  const auto log = base.log();
-  return !log.empty() && log.back().cmd.v > 0.1;
-}
 
 /// Freeze the camera once the robot moves; the wall time from the start of the frozen grab to
 /// the first zero command the base receives (ms).

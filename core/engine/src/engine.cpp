@@ -402,7 +402,7 @@ void Engine::actuate(Time now) {
   s.lastActuation = now;
 
   if (auto base = devices_.base; base && !guards_->base->faulted()) {
-    const auto verdict = limitTwist(twist, s.baseLimits);
+    const auto verdict = limitTwist(twist, s.baseLimits, config_.outOfRangeFactor);
     if (verdict.fault) latchFault("base: " + *verdict.fault);
     s.commanded = (s.estop || s.safeStop)
                       ? geometry::Twist2D{}
@@ -422,7 +422,8 @@ void Engine::actuate(Time now) {
     s.commandedPan = s.commandedTilt = 0.0;
     guards_->panTilt->runDespiteFault("setRates", [pt, now] { pt->setRates(0.0, 0.0, now); });
   } else if (pt) {
-    const auto verdict = limitPanTiltRates(rates.pan, rates.tilt, s.panTiltLimits);
+    const auto verdict =
+        limitPanTiltRates(rates.pan, rates.tilt, s.panTiltLimits, config_.outOfRangeFactor);
     if (verdict.fault) latchFault("pantilt: " + *verdict.fault);
     const bool zero = s.estop || s.safeStop;
     s.commandedPan =

@@ -50,6 +50,9 @@ struct EngineConfig {
   /// Acceleration limits of the safety stage (m/s^2, rad/s^2, pan-tilt rad/s^2); 0 = off (the
   /// base then applies only its own wheel limits). Stopping is never limited.
   double maxLinearAccel = 0.0, maxAngularAccel = 0.0, maxPanTiltAccel = 0.0;
+  /// A command beyond this multiple of a device limit is a controller fault, not a value to
+  /// saturate: the safety stage safe-stops (docs/safety.md section 1); 0 = saturate always.
+  double outOfRangeFactor = 10.0;
 };
 
 /// What a scheduled task sees of the cycle: sensor data only, never ground truth.

@@ -1,6 +1,7 @@
 #pragma once
-// The one stage every actuator command passes before it reaches hardware: non-finite values
-// are refused (the caller safe-stops), finite ones are saturated to the device limits.
+// The one stage every actuator command passes before it reaches hardware: non-finite values and
+// values beyond outOfRangeFactor x the limit are refused (the caller safe-stops), the others are
+// saturated to the device limits.
 
 #include <optional>
 #include <string>
@@ -12,10 +13,12 @@ namespace visnav::engine {
 
 struct SafetyVerdict {
   geometry::Twist2D twist;           ///< saturated, always finite
-  std::optional<std::string> fault;  ///< set when the input was not finite
+  std::optional<std::string> fault;  ///< set when the input was not finite or out of range
 };
 
-SafetyVerdict limitTwist(const geometry::Twist2D& cmd, const hardware::BaseLimits& limits);
+/// outOfRangeFactor <= 0: every finite value is saturated.
+SafetyVerdict limitTwist(const geometry::Twist2D& cmd, const hardware::BaseLimits& limits,
+                         double outOfRangeFactor = 0.0);
 
 struct PanTiltVerdict {
   double pan = 0.0, tilt = 0.0;
@@ -31,6 +34,7 @@ geometry::Twist2D limitAcceleration(const geometry::Twist2D& target,
 /// The same rule for one rate (pan-tilt joints).
 double limitRateChange(double target, double previous, double maxAccel, double dt);
 
-PanTiltVerdict limitPanTiltRates(double pan, double tilt, const hardware::PanTiltLimits& limits);
+PanTiltVerdict limitPanTiltRates(double pan, double tilt, const hardware::PanTiltLimits& limits,
+                                 double outOfRangeFactor = 0.0);
 
 }  // namespace visnav::engine
