@@ -18,3 +18,6 @@ endif()
 visnav_qtest(test_plugin_faults SOURCES test_plugin_faults.cpp LIBS visnav::engine visnav::faults
   LABELS reliability TIMEOUT 120)
 set_tests_properties(test_plugin_faults PROPERTIES RUN_SERIAL TRUE)  # measures wall-clock latency
+# Feature loss below the controller minimum in the middle of a servo run (projected features).
+visnav_qtest(test_feature_loss SOURCES test_feature_loss.cpp LIBS visnav::servo visnav::sim
+  LABELS reliability TIMEOUT 120)

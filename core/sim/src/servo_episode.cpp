@@ -34,7 +34,8 @@ ServoEpisodeResult runServoEpisode(ProjectedFeatureCamera& camera,
   std::string lastReason;
   for (int i = 0; i < s.maxIterations; ++i) {
     const ProjectedView current = camera.view(body.pose());
-    const auto matches = matchByIdentity(current, reference);
+    auto matches = matchByIdentity(current, reference);
+    if (s.loseMatches) s.loseMatches(i, matches);
     const auto t0 = std::chrono::steady_clock::now();
     const servo::ServoOutput out =
         controller.compute(current.features, reference.features, matches);

@@ -4,6 +4,7 @@
 // twist per iteration, dt = 40 ms; the oracle's task-space error recorded beside what the
 // controller sees. The controller never sees the pose.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct ServoEpisodeSettings {
   /// maxIterations.
   int stopAfterConverged = 40;
   bool keepTrace = true;
+  /// Fault injection (tests/reliability): may remove matches of iteration i before the
+  /// controller sees them (an occluder, a lighting change); empty = none.
+  std::function<void(int, std::vector<vision::FeatureMatch>&)> loseMatches;
 };
 
 struct ServoIterationRecord {
