@@ -1,7 +1,9 @@
 # The Debian package (docs/packaging.md): `cmake --build build --target package` writes
 # build/visnav_<version>_<arch>.deb with bin/visnav, bin/visnav-cli, the plugins under
-# lib/visnav/plugins and the resources under share/visnav.
-install(FILES visnav.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+# lib/visnav/plugins and the resources under share/visnav; packaging/check-package.sh checks it.
+# The AppStream ID names the desktop entry and the metainfo (org.example.visnav).
+install(FILES org.example.visnav.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES org.example.visnav.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/visnav.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 

@@ -95,6 +95,12 @@ nlohmann::json runDemo(const DemoOptions& options) {
   out["wall_time_s"] = wallSeconds;
   out["render_platform"] = session.renderPlatform;
   out["database"] = db.path().string();
+  // Where the files came from: the package check (packaging/check-package.sh) asserts that an
+  // installed visnav-cli uses its own plugin directory and resources.
+  namespace fs = std::filesystem;
+  out["plugin_file"] = session.pluginFile;
+  out["world_file"] = fs::weakly_canonical(so.world.empty() ? defaultWorldFile() : so.world).string();
+  out["drive_script_file"] = fs::weakly_canonical(scriptFile).string();
 
   std::ostringstream note;
   note << "demo " << out["drive_script"].get<std::string>() << ": " << report.cycles << " cycles, "
