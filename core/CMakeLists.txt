@@ -5,6 +5,7 @@ add_subdirectory(hardware)
 add_subdirectory(faults)  # fault-injecting devices for tests and bench faults
 # Controller-side modules (never link sim or engine: cmake/VisNavLayering.cmake).
 add_subdirectory(vision)
+add_subdirectory(calibration)  # omni image circle, hand-eye extrinsics (docs/calibration.md)
 add_subdirectory(servo)
 add_subdirectory(tuning)  # gain tuning (CMA-ES), pure Eigen
 add_subdirectory(store)

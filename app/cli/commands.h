@@ -20,6 +20,8 @@ int tuneCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 /// hardware check PROFILE (docs/hardware.md); 0 healthy, 5 a device faulted.
 int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
+/// calibrate mirror IMAGES... | hand-eye PAIRS (docs/calibration.md); 3 when refused.
+int calibrateCommand(const std::vector<std::string>& args);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);
 

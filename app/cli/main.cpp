@@ -54,6 +54,13 @@ commands:
   hardware check PROFILE [--seconds S] [--json OUT]
                             open the devices of a hardware profile (docs/hardware.md), run the
                             engine with actuators at zero, report each device; exits 5 on a fault
+  calibrate mirror IMAGE... [--max-elevation DEG] [--min-elevation DEG] [--json OUT]
+                            the omni mirror's image circle and its "mirror" settings
+                            (docs/calibration.md); exits 3 when the images hold no disc
+  calibrate hand-eye PAIRS.json [--method park|tsai|horaud|andreff|daniilidis] [--out FILE]
+        [--parent-frame tool0] [--child-frame camera_link]
+                            camera-to-tool extrinsics from pose pairs (docs/calibration.md);
+                            exits 3 on degenerate motions
 
 Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
 )";
@@ -110,6 +117,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::pluginsCommand(rest);
     } else if (cmd == "hardware") {
       rc = visnav::cli::hardwareCommand(rest, interrupted);
+    } else if (cmd == "calibrate") {
+      rc = visnav::cli::calibrateCommand(rest);
     } else {
       throw visnav::cli::UsageError("unknown command '" + cmd + "'");
     }

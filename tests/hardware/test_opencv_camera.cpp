@@ -105,6 +105,41 @@ class TestOpencvCamera : public QObject {
     QCOMPARE(fixture::indexOf(cam->grab(at(1.0 + 0.45)).image), 9);
   }
 
+  void omniImageIsCentredOnTheMirror() {
+    // A 200 x 150 camera image with the mirror's centre marked at (120, 70): with
+    // mirror.centre the camera delivers the mirror.size square with the mark at its centre.
+    const auto folder = dir() / "omni";
+    fs::create_directories(folder);
+    cv::Mat raw(150, 200, CV_8UC3, cv::Scalar::all(40));
+    raw.at<cv::Vec3b>(70, 120) = cv::Vec3b(255, 255, 255);
+    QVERIFY(cv::imwrite((folder / "0001.png").string(), raw));
+    const nlohmann::json omni = {
+        {"kind", "omni"}, {"name", "omni"}, {"width", 200}, {"height", 150}};
+    auto centred = omni;
+    centred["mirror"] = {{"size", 65}, {"h", 20}, {"centre", {120, 70}}};
+    hardware::ProviderHandle keep;
+    auto cam = open(fixture::settings(folder, {}, centred), keep);
+    const cv::Mat im = cam->grab(at(0.0)).image;
+    QCOMPARE(im.cols, 65);
+    QCOMPARE(im.rows, 65);
+    QCOMPARE(cam->omniModel().centre(), 32.0);
+    QCOMPARE(im.at<cv::Vec3b>(32, 32), cv::Vec3b(255, 255, 255));
+    QCOMPARE(cv::countNonZero(im.reshape(1) == 255), 3);
+    // Near the border the square leaves the image: black there.
+    centred["mirror"]["centre"] = {5, 70};
+    auto edge = open(fixture::settings(folder, {}, centred), keep);
+    const cv::Mat e = edge->grab(at(0.0)).image;
+    QCOMPARE(e.at<cv::Vec3b>(32, 0), cv::Vec3b(0, 0, 0));
+    QCOMPARE(e.at<cv::Vec3b>(32, 64), cv::Vec3b(40, 40, 40));
+    // Negative controls: without the centre the 200 x 150 image is refused (not 65 x 65), and
+    // a centre outside the image names the setting.
+    auto plain = omni;
+    plain["mirror"] = {{"size", 65}, {"h", 20}};
+    QVERIFY(errorOf(fixture::settings(folder, {}, plain)).contains("200x150"));
+    centred["mirror"]["centre"] = {250, 70};
+    QVERIFY(errorOf(fixture::settings(folder, {}, centred)).contains("settings.mirror.centre"));
+  }
+
   void badSettingsAreRefusedNamingTheField() {
     const auto folder = dir() / "bad";
     fixture::writeFolder(folder, 2);

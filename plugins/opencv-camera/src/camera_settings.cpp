@@ -36,12 +36,23 @@ bool allDigits(const std::string& t) {
   return true;
 }
 
-void parseMirror(const json& m, geometry::ParabolicOmniModel& omni) {
+void parseMirror(const json& m, CameraSettings& c) {
+  geometry::ParabolicOmniModel& omni = c.omni;
   if (!m.is_object())
-    fail("mirror", "expected an object {size, h, min_elevation_deg, max_elevation_deg}");
+    fail("mirror", "expected an object {size, h, min_elevation_deg, max_elevation_deg, centre}");
   for (const auto& [key, value] : m.items())
-    if (key != "size" && key != "h" && key != "min_elevation_deg" && key != "max_elevation_deg")
+    if (key != "size" && key != "h" && key != "min_elevation_deg" && key != "max_elevation_deg" &&
+        key != "centre")
       fail("mirror." + key, "unknown setting");
+  if (m.contains("centre")) {
+    const json& p = m["centre"];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+        !(p[0].get<double>() >= 0.0 && p[0].get<double>() <= c.width - 1) ||
+        !(p[1].get<double>() >= 0.0 && p[1].get<double>() <= c.height - 1))
+      fail("mirror.centre", "expected [x, y] pixels inside the " + std::to_string(c.width) + "x" +
+                                std::to_string(c.height) + " image (settings.width, height)");
+    c.mirrorCentre = std::array<double, 2>{p[0].get<double>(), p[1].get<double>()};
+  }
   omni.size = positiveInt(m, "size", omni.size);
   omni.h = positive(m, "h", omni.h);
   auto elevation = [&](const char* key, double fallback) {
@@ -118,7 +129,7 @@ CameraSettings parseCameraSettings(const std::string& text) {
   if (s.contains("mirror")) {
     if (c.kind != hardware::CameraKind::Omnidirectional)
       fail("mirror", "only for \"kind\": \"omni\"");
-    parseMirror(s["mirror"], c.omni);
+    parseMirror(s["mirror"], c);
   }
   if (s.contains("calibration")) {
     if (!s["calibration"].is_string())

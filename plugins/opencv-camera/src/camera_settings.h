@@ -2,6 +2,7 @@
 // Settings of one opencv-camera instance (docs/hardware.md), parsed and checked before any
 // device is opened. Every error names the setting ("settings.fps: expected a number > 0").
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -26,6 +27,9 @@ struct CameraSettings {
   std::optional<std::filesystem::path> calibration;
   geometry::CameraIntrinsics intrinsics;  ///< from the calibration file (perspective)
   geometry::ParabolicOmniModel omni;      ///< settings.mirror (omni)
+  /// settings.mirror.centre (omni): the disc's centre in the camera's width x height image
+  /// (visnav-cli calibrate mirror); the camera crops the mirror.size square centred on it.
+  std::optional<std::array<double, 2>> mirrorCentre;
 };
 
 /// Parse the plugin's settings JSON text; throws std::runtime_error naming the field.

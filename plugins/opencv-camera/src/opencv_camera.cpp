@@ -1,5 +1,6 @@
 #include "opencv_camera.h"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
@@ -36,12 +37,27 @@ cv::Mat toBgr8(const cv::Mat& image, int width, int height, const std::string& o
 }
 
 int CameraBase::expectedWidth() const {
-  return settings_.kind == hardware::CameraKind::Omnidirectional ? settings_.omni.size
-                                                                 : settings_.width;
+  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirrorCentre
+             ? settings_.omni.size
+             : settings_.width;
 }
 int CameraBase::expectedHeight() const {
-  return settings_.kind == hardware::CameraKind::Omnidirectional ? settings_.omni.size
-                                                                 : settings_.height;
+  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirrorCentre
+             ? settings_.omni.size
+             : settings_.height;
+}
+
+cv::Mat CameraBase::centredOnMirror(const cv::Mat& bgr) const {
+  if (settings_.kind != hardware::CameraKind::Omnidirectional || !settings_.mirrorCentre)
+    return bgr;
+  const int s = settings_.omni.size;
+  const double c = 0.5 * (s - 1);  // the model's centre (ParabolicOmniModel::centre)
+  const cv::Point origin(int(std::lround((*settings_.mirrorCentre)[0] - c)),
+                         int(std::lround((*settings_.mirrorCentre)[1] - c)));
+  cv::Mat out(s, s, CV_8UC3, cv::Scalar::all(0));
+  const cv::Rect window = cv::Rect(origin, cv::Size(s, s)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (!window.empty()) bgr(window).copyTo(out(window - origin));
+  return out;
 }
 
 // --- RecordedCamera ---------------------------------------------------------------------------
@@ -63,7 +79,7 @@ std::optional<TimedImage> RecordedCamera::readChecked() {
     t = source_->read();
   }
   if (!t) return std::nullopt;
-  t->image = toBgr8(t->image, expectedWidth(), expectedHeight(), t->origin);
+  t->image = centredOnMirror(toBgr8(t->image, expectedWidth(), expectedHeight(), t->origin));
   t->seconds += loopOffset_;
   lastSeconds_ = t->seconds - loopOffset_;
   return t;
@@ -126,7 +142,7 @@ void LiveCamera::captureLoop() {
     }
     cv::Mat bgr;
     try {
-      bgr = toBgr8(image, expectedWidth(), expectedHeight(), settings_.source);
+      bgr = centredOnMirror(toBgr8(image, expectedWidth(), expectedHeight(), settings_.source));
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex_);
       error_ = std::string("camera ") + settings_.name + ": " + e.what();

@@ -37,8 +37,13 @@ class CameraBase : public hardware::Camera {
   geometry::ParabolicOmniModel omniModel() const override { return settings_.omni; }
 
  protected:
+  /// The image size the source must deliver: the calibration's, mirror.size (omni), or
+  /// width x height for an omni camera with mirror.centre.
   int expectedWidth() const;
   int expectedHeight() const;
+  /// The image the model expects: with mirror.centre, the mirror.size square centred on the
+  /// disc (to the nearest pixel; black where it leaves the camera image); else `bgr` itself.
+  cv::Mat centredOnMirror(const cv::Mat& bgr) const;
   CameraSettings settings_;
 };
 

@@ -44,7 +44,7 @@ constexpr const char* kSchema = R"json({
   "kind": {"type": "string", "enum": ["perspective", "omni"], "default": "perspective"},
   "source": {"type": "string", "required": true, "description": "device index (0), device path (/dev/video0), video file or image folder"},
   "calibration": {"type": "string", "description": "OpenCV YAML/XML or ROS camera_info file; required for perspective cameras"},
-  "mirror": {"type": "object", "description": "omni: {size, h, min_elevation_deg, max_elevation_deg}"},
+  "mirror": {"type": "object", "description": "omni: {size, h, min_elevation_deg, max_elevation_deg, centre: [x, y] in the width x height image (crops a size square around it)}"},
   "width": {"type": "integer", "default": 640}, "height": {"type": "integer", "default": 480},
   "fps": {"type": "number", "default": 30, "description": "live: requested rate; image folder without timestamps.txt: frame spacing"},
   "loop": {"type": "boolean", "default": false, "description": "replay: start again at the end"},
