@@ -3,7 +3,8 @@
 #   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), open the operator
 #                   window (build/bin/visnav); extra arguments go to visnav (--world, --seed, ...)
 #   ./dev.sh test   the same set-up, the whole test suite through CTest (extra arguments go to
-#                   ctest); with VISNAV_SAFETY=1 also the safety stages. Prints each stage's time.
+#                   ctest), then the .deb check (packaging/check-package.sh); with
+#                   VISNAV_SAFETY=1 also the safety stages. Prints each stage's time.
 #   ./dev.sh safety the safety stages (docs/safety.md): core tests under AddressSanitizer +
 #                   UBSan and the libFuzzer targets (one clang tree, build-asan), engine and
 #                   render-service tests under ThreadSanitizer (build-tsan), then every fuzz
@@ -35,6 +36,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
   clang-14 libclang-rt-14-dev
+  desktop-file-utils appstream
 )
 
 install_missing() {
@@ -93,6 +95,11 @@ sanitizer_stage() {
 configure_sanitizer_tree() {
   local dir=$1
   shift
+  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null 2>&1 && return 0
+  # A tree configured before with another compiler cannot switch in place: configure it afresh
+  # (ccache still has the objects).
+  echo "dev.sh: configuring $dir afresh" >&2
+  rm -rf "$dir/CMakeCache.txt" "$dir/CMakeFiles"
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null || return 1
 }
 
@@ -168,6 +175,10 @@ case "$mode" in
     t0=$SECONDS
     (cd "$build" && ctest --output-on-failure -j "$jobs" "$@") || failed+=(tests)
     stage_done tests $((SECONDS - t0))
+    # The .deb: built, unpacked into a temporary root and run from there (docs/packaging.md).
+    t0=$SECONDS
+    "$root/packaging/check-package.sh" "$build" || failed+=(package)
+    stage_done package $((SECONDS - t0))
     # The safety stages join `test` (VISNAV_SAFETY default 1) once they have had one complete
     # clean run here (docs/safety.md, "Status"); until then `./dev.sh safety` runs them.
     if [ "${VISNAV_SAFETY:-0}" != 0 ]; then
