@@ -21,8 +21,38 @@ double ReactiveRun::firstWin(const std::string& layer) const {
   return -1.0;
 }
 
+recording::TelemetryLine telemetryLine(const engine::CycleContext& c,
+                                       const app::NavigationDecision& d) {
+  recording::TelemetryLine line;
+  line.t = c.now;
+  line.cycle = c.cycle;
+  const auto& dec = d.decision;
+  line.source = dec.winner >= 0 ? dec.layers[std::size_t(dec.winner)].name : "none";
+  line.twist = dec.output.twist;
+  if (dec.output.gaze) {
+    line.drivesPanTilt = true;
+    line.pan = dec.output.gaze->pan;
+    line.tilt = dec.output.gaze->tilt;
+  }
+  return line;
+}
+
 void setRobotStart(nlohmann::json& world, double x, double z, double headingDeg) {
   world["robot"]["start"] = {{"x", x}, {"z", z}, {"heading_deg", headingDeg}};
+}
+
+app::SimSessionOptions reactiveSessionOptions(const ReactiveScenario& sc) {
+  app::SimSessionOptions o;
+  o.engine.stopAfter = hardware::fromSeconds(sc.seconds);
+  o.engine.deviceDeadline = 10s;  // lock-step: a loaded machine is no fault
+  o.engine.cameraPeriod = 100ms;  // render at the perception rate only
+  o.engine.cameraSilence = 0ns;
+  o.perception.products.features = false;  // no homing in these runs
+  o.perception.products.matches = false;
+  o.perception.products.panTiltFlow = false;
+  o.perception.flowBaselineFrames = sc.flowBaselineFrames;
+  app::NavigationSchedule{}.applyTo(o);
+  return o;
 }
 
 ReactiveRun runReactive(const ReactiveScenario& sc) {
@@ -38,19 +68,13 @@ ReactiveRun runReactive(const ReactiveScenario& sc) {
   const auto file = sc.workDir / (sc.name + ".json");
   std::ofstream(file) << world.dump(1);
 
-  app::SimSessionOptions o;
+  app::SimSessionOptions o = reactiveSessionOptions(sc);
   o.world = file;
   o.seed = sc.seed;
-  o.engine.stopAfter = hardware::fromSeconds(sc.seconds);
-  o.engine.deviceDeadline = 10s;  // lock-step: a loaded machine is no fault
-  o.engine.cameraPeriod = 100ms;  // render at the perception rate only
-  o.engine.cameraSilence = 0ns;
-  o.perception.products.features = false;  // no homing in these runs
-  o.perception.products.matches = false;
-  o.perception.products.panTiltFlow = false;
-  o.perception.flowBaselineFrames = sc.flowBaselineFrames;
+  o.recordTo = sc.recordTo;
+  o.recordRun = sc.recordRun;
+  o.recorder = sc.recorder;
   const app::NavigationSchedule schedule;
-  schedule.applyTo(o);
   auto session = app::openSimSession(o);
   auto& eng = *session.engine;
   const auto* sim = session.simulation;
@@ -79,6 +103,7 @@ ReactiveRun runReactive(const ReactiveScenario& sc) {
     const auto d = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
     if (d && d->time != lastDecision) {
       lastDecision = d->time;
+      if (session.recorder) session.recorder->telemetry(telemetryLine(c, *d));
       ReactiveSample s{d->time, gt.pose.x, gt.pose.z, gt.pose.theta, clearance, "", ""};
       if (d->decision.winner >= 0) {
         const auto& l = d->decision.layers[std::size_t(d->decision.winner)];
@@ -111,6 +136,10 @@ ReactiveRun runReactive(const ReactiveScenario& sc) {
   eng.waitUntilStopped();
   r.safeStop = eng.telemetry()->safeStop;
   r.stopReason = eng.telemetry()->stopReason;
+  if (session.recorder) {
+    session.recorder->close();
+    r.recording = session.recorder->status();
+  }
   return r;
 }
 

@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "behaviour_task.h"
+#include "session.h"
 #include "visnav/navigation/layer_stacks.h"
+#include "visnav/recording/recorder.h"
 
 namespace visnav::bench {
 
@@ -35,6 +38,11 @@ struct ReactiveScenario {
   navigation::ReactiveSettings reactive;
   int flowBaselineFrames = 2;   ///< k of the flow baseline (motion runs at 10 Hz)
   bool stopOnCollision = true;  ///< end the run at the first blocked motion
+  /// Non-empty: record the run there (docs/recording.md), with `recordRun` as the manifest's
+  /// "run" object and one telemetry line per navigation step.
+  std::filesystem::path recordTo;
+  std::string recordRun = "{}";
+  recording::RecorderOptions recorder;
 };
 
 struct ReactiveSample {
@@ -58,11 +66,19 @@ struct ReactiveRun {
   double x = 0.0, z = 0.0, theta = 0.0;  ///< final true pose
   bool safeStop = false;
   std::string stopReason;
-  std::map<std::string, int> wins;    ///< navigation steps each layer held the motors
-  std::vector<ReactiveSample> trace;  ///< one per navigation step
+  std::map<std::string, int> wins;      ///< navigation steps each layer held the motors
+  std::vector<ReactiveSample> trace;    ///< one per navigation step
+  recording::RecorderStatus recording;  ///< when recorded: bytes, frames, drops
   /// First time a layer won whose name is `layer` (-1 = never).
   double firstWin(const std::string& layer) const;
 };
+
+/// The session settings of a reactive run (engine, perception, schedule); a replay of a
+/// recorded run uses the same.
+app::SimSessionOptions reactiveSessionOptions(const ReactiveScenario& scenario);
+/// The telemetry line of one navigation step (the winner and its command).
+recording::TelemetryLine telemetryLine(const engine::CycleContext& c,
+                                       const app::NavigationDecision& decision);
 
 /// Runs the scenario; throws on a world or plugin error.
 ReactiveRun runReactive(const ReactiveScenario& scenario);

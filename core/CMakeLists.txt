@@ -3,6 +3,7 @@
 add_subdirectory(geometry)
 add_subdirectory(hardware)
 add_subdirectory(faults)  # fault-injecting devices for tests and bench faults
+add_subdirectory(recording)  # recording and replay of runs (docs/recording.md)
 # Controller-side modules (never link sim or engine: cmake/VisNavLayering.cmake).
 add_subdirectory(vision)
 add_subdirectory(servo)

@@ -4,6 +4,7 @@
 
 #include "app_paths.h"
 #include "visnav/hardware/plugin_registry.h"
+#include "visnav/recording/recording_devices.h"
 #include "visnav/sim/render_backend.h"
 #include "visnav/sim/simulation.h"
 
@@ -33,6 +34,17 @@ SimSession openSimSession(const SimSessionOptions& options) {
     session.renderPlatform = session.renderer->platform();
   }
   session.simulation = devices.simulation;
+  if (!options.recordTo.empty()) {
+    auto manifest = recording::describeDevices(devices.base, devices.panTilt, devices.cameras);
+    manifest.simulatedClock = !options.realtime;
+    manifest.period = options.engine.period;
+    manifest.runJson = options.recordRun;
+    auto rec = std::make_shared<recording::Recorder>(options.recordTo, manifest, options.recorder);
+    devices.base = recording::recordTo(devices.base, rec);
+    devices.panTilt = recording::recordTo(devices.panTilt, rec);
+    for (auto& camera : devices.cameras) camera = recording::recordTo(camera, rec);
+    session.recorder = std::move(rec);
+  }
   auto perception = perceptionConfigFor(devices);
   perception.motionPeriod = options.perceptionPeriod;
   perception.featurePeriod = options.featurePeriod;

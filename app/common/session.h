@@ -8,6 +8,7 @@
 
 #include "perception_task.h"
 #include "visnav/engine/engine.h"
+#include "visnav/recording/recorder.h"
 #include "visnav/sim/render_backend.h"
 #include "visnav/teach/teach_session.h"
 
@@ -31,6 +32,11 @@ struct SimSessionOptions {
   /// Non-empty: teach mode on this database (its own writer connection; TeachSession).
   std::filesystem::path teachDatabase;
   teach::TeachSettings teach;
+  /// Non-empty: record the run to this folder (docs/recording.md; a non-empty folder is
+  /// refused); `recordRun` is the manifest's "run" object (JSON text: what runs, its gains).
+  std::filesystem::path recordTo;
+  std::string recordRun = "{}";
+  recording::RecorderOptions recorder;
 };
 
 struct SimSession {
@@ -46,10 +52,14 @@ struct SimSession {
   /// Teach mode, its task added to `engine` (null without SimSessionOptions::teachDatabase).
   /// Destroy it after the engine has stopped.
   std::shared_ptr<teach::TeachSession> teach;
+  /// The recorder when SimSessionOptions::recordTo is set: every device call of the engine is
+  /// recorded; close() it after the engine has stopped.
+  std::shared_ptr<recording::Recorder> recorder;
 };
 
 /// Throws hardware::PluginError (plugin missing, ABI, world file errors) with a clear message,
-/// store::StoreError when the teach database cannot be opened.
+/// store::StoreError when the teach database cannot be opened, recording::RecordingError when
+/// the recording folder is not empty.
 SimSession openSimSession(const SimSessionOptions& options);
 
 }  // namespace visnav::app

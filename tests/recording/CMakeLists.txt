@@ -1,0 +1,9 @@
+# Recording and replay (issue 9, docs/recording.md): a seeded corridor-centering run in the
+# rendered simulator recorded through the device path, replayed as hardware (recomputed
+# commands equal the recorded ones; a changed gain changes them), seek, bad recordings, the
+# recorder's bounded queue, the replay clock. About 20-40 s on the shared 2-core machine.
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  visnav_qtest(test_recording SOURCES test_recording.cpp
+    LIBS visnav_bench visnav::recording opencv_imgcodecs nlohmann_json::nlohmann_json LABELS recording render TIMEOUT 180)
+  add_dependencies(test_recording visnav-plugin-sim-osg)
+endif()
