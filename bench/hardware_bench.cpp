@@ -12,8 +12,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app_paths.h"
 #include "base64.h"
 #include "bench_machine.h"
+#include "recorded_corridor.h"
 #include "rosbridge_rig.h"
 #include "visnav/hardware/plugin_registry.h"
 
@@ -99,6 +101,36 @@ nlohmann::json decode(const HardwareBenchOptions& o, std::size_t& bytes) {
   return stats(times);
 }
 
+/// Record a corridor-centering run of the rendered simulator, then replay it in lock-step at
+/// full speed: frames per second through perception and the controller (PNG decoding included).
+nlohmann::json replay(const HardwareBenchOptions& o, const fs::path& dir) {
+  CorridorRecordOptions ro;
+  ro.folder = dir / "recording";
+  ro.paths = {app::defaultWorldFile(), app::resourceDir() / "textures", dir};
+  ro.seconds = o.replaySeconds;
+  const auto recorded = recordCorridorRun(ro);
+  CorridorReplayOptions po;
+  po.folder = ro.folder;
+  const auto r = replayCorridorRun(po);
+  if (!r.stopReason.empty()) throw std::runtime_error("bench hardware: replay: " + r.stopReason);
+  auto j = toJson(r);
+  j["recorded_s"] = o.replaySeconds;
+  j["recording_bytes"] = recorded["bytes"];
+  // The pinned image sizes: those of the recording's cameras (the simulator's defaults).
+  const auto rec = recording::Recording::open(ro.folder);
+  nlohmann::json images = nlohmann::json::object();
+  for (const auto& c : rec->manifest().cameras) {
+    const bool omni = c.kind == hardware::CameraKind::Omnidirectional;
+    const int w = omni ? c.omni.size : c.intrinsics.width;
+    const int h = omni ? c.omni.size : c.intrinsics.height;
+    images[c.name] = std::to_string(w) + "x" + std::to_string(h) + " BGR8 PNG";
+  }
+  j["images"] = images;
+  j["frames_recorded"] = rec->frameCount();
+  j["reproduced"] = r.commands.maxAbs() <= 1e-9 && r.layerMismatches == 0;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json runHardwareBench(const HardwareBenchOptions& o) {
@@ -128,7 +160,6 @@ nlohmann::json runHardwareBench(const HardwareBenchOptions& o) {
       spurious += result.spuriousStops;
     }
   }
-  fs::remove_all(dir);
   out["safe_stop"] = stats(all);
   out["safe_stop_ms"] = out["safe_stop"]["p99"];
   if (!drop.empty()) out["safe_stop_dropped"] = stats(drop);
@@ -136,8 +167,9 @@ nlohmann::json runHardwareBench(const HardwareBenchOptions& o) {
   out["stopped_until_resume"] = held;
   out["injections"] = o.injections;
   out["stops_before_an_injection"] = spurious;  // a stream later than silence_ms under load
-  out["replay_fps"] = nullptr;
-  out["replay_fps_note"] = "recording and replay (issue 9) are not built yet";
+  out["replay"] = replay(o, dir);
+  out["replay_fps"] = out["replay"]["replay_fps"];
+  fs::remove_all(dir);
   out["conditions"] = {{"odometry_hz", rig.robot.odometryHz},
                        {"image_hz", rig.robot.imageHz},
                        {"image", std::to_string(rig.robot.imageWidth) + "x" +
@@ -155,7 +187,11 @@ std::vector<std::string> checkHardwareBench(nlohmann::json& out) {
   const bool heldOk = out["stopped_until_resume"].get<int>() == out["injections"].get<int>();
   if (!stopOk) failed.push_back("safe_stop_ms (p99) <= 100");
   if (!heldOk) failed.push_back("stopped until Resume after every injection");
-  out["checks"] = {{"safe_stop_ms_p99_le_100", stopOk}, {"stopped_until_resume", heldOk}};
+  const bool replayOk = out["replay"]["reproduced"].get<bool>();
+  if (!replayOk) failed.push_back("replay reproduces the recorded commands within 1e-9");
+  out["checks"] = {{"safe_stop_ms_p99_le_100", stopOk},
+                   {"stopped_until_resume", heldOk},
+                   {"replay_reproduced", replayOk}};
   return failed;
 }
 

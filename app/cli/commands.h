@@ -17,6 +17,11 @@ int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>
 int servoCommand(const std::vector<std::string>& args);
 /// Gain tuning by (model-assisted) CMA-ES on a scenario's tuning starts (docs/cli.md).
 int tuneCommand(const std::vector<std::string>& args);
+/// record FOLDER: a corridor-centering run of the simulator to a recording (docs/recording.md).
+int recordCommand(const std::vector<std::string>& args);
+/// replay FOLDER: recompute the controller on a recording; 3 with --check when not reproduced,
+/// 5 when the replay stopped on a fault (a damaged frame).
+int replayCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 /// hardware check PROFILE (docs/hardware.md); 0 healthy, 5 a device faulted.
 int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);

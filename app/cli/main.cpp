@@ -1,11 +1,11 @@
 // visnav-cli: the headless front end (demo, bench, plugins). Thin: parse, wire, run.
 
-#include <opencv2/core/version.hpp>
 #include <sqlite3.h>
 #include <Eigen/Core>
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <opencv2/core/version.hpp>
 #include <thread>
 
 #include "commands.h"
@@ -50,6 +50,14 @@ commands:
   bench faults [--json OUT] [--check] [--injections N] [--only WORDS]
                             fault injection on the wall clock: stop time per fault (docs/safety.md);
                             --check exits 4 if a p99 stop exceeds 100 ms or an outcome is wrong
+  record FOLDER [--seconds S] [--seed N] [--offset M] [--json OUT]
+                            record a corridor-centering run of the rendered simulator (start M m
+                            off the centre line, default 0.4; 10 s) to FOLDER (docs/recording.md)
+  replay FOLDER [--speed X] [--seek S] [--lateral-gain K] [--heading-gain K] [--json OUT] [--check]
+                            replay a recording as hardware: the controller recomputes on the
+                            recorded inputs (lock-step, or X = 0.25-8 x the recorded pace), its
+                            commands compared with the recorded ones; --check exits 3 if they
+                            differ by more than 1e-9
   plugins                   list the hardware plugins found
   hardware check PROFILE [--seconds S] [--json OUT]
                             open the devices of a hardware profile (docs/hardware.md), run the
@@ -60,9 +68,9 @@ Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
 
 void printVersion() {
   std::cout << "visnav-cli " << VISNAV_VERSION << "\n"
-            << "  OpenCV " << CV_VERSION << ", Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION
-            << "." << EIGEN_MINOR_VERSION << ", SQLite " << sqlite3_libversion() << ", plugin ABI "
-            << VISNAV_PLUGIN_ABI_VERSION << "\n";
+            << "  OpenCV " << CV_VERSION << ", Eigen " << EIGEN_WORLD_VERSION << "."
+            << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << ", SQLite "
+            << sqlite3_libversion() << ", plugin ABI " << VISNAV_PLUGIN_ABI_VERSION << "\n";
 }
 
 }  // namespace
@@ -106,6 +114,10 @@ int main(int argc, char** argv) {
       rc = visnav::cli::servoCommand(rest);
     } else if (cmd == "tune") {
       rc = visnav::cli::tuneCommand(rest);
+    } else if (cmd == "record") {
+      rc = visnav::cli::recordCommand(rest);
+    } else if (cmd == "replay") {
+      rc = visnav::cli::replayCommand(rest);
     } else if (cmd == "plugins") {
       rc = visnav::cli::pluginsCommand(rest);
     } else if (cmd == "hardware") {

@@ -5,5 +5,5 @@
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_recording SOURCES test_recording.cpp
     LIBS visnav_bench visnav::recording opencv_imgcodecs nlohmann_json::nlohmann_json LABELS recording render TIMEOUT 180)
-  add_dependencies(test_recording visnav-plugin-sim-osg)
+  add_dependencies(test_recording visnav-plugin-sim-osg visnav-plugin-opencv-camera)
 endif()

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "recorded_corridor.h"
+#include "visnav/hardware/plugin_registry.h"
 #include "visnav/recording/recorder.h"
 #include "visnav/recording/recording.h"
 #include "visnav/recording/replay_clock.h"
@@ -169,6 +170,27 @@ class TestRecording : public QObject {
     const auto r = bench::replayCorridorRun(o);
     QCOMPARE(r.startSeconds, hardware::toSeconds(rec->odometry()[45].t));  // 45 x 33.3 ms = 1.5 s
     QVERIFY(r.cycles >= 44 && r.cycles <= 46);
+  }
+
+  void aRecordedCameraIsAnOpencvCameraImageFolder() {
+    // A camera folder of a recording is an opencv-camera image folder (timestamps.txt + PNG):
+    // a hardware profile can replay it with that plugin, pixel for pixel.
+    const auto rec = recording::Recording::open(folder_);
+    const nlohmann::json settings{
+        {"name", "omni"}, {"kind", "omni"}, {"source", (folder_ / "cameras/omni").string()}};
+    auto provider = hardware::PluginRegistry::createFromFile(
+        fs::path(VISNAV_PLUGIN_DIR) / "libvisnav-plugin-opencv-camera.so", settings.dump());
+    QCOMPARE(provider->cameras().size(), std::size_t(1));
+    auto camera = provider->cameras()[0];
+    const auto& frames = rec->frames("omni");
+    const auto first = camera->grab(hardware::Time(0));
+    QCOMPARE(cv::norm(first.image, rec->loadImage("omni", frames.front()), cv::NORM_INF), 0.0);
+    // One recorded frame interval later the plugin hands out the next recorded image.
+    std::size_t next = 1;
+    while (frames[next].file == frames[0].file) ++next;
+    const auto later = camera->grab(frames[next].stamp - frames[0].stamp);
+    QCOMPARE(cv::norm(later.image, rec->loadImage("omni", frames[next]), cv::NORM_INF), 0.0);
+    QVERIFY(cv::norm(later.image, first.image, cv::NORM_INF) > 0);  // the robot moved
   }
 
   void damagedRecordingsNameTheFileAndLine() {
