@@ -38,6 +38,7 @@ visnav_fuzz_target(fuzz_drive_script SOURCES fuzz_drive_script.cpp LIBS visnav::
 visnav_fuzz_target(fuzz_calibration SOURCES fuzz_calibration.cpp LIBS visnav::vision)
 visnav_fuzz_target(fuzz_map_import SOURCES fuzz_map_import.cpp LIBS visnav::store)
 visnav_fuzz_target(fuzz_hardware_profile SOURCES fuzz_hardware_profile.cpp LIBS visnav::hardware)
+visnav_fuzz_target(fuzz_recording SOURCES fuzz_recording.cpp LIBS visnav::recording)
 visnav_fuzz_target(fuzz_rosbridge_message SOURCES fuzz_rosbridge_message.cpp
   LIBS visnav_rosbridge_protocol)
 # The scenario reader lives with the servo bench; compiled here without the bench's renderer.

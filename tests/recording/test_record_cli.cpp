@@ -1,0 +1,91 @@
+// `visnav-cli record` / `replay` end to end (docs/cli.md): a 1.5 s recording, its replay
+// reproduces the commands (--check exits 0, JSON max |diff| 0), a changed gain does not
+// (--check exits 3), and bad input exits with a message naming what is wrong.
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct CliRun {
+  int exitCode = -1;
+  QString out, err;
+};
+
+CliRun runCli(const QStringList& args) {
+  QProcess p;
+  p.start(VISNAV_CLI, args);
+  CliRun r;
+  if (!p.waitForFinished(120000)) return r;
+  r.exitCode = p.exitCode();
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+QJsonObject readJson(const QString& file) {
+  QFile f(file);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+}  // namespace
+
+class TestRecordCli : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+
+ private slots:
+  void recordThenReplay() {
+    const QString folder = dir_.filePath("run");
+    const QString recJson = dir_.filePath("record.json");
+    auto r = runCli({"record", folder, "--seconds", "1.5", "--seed", "2", "--json", recJson});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("0 dropped"), qPrintable(r.out));
+    const auto rec = readJson(recJson);
+    QVERIFY(rec["bytes"].toDouble() > 1e6);
+    QCOMPARE(rec["frames_dropped"].toInt(), 0);
+
+    const QString out = dir_.filePath("replay.json");
+    r = runCli({"replay", folder, "--json", out, "--check"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    auto j = readJson(out);
+    QVERIFY(j["reproduced"].toBool());
+    QCOMPARE(j["max_abs_diff"].toObject()["omega"].toDouble(), 0.0);
+    QVERIFY(j["twist_commands_compared"].toInt() >= 45);
+    QVERIFY(j["replay_fps"].toDouble() > 0);
+
+    // Negative control: another k_y recomputes other commands; --check says so.
+    r = runCli({"replay", folder, "--lateral-gain", "5", "--json", out, "--check"});
+    QCOMPARE(r.exitCode, 3);
+    j = readJson(out);
+    QVERIFY(!j["reproduced"].toBool());
+    QVERIFY(j["max_abs_diff"].toObject()["omega"].toDouble() > 0.01);
+
+    // The folder is not empty now: refused, nothing overwritten.
+    r = runCli({"record", folder, "--seconds", "1"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("not empty"), qPrintable(r.err));
+    QVERIFY(QFile::exists(folder + "/manifest.json"));
+  }
+
+  void badInput() {
+    auto r = runCli({"replay", dir_.filePath("nothing")});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("no such folder"), qPrintable(r.err));
+    r = runCli({"replay", dir_.filePath("run"), "--speed", "9"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--speed must be 0.25-8"), qPrintable(r.err));
+    r = runCli({"replay", dir_.filePath("run"), "--seek", "soon"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--seek soon: expected a number"), qPrintable(r.err));
+    r = runCli({"record"});
+    QCOMPARE(r.exitCode, 2);
+  }
+};
+
+QTEST_MAIN(TestRecordCli)
+#include "test_record_cli.moc"
