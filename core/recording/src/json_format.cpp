@@ -38,11 +38,15 @@ geometry::CameraIntrinsics intrinsicsFromJson(const json& j, const std::string& 
   return k;
 }
 
-Time time(const json& j, const char* name, const std::string& o) {
-  return Time(integer(j, name, o));
-}
-
 }  // namespace
+
+Time time(const json& j, const char* name, const std::string& o) {
+  // +-2^62 ns (146 years): room for the replay's time arithmetic without overflow.
+  constexpr std::int64_t kLimit = std::int64_t(1) << 62;
+  const auto ns = integer(j, name, o);
+  if (ns > kLimit || ns < -kLimit) fail(o, name, "is out of range (|t| <= 2^62 ns)");
+  return Time(ns);
+}
 
 double number(const json& j, const char* name, const std::string& origin) {
   const auto& v = field(j, name, origin);
@@ -123,7 +127,8 @@ RecordingManifest manifestFromJson(const json& j, const std::string& o) {
                          ", this VisNav reads version " + std::to_string(kFormatVersion));
   m.startedUtc = text(j, "started_utc", o);
   m.simulatedClock = text(j, "clock", o) == "simulated";
-  m.period = Time(integer(j, "period_ns", o));
+  m.period = time(j, "period_ns", o);
+  if (m.period.count() < 0) fail(o, "period_ns", "is negative");
   const auto& d = field(j, "devices", o);
   if (d.contains("base")) {
     const auto& b = d["base"];

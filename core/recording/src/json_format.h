@@ -25,6 +25,8 @@ double number(const nlohmann::json& j, const char* name, const std::string& orig
 std::int64_t integer(const nlohmann::json& j, const char* name, const std::string& origin);
 std::string text(const nlohmann::json& j, const char* name, const std::string& origin);
 bool flag(const nlohmann::json& j, const char* name, const std::string& origin);
+/// A time in ns, within +-2^62.
+hardware::Time time(const nlohmann::json& j, const char* name, const std::string& origin);
 
 OdometrySample odometryFromJson(const nlohmann::json& j, const std::string& origin);
 PanTiltSample panTiltFromJson(const nlohmann::json& j, const std::string& origin);

@@ -58,7 +58,7 @@ std::shared_ptr<const Recording> Recording::open(const fs::path& folder) {
       throw RecordingError(origin + ": not a JSON line: " + e.what());
     }
     const std::string type = format::text(j, "type", origin);
-    const Time t(format::integer(j, "t", origin));
+    const Time t = format::time(j, "t", origin);
     if (type == "odometry") {
       if (!r->manifest_.baseName) throw RecordingError(origin + ": odometry, but no base");
       append(r->odometry_, format::odometryFromJson(j, origin), origin);
@@ -75,7 +75,7 @@ std::shared_ptr<const Recording> Recording::open(const fs::path& folder) {
       } else {
         FrameSample f;
         f.t = t;
-        f.stamp = Time(format::integer(j, "stamp", origin));
+        f.stamp = format::time(j, "stamp", origin);
         f.sequence = static_cast<std::uint64_t>(format::integer(j, "sequence", origin));
         f.file = format::text(j, "file", origin);
         f.line = lineNo;
