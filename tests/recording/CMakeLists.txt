@@ -1,0 +1,15 @@
+# Recording and replay (issue 9, docs/recording.md): a seeded corridor-centering run in the
+# rendered simulator recorded through the device path, replayed as hardware (recomputed
+# commands equal the recorded ones; a changed gain changes them), seek, bad recordings, the
+# recorder's bounded queue, the replay clock. About 20-40 s on the shared 2-core machine.
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  visnav_qtest(test_recording SOURCES test_recording.cpp
+    LIBS visnav_bench visnav::recording opencv_imgcodecs nlohmann_json::nlohmann_json LABELS recording render TIMEOUT 180)
+  add_dependencies(test_recording visnav-plugin-sim-osg visnav-plugin-opencv-camera)
+endif()
+# `visnav-cli record` / `replay` end to end: exit codes, JSON, messages (about 10 s).
+if(TARGET visnav-cli AND TARGET visnav_osg_render)
+  visnav_qtest(test_record_cli SOURCES test_record_cli.cpp LABELS recording render TIMEOUT 180)
+  add_dependencies(test_record_cli visnav-cli visnav-plugin-sim-osg)
+  target_compile_definitions(test_record_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
+endif()
