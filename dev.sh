@@ -3,17 +3,16 @@
 #   ./dev.sh run    install missing Debian packages, build (RelWithDebInfo), open the operator
 #                   window (build/bin/visnav); extra arguments go to visnav (--world, --seed, ...)
 #   ./dev.sh test   the same set-up, the whole test suite through CTest (extra arguments go to
-#                   ctest), then the .deb check (packaging/check-package.sh); with
-#                   VISNAV_SAFETY=1 also the safety stages. Prints each stage's time.
-#   ./dev.sh safety the safety stages (docs/safety.md): core tests under AddressSanitizer +
-#                   UBSan and the libFuzzer targets (one clang tree, build-asan), engine and
+#                   ctest), the .deb check (packaging/check-package.sh), then the safety
+#                   stages (VISNAV_SAFETY=0 leaves them out). Prints each stage's time.
+#   ./dev.sh safety the safety stages alone (docs/safety.md): core tests under AddressSanitizer
+#                   + UBSan and the libFuzzer targets (one clang tree, build-asan), engine and
 #                   render-service tests under ThreadSanitizer (build-tsan), then every fuzz
-#                   target for FUZZ_SECONDS (default 10) each. They become part of `test` by
-#                   default once they have had a complete clean run (docs/safety.md, "Status").
+#                   target for FUZZ_SECONDS (default 10) each.
 #   ./dev.sh asan | tsan | fuzz [SECONDS]   one safety stage alone; `./dev.sh fuzz 600` is the
 #                   long fuzzing run (docs/safety.md)
 # Environment: BUILD_DIR (default: build), JOBS (default: nproc), FUZZ_SECONDS,
-#   VISNAV_SAFETY=1 (`test` followed by the safety stages).
+#   VISNAV_SAFETY=0 (`test` without the safety stages, for a quick local run).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -179,9 +178,8 @@ case "$mode" in
     t0=$SECONDS
     "$root/packaging/check-package.sh" "$build" || failed+=(package)
     stage_done package $((SECONDS - t0))
-    # The safety stages join `test` (VISNAV_SAFETY default 1) once they have had one complete
-    # clean run here (docs/safety.md, "Status"); until then `./dev.sh safety` runs them.
-    if [ "${VISNAV_SAFETY:-0}" != 0 ]; then
+    # The sanitizer builds and the fuzzers (docs/safety.md); VISNAV_SAFETY=0 skips them.
+    if [ "${VISNAV_SAFETY:-1}" != 0 ]; then
       run_safety_stages
     fi
     summary

@@ -39,6 +39,11 @@ function(visnav_qtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  if(VISNAV_SANITIZER_FLAGS)
+    # The same work instrumented runs 2-5x slower (ThreadSanitizer up to 10x), more on a
+    # loaded machine: the timeout guards against a hang, not against the instrumentation.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 5")
+  endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENCV_FOR_THREADS_NUM=1;VISNAV_PLUGIN_PATH=")
   if(T_LABELS)

@@ -194,6 +194,9 @@ class TestArms : public QObject {
       servo::MomentsControllerSettings s;
       s.moments.dofs = servo::MomentDofs::Four;
       s.gains.kp = {2.5, 2.5, 1.0, 0, 0, 5.0};
+      // Stop only inside the 0.5 mm this test asserts: the default z threshold (2e-3, ~1 mm at
+      // 0.5 m) lets the run end anywhere below 1 mm (clang-14 stopped at 0.52 mm, gcc 0.17 mm).
+      s.thresholds[2] = 1e-3;
       servo::MomentsController c(k, s);
       const auto r = sim::runServoEpisode(cam, c, wMcd, arm);
       qInfo(
