@@ -124,7 +124,8 @@ fuzz_stage() {
   cmake --build "$dir" -j "$jobs" --target visnav_fuzzers || return 1
   local build_s=$((SECONDS - t0))
   mkdir -p "$dir/artifacts" || return 1
-  local t
+  local t fuzz_tmp=${TMPDIR:-/tmp}
+  [ -d /dev/shm ] && [ -w /dev/shm ] && fuzz_tmp=/dev/shm
   while read -r t; do
     [ -n "$t" ] || continue
     local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
@@ -134,6 +135,9 @@ fuzz_stage() {
       "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
         { cat "$dir/artifacts/$t.regressions.log"; echo "dev.sh: $t: a fixed crash is back" >&2; return 1; }
     fi
+    # Scratch files (the parsers take paths; map import writes SQLite with synchronous=FULL) in
+    # memory when /dev/shm is there: 3-4x the executions of a disk-backed /tmp.
+    TMPDIR=$fuzz_tmp \
     ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       "$dir/bin/$t" "$dir/corpus/$t" "$seeds" -max_total_time="$seconds" -timeout=10 \
