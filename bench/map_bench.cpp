@@ -271,6 +271,8 @@ nlohmann::json scaleBench(const MapBenchOptions& o) {
   so.seed = o.seed;
   so.threads = o.threads;
   so.baseViews = o.baseViews;
+  if (o.shortlist > 0) so.localizer.shortlist = o.shortlist;
+  if (o.kdChecks > 0) so.localizer.index.checks = o.kdChecks;
   const auto s = globalScale(so);
 
   nlohmann::json q, p95, build;
@@ -286,6 +288,12 @@ nlohmann::json scaleBench(const MapBenchOptions& o) {
   out["global_query_cpu_ms"] = cpu;
   out["global_shortlist_rank_cpu_ms"] = rank;
   out["global_recall"] = s.recall;
+  nlohmann::json misses = nlohmann::json::array();
+  for (const auto& m : s.misses)
+    misses.push_back({{"exhaustive_node", m.exhaustiveNode},
+                      {"exhaustive_similarity", m.exhaustiveSimilarity},
+                      {"global_node", m.globalNode},
+                      {"global_similarity", m.globalSimilarity}});
   out["global_recall_detail"] = {
       {"nodes", s.recallNodes},
       {"queries", s.recallQueries},
@@ -295,6 +303,8 @@ nlohmann::json scaleBench(const MapBenchOptions& o) {
       {"exhaustive_equals_brute_force",
        {{"similarities_compared", s.verifyCompared}, {"differing", s.verifyMismatches}}},
       {"min_descriptors_per_base_view", s.minDescriptors},
+      {"misses", misses},
+      {"exact_ties_counted", s.recallTies},
       {"method", s.method}};
   out["global_pinned"] = {{"seed", so.seed},
                           {"base_views", so.baseViews},

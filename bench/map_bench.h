@@ -28,6 +28,8 @@ struct MapBenchOptions {
   int baseViews = 200;  ///< rendered omni views the scale part's node descriptors come from
   int threads = 0;      ///< OpenCV threads of the scale part (0: OpenCV's default)
   int recallNodes = 0;  ///< map size of the recall check (0: the largest node count)
+  int shortlist = 0;    ///< places ranked exactly per global query (0: LocalizerSettings default)
+  int kdChecks = 0;     ///< kd-tree leaves visited per search (0: PlaceIndexSettings default)
   int replayWaypoints = 10;
   double replayStep = 0.25;  ///< m between replay frames
 };

@@ -343,7 +343,19 @@ ScaleResult globalScale(const ScaleOptions& o) {
         ++r.exhaustiveFromCache;
       }
       const auto g = loc.global(cur);
-      if (!g.empty() && g.front().nodeId == it->second.first) ++agree;
+      // An answer as similar as the exhaustive top-1 is a top-1: two places can tie exactly
+      // (the same share of matched features), and the exhaustive list breaks the tie by node id.
+      const bool tie = !g.empty() && g.front().nodeId != it->second.first &&
+                       g.front().similarity >= it->second.second - 1e-12;
+      if (!g.empty() && (g.front().nodeId == it->second.first || tie)) {
+        ++agree;
+        if (tie) ++r.recallTies;
+      } else {
+        ScaleResult::Miss m{it->second.first, g.empty() ? -1 : g.front().nodeId, it->second.second,
+                            0.0};
+        if (!g.empty()) m.globalSimilarity = g.front().similarity;
+        r.misses.push_back(m);
+      }
     }
     if (!times.empty()) r.exhaustiveMs[n] = percentile(times, 0.5);
     r.exhaustiveComputed = static_cast<int>(times.size());

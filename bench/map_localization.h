@@ -87,7 +87,15 @@ struct ScaleResult {
   std::map<int, double> rankCpuMs;     ///< median CPU time of ranking its shortlist exactly
   std::map<int, double> exhaustiveMs;  ///< median exhaustive query (when measured)
   std::map<int, double> buildMs;       ///< building the index
-  double recall = 0;                   ///< global top-1 == exhaustive top-1
+  double recall = 0;   ///< global top-1 is an exhaustive top-1 (same node, or an exact tie)
+  int recallTies = 0;  ///< of those, answers that tie the exhaustive top-1 at another node
+  /// The recall queries whose global top-1 differs: the exhaustive top-1 and its similarity,
+  /// the global answer and the exhaustive similarity of that answer (a near tie or a miss).
+  struct Miss {
+    std::int64_t exhaustiveNode = 0, globalNode = 0;
+    double exhaustiveSimilarity = 0, globalSimilarity = 0;
+  };
+  std::vector<Miss> misses;
   int recallNodes = 0, recallQueries = 0;
   int exhaustiveComputed = 0, exhaustiveFromCache = 0;
   std::string cacheFile;

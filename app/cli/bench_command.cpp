@@ -45,7 +45,8 @@ int benchCommand(const std::vector<std::string>& args) {
        "max-nodes",   "starts",     "cache",         "recall-queries", "recall-nodes", "parts",
        "replay-step", "budget",     "threads",       "kinds",          "iterations",   "scenario",
        "seeds",       "pool",       "min-evaluated", "surrogate",      "sigma",        "model",
-       "depth",       "injections", "only",          "roundtrips",     "base-views"},
+       "depth",       "injections", "only",          "roundtrips",     "base-views",   "shortlist",
+       "kd-checks"},
       {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
@@ -74,6 +75,8 @@ int benchCommand(const std::vector<std::string>& args) {
     o.recallNodes = static_cast<int>(a.unsignedValue("recall-nodes", 0));
     o.baseViews = static_cast<int>(a.unsignedValue("base-views", 200));
     o.threads = static_cast<int>(a.unsignedValue("threads", 0));
+    o.shortlist = static_cast<int>(a.unsignedValue("shortlist", 0));
+    o.kdChecks = static_cast<int>(a.unsignedValue("kd-checks", 0));
     if (const auto step = a.value("replay-step")) o.replayStep = std::stod(*step);
     const auto parts = a.value("parts").value_or("store,scale,corridor");
     o.store = parts.find("store") != std::string::npos;
