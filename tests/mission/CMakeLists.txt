@@ -3,6 +3,10 @@
 # AwaitingOperator, failure policies), and stored runs (rows in the database). No rendering.
 visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp mission_doubles.h
   LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
+# Fault handling of the executor: safe stop -> paused until cleared and confirmed, odometry
+# jump / stale -> stop and relocalize, faults reported from outside (scripted inputs).
+visnav_qtest(test_mission_faults SOURCES test_mission_faults.cpp mission_doubles.h
+  LIBS visnav::mission LABELS mission reliability TIMEOUT 30)
 visnav_qtest(test_mission_store SOURCES test_mission_store.cpp mission_doubles.h
   LIBS visnav::mission LABELS mission store TIMEOUT 30)
 # The mission console offscreen against the simulator (wall clock, no rendering) with

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "visnav/navigation/navigation_error.h"
 
@@ -31,6 +32,12 @@ navigation::TopologicalGraph without(const navigation::TopologicalGraph& g,
     return std::find(excluded.begin(), excluded.end(), e.id) != excluded.end();
   });
   return navigation::TopologicalGraph(std::move(m));
+}
+
+std::string fixed(double value, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
 }
 
 }  // namespace
@@ -74,6 +81,9 @@ void MissionExecutor::acknowledgeLost(std::int64_t node) {
     throw navigation::NavigationError("mission: node " + std::to_string(node) + " is not in map '" +
                                       graph_.map().map.name + "'");
   pending_.push_back(Pending{Pending::Kind::Acknowledge, {}, {}, node});
+}
+void MissionExecutor::reportFault(std::string why) {
+  pending_.push_back(Pending{Pending::Kind::Fault, {}, std::move(why)});
 }
 
 // ---- helpers -----------------------------------------------------------------------------------
@@ -320,15 +330,21 @@ void MissionExecutor::applyCommands(const MissionInput& in, MissionCommand& out)
         if (!active) startRun(in, out, false);
         break;
       case K::Pause:
-        if (active && s != MissionState::Paused && s != MissionState::EStopped) {
-          status_.interrupted = s;
-          pausedAt_ = in.time;
-          startBeforePause_ = stateStart_;
-          enter(MissionState::Paused, in, out, "operator pause");
-        }
+        if (active && s != MissionState::Paused && s != MissionState::EStopped)
+          pauseFor(in, out, "operator pause", EventLevel::Info);
+        break;
+      case K::Fault:
+        event(in, out, EventLevel::Fault, c.why);
+        if (active && s != MissionState::Paused && s != MissionState::EStopped &&
+            s != MissionState::Lost && s != MissionState::AwaitingOperator)
+          pauseFor(in, out, c.why, EventLevel::Fault);
         break;
       case K::Resume:
-        if (s == MissionState::Paused) {
+        if (s == MissionState::Paused && !in.safeStop.empty()) {
+          // The operator confirms only once the fault is gone (the engine cleared its stop).
+          event(in, out, EventLevel::Warning,
+                "resume refused: the safe stop is still latched (" + in.safeStop + ")");
+        } else if (s == MissionState::Paused) {
           const double paused = in.time - pausedAt_;
           const auto back = status_.interrupted;
           enter(back, in, out, "operator resume after " + std::to_string(paused) + " s");
@@ -362,11 +378,77 @@ void MissionExecutor::applyCommands(const MissionInput& in, MissionCommand& out)
   }
 }
 
+void MissionExecutor::pauseFor(const MissionInput& in, MissionCommand& out, std::string why,
+                               EventLevel level) {
+  status_.interrupted = status_.state;
+  pausedAt_ = in.time;
+  startBeforePause_ = stateStart_;
+  enter(MissionState::Paused, in, out, std::move(why), level);
+}
+
+std::optional<std::string> MissionExecutor::odometryFault(const MissionInput& in) {
+  std::optional<std::string> why;
+  odometryJumped_ = false;
+  if (lastOdometry_) {
+    const double d = geometry::distance(*lastOdometry_, in.odometry);
+    const double turn = std::abs(geometry::wrapAngle(in.odometry.theta - lastOdometry_->theta));
+    if (settings_.odometryJumpMetres > 0.0 && d > settings_.odometryJumpMetres) {
+      odometryJumped_ = true;
+      why = "odometry jumped " + fixed(d, 3) + " m between two samples (limit " +
+            fixed(settings_.odometryJumpMetres, 3) + " m)";
+    } else if (settings_.odometryJumpRadians > 0.0 && turn > settings_.odometryJumpRadians) {
+      odometryJumped_ = true;
+      why = "odometry heading jumped " + fixed(turn, 3) + " rad between two samples (limit " +
+            fixed(settings_.odometryJumpRadians, 3) + " rad)";
+    }
+  }
+  staleNow_ = false;
+  if (in.odometryStamp) {
+    if (!lastStamp_ || *in.odometryStamp > *lastStamp_) {
+      lastStamp_ = *in.odometryStamp;
+      stampAdvancedAt_ = in.time;
+      staleReported_ = false;
+    }
+    const double silent = in.time - stampAdvancedAt_;
+    if (settings_.odometryStaleSeconds > 0.0 && !staleReported_ &&
+        silent > settings_.odometryStaleSeconds) {
+      staleNow_ = true;
+      if (!why)
+        why = "odometry stale: no new sample for " + fixed(silent, 2) + " s (limit " +
+              fixed(settings_.odometryStaleSeconds, 2) + " s)";
+    }
+  }
+  return why;
+}
+
+void MissionExecutor::checkFaults(const MissionInput& in, MissionCommand& out) {
+  const auto s = status_.state;
+  if (s == MissionState::Idle || isTerminal(s)) return;
+  // Odometry the robot was driving on cannot be trusted: stop and relocalize (sec. 3.1: the
+  // topological position comes from the views, not from odometry).
+  const bool drivingOrPausedDriving =
+      isDriving(s) || (s == MissionState::Paused && isDriving(status_.interrupted));
+  if (odometryFault_ && drivingOrPausedDriving) {
+    if (staleNow_) staleReported_ = true;
+    if (s != MissionState::Paused) status_.interrupted = s;
+    enter(MissionState::Lost, in, out, *odometryFault_ + ": stop and relocalize",
+          EventLevel::Fault);
+    status_.relocalizationAttempt = 0;
+    return;  // stepLost (below) makes the first relocalization request
+  }
+  // The engine stopped the robot for a fault (frozen camera, silent device, store failure):
+  // the mission pauses where it was; resuming needs the fault gone and the operator.
+  if (!in.safeStop.empty() && s != MissionState::Paused && s != MissionState::EStopped &&
+      s != MissionState::Lost && s != MissionState::AwaitingOperator)
+    pauseFor(in, out, "safe stop: " + in.safeStop, EventLevel::Fault);
+}
+
 MissionCommand MissionExecutor::step(const MissionInput& in) {
   MissionCommand out;
   status_.time = in.time;
   const bool active0 = status_.state != MissionState::Idle && !isTerminal(status_.state);
-  if (lastOdometry_ && active0 && status_.state != MissionState::Paused)
+  odometryFault_ = odometryFault(in);
+  if (lastOdometry_ && active0 && status_.state != MissionState::Paused && !odometryJumped_)
     status_.numbers.distanceMetres += geometry::distance(*lastOdometry_, in.odometry);
   lastOdometry_ = in.odometry;
 
@@ -382,6 +464,7 @@ MissionCommand MissionExecutor::step(const MissionInput& in) {
     status_.interrupted = s == MissionState::Paused ? status_.interrupted : s;
     enter(MissionState::EStopped, in, out, "emergency stop", EventLevel::Warning);
   }
+  checkFaults(in, out);
   if (isDriving(status_.state) && in.minTtc &&
       (!status_.numbers.minTtcSeconds || *in.minTtc < *status_.numbers.minTtcSeconds))
     status_.numbers.minTtcSeconds = *in.minTtc;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "visnav/geometry/robot_pose.h"
@@ -36,8 +37,13 @@ struct MissionInput {
   std::shared_ptr<const navigation::LocalizationStatus> localization;
   /// Newest decision of the stack this executor handed out (null while none is known yet).
   const navigation::ArbiterDecision* decision = nullptr;
-  bool emergencyStopped = false;  ///< the engine's e-stop is latched
+  bool emergencyStopped = false;  ///< the engine's e-stop (operator) is latched
   std::optional<double> minTtc;   ///< smallest time to contact of this cycle's perception, s
+  /// Why the engine's safe stop (a fault) is latched; empty while none is. A driving mission
+  /// pauses on it and resumes only when it is cleared and the operator confirms.
+  std::string safeStop;
+  /// Stamp of the odometry sample, s (nullopt: not known, staleness not checked).
+  std::optional<double> odometryStamp;
 };
 
 struct RelocalizeRequest {
@@ -77,6 +83,9 @@ class MissionExecutor {
   void abort(std::string why = "operator abort");
   /// From AwaitingOperator (or Lost): relocalize here (node 0) or at `node`, then continue.
   void acknowledgeLost(std::int64_t node = 0);
+  /// A fault found outside the executor (e.g. runs cannot be stored): logged as a fault event,
+  /// and a running mission pauses with it as the reason (resume as after an operator pause).
+  void reportFault(std::string why);
 
   MissionCommand step(const MissionInput& input);
   const MissionStatus& status() const { return status_; }
@@ -85,7 +94,7 @@ class MissionExecutor {
 
  private:
   struct Pending {
-    enum class Kind { Launch, Enqueue, Pause, Resume, Abort, Acknowledge } kind;
+    enum class Kind { Launch, Enqueue, Pause, Resume, Abort, Acknowledge, Fault } kind;
     std::vector<std::int64_t> goals = {};
     std::string why = {};
     std::int64_t node = 0;
@@ -106,6 +115,12 @@ class MissionExecutor {
   void stepTraversing(const MissionInput& in, MissionCommand& out);
   void stepFinalHoming(const MissionInput& in, MissionCommand& out);
   void stepLost(const MissionInput& in, MissionCommand& out);
+  /// Pause a running mission for `why` (operator pause or a fault).
+  void pauseFor(const MissionInput& in, MissionCommand& out, std::string why, EventLevel level);
+  /// A jump or stale odometry between this and the previous step, or nullopt.
+  std::optional<std::string> odometryFault(const MissionInput& in);
+  /// Faults of this step: odometry -> stop and relocalize (Lost); engine safe stop -> Paused.
+  void checkFaults(const MissionInput& in, MissionCommand& out);
   bool lostTooLong(const MissionInput& in);
   void updateProgress(const MissionInput& in);
   std::string legName(int leg) const;
@@ -130,6 +145,12 @@ class MissionExecutor {
   bool waitedThisLeg_ = false;
   std::uint64_t relocalizeSequence_ = 0;  ///< localization sequence when the request was made
   std::optional<geometry::RobotPose> lastOdometry_;
+  std::optional<double> lastStamp_;           ///< odometry stamp of the previous step
+  double stampAdvancedAt_ = 0.0;              ///< clock time the odometry stamp last advanced
+  bool staleReported_ = false;                ///< the current stale episode has been handled
+  bool odometryJumped_ = false;               ///< this step's odometry sample jumped
+  bool staleNow_ = false;                     ///< this step found the odometry stale
+  std::optional<std::string> odometryFault_;  ///< this step's odometry fault
   double legStartDistance_ = 0.0;
   std::int64_t lastGoalReached_ = 0;
 };

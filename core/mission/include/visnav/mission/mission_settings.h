@@ -15,6 +15,12 @@ struct MissionSettings {
   /// recognises the edge's target node, or the robot on the next leg's edge.
   bool arriveOnLocalization = true;
   double nominalSpeed = 0.3;  ///< m/s for the ETA
+
+  // Odometry faults (docs/safety.md): the pose estimate cannot be trusted, so the robot stops
+  // and relocalizes (Lost). Checked between consecutive steps; 0 = not checked.
+  double odometryJumpMetres = 0.5;    ///< more than this between two samples is a jump
+  double odometryJumpRadians = 1.0;   ///< heading change between two samples (wrapped)
+  double odometryStaleSeconds = 1.0;  ///< odometry stamp not advancing for this long
 };
 
 }  // namespace visnav::mission
