@@ -93,6 +93,7 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
     fp->features = view.features;
     fp->reference = refSet;
     fp->matches = sim::matchByIdentity(view, refView);
+    if (spec.loseMatches) spec.loseMatches(i, fp->matches);
     auto frame = std::make_shared<vision::PerceptionFrame>();
     frame->time = t;
     frame->features = fp;
@@ -117,6 +118,7 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
     in.perception = frame;
     const auto out = homing.step(in);
     r.reason = out.reason;
+    r.steps.push_back({i, int(fp->matches.size()), out.twist, pose, out.reason});
     if (spec.trace)
       std::fprintf(stderr, "t %.1f pose %.3f %.3f %.1f pan %.1f tilt %.1f v %.3f w %.3f | %s\n", t,
                    pose.x, pose.z, pose.theta * 180 / M_PI, pan * 180 / M_PI, tilt * 180 / M_PI,

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/homing_polar_controller.h"
 #include "visnav/navigation/visual_homing.h"
+#include "visnav/vision/matcher.h"
 
 namespace visnav::bench {
 
@@ -40,6 +42,18 @@ struct HomingEpisodeSpec {
   /// looking up at it (tilt > 45 deg): homing on the horizontal virtual plane.
   bool ceiling = false;
   bool trace = false;  ///< print every step to stderr (debugging)
+  /// Fault injection (tests/reliability): may remove matches of step `i` before the behaviour
+  /// sees them (an occluder: feature loss below the controller's minimum).
+  std::function<void(int i, std::vector<vision::FeatureMatch>& matches)> loseMatches;
+};
+
+/// One step of the run: what the behaviour commanded and where the robot was (ground truth).
+struct HomingStepRecord {
+  int step = 0;
+  int matches = 0;  ///< matched pairs the behaviour saw
+  geometry::Twist2D twist;
+  geometry::RobotPose pose;  ///< before the command
+  std::string reason;
 };
 
 struct HomingEpisodeResult {
@@ -53,6 +67,7 @@ struct HomingEpisodeResult {
   double maxCentroidOffset = 0.0;  ///< max |offset| / size of the matched centroid in the image
   std::string reason;              ///< the last reason
   std::vector<double> omegaTail;   ///< omega of the last 50 steps, rad/s
+  std::vector<HomingStepRecord> steps;  ///< every step
 };
 
 HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec);

@@ -19,5 +19,6 @@ visnav_qtest(test_plugin_faults SOURCES test_plugin_faults.cpp LIBS visnav::engi
   LABELS reliability TIMEOUT 120)
 set_tests_properties(test_plugin_faults PROPERTIES RUN_SERIAL TRUE)  # measures wall-clock latency
 # Feature loss below the controller minimum in the middle of a servo run (projected features).
-visnav_qtest(test_feature_loss SOURCES test_feature_loss.cpp LIBS visnav::servo visnav::sim
-  LABELS reliability TIMEOUT 120)
+# The same during visual homing (the projected-feature homing episode of bench/).
+visnav_qtest(test_feature_loss SOURCES test_feature_loss.cpp
+  LIBS visnav::servo visnav::sim visnav_homing_episode LABELS reliability TIMEOUT 120)
