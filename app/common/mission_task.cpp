@@ -1,6 +1,8 @@
 #include "mission_task.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "perception_task.h"
 #include "visnav/navigation/navigation_error.h"
@@ -42,29 +44,38 @@ void MissionTask::launch(std::vector<std::int64_t> goals) {
   if (goals.empty()) throw navigation::NavigationError("mission: launch needs at least one goal");
   for (auto g : goals) checkNode(g);
   std::lock_guard lock(mutex_);
-  commands_.push_back([goals](mission::MissionExecutor& e) { e.launch(goals); });
+  commands_.push_back({[goals](mission::MissionExecutor& e) { e.launch(goals); }});
 }
 void MissionTask::enqueue(std::int64_t goal) {
   checkNode(goal);
   std::lock_guard lock(mutex_);
-  commands_.push_back([goal](mission::MissionExecutor& e) { e.enqueue(goal); });
+  commands_.push_back({[goal](mission::MissionExecutor& e) { e.enqueue(goal); }});
 }
 void MissionTask::pause() {
   std::lock_guard lock(mutex_);
-  commands_.push_back([](mission::MissionExecutor& e) { e.pause(); });
+  commands_.push_back({[](mission::MissionExecutor& e) { e.pause(); }});
 }
 void MissionTask::resume() {
+  const auto t = engine_.telemetry();
+  std::uint64_t notBefore = 0;
+  if (t && t->safeStop && !t->emergencyStop) {
+    // The confirmation clears the engine's stop (refused while the fault persists); the mission
+    // resumes after a telemetry that reflects the engine's answer: the Resume is handled at the
+    // latest in cycle t->cycle + 2 (the next cycle may have drained its queue already).
+    engine_.post(engine::Resume{});
+    notBefore = t->cycle + 2;
+  }
   std::lock_guard lock(mutex_);
-  commands_.push_back([](mission::MissionExecutor& e) { e.resume(); });
+  commands_.push_back({[](mission::MissionExecutor& e) { e.resume(); }, notBefore});
 }
 void MissionTask::abort(std::string why) {
   std::lock_guard lock(mutex_);
-  commands_.push_back([why](mission::MissionExecutor& e) { e.abort(why); });
+  commands_.push_back({[why](mission::MissionExecutor& e) { e.abort(why); }});
 }
 void MissionTask::acknowledgeLost(std::int64_t node) {
   if (node != 0) checkNode(node);
   std::lock_guard lock(mutex_);
-  commands_.push_back([node](mission::MissionExecutor& e) { e.acknowledgeLost(node); });
+  commands_.push_back({[node](mission::MissionExecutor& e) { e.acknowledgeLost(node); }});
 }
 
 std::vector<std::int64_t> MissionTask::storedRuns() const {
@@ -87,17 +98,29 @@ void MissionTask::store(const mission::MissionCommand& cmd, double now) {
     if (cmd.runStarted) runId_ = recorder_->begin(executor_->graph(), executor_->status().goal);
     if (endsNewRun) finish(*cmd.finished);
   } catch (const store::StoreError& e) {
-    storeError_ = e.what();  // the mission goes on; the console shows why it is not stored
+    // Full disk, read-only database: nothing of the failed write is kept (one transaction), and
+    // the robot is kept safe: stopped until the operator confirms.
+    const std::string file = recorder_->database().path().string();
+    storeError_ = std::string("mission run not stored: ") + e.what();
+    if (storeError_.find(file) == std::string::npos) storeError_ += " (database " + file + ")";
+    engine_.post(engine::SafeStop{storeError_});
+    executor_->reportFault(storeError_ + "; robot stopped");
   }
 }
 
 void MissionTask::operator()(const engine::CycleContext& c) {
-  std::vector<std::function<void(mission::MissionExecutor&)>> commands;
+  const auto telemetry = engine_.telemetry();
+  const std::uint64_t telemetryCycle = telemetry ? telemetry->cycle : 0;
+  std::vector<Queued> commands;
   {
     std::lock_guard lock(mutex_);
-    commands.swap(commands_);
+    // In order: a command waiting for the engine holds back those queued after it.
+    auto due = std::find_if(commands_.begin(), commands_.end(),
+                            [&](const Queued& q) { return q.notBeforeTelemetry > telemetryCycle; });
+    commands.assign(std::make_move_iterator(commands_.begin()), std::make_move_iterator(due));
+    commands_.erase(commands_.begin(), due);
   }
-  for (auto& cmd : commands) cmd(*executor_);
+  for (auto& cmd : commands) cmd.apply(*executor_);
 
   mission::MissionInput in;
   in.time = hardware::toSeconds(c.now);
@@ -108,7 +131,12 @@ void MissionTask::operator()(const engine::CycleContext& c) {
   // step, so an older decision may still be the newest product).
   if (nav && nav->enabled && stackSince_ >= 0.0 && nav->time > stackSince_)
     in.decision = &nav->decision;
-  if (const auto t = engine_.telemetry()) in.emergencyStopped = t->emergencyStop || t->safeStop;
+  in.odometryStamp = hardware::toSeconds(c.odometry.stamp);
+  if (telemetry) {
+    in.emergencyStopped = telemetry->emergencyStop;
+    if (telemetry->safeStop)
+      in.safeStop = telemetry->stopReason.empty() ? "safe stop" : telemetry->stopReason;
+  }
   in.minTtc = minimumTimeToContact(c);
 
   const auto cmd = executor_->step(in);
@@ -117,6 +145,14 @@ void MissionTask::operator()(const engine::CycleContext& c) {
     stackSince_ = cmd.stack ? in.time : -1.0;
   }
   behaviour_->setEnabled(cmd.drive);
+  if (drove_ && !cmd.drive) {
+    // Stop now, not after the dead-man: a zero command from the mission in this cycle (posted
+    // after the stack's last one, so it wins this cycle's actuation).
+    engine::AutonomousMotion stop;
+    stop.source = "mission: " + std::string(mission::stateName(executor_->status().state));
+    engine_.post(std::move(stop));
+  }
+  drove_ = cmd.drive;
   if (cmd.relocalize && localization_) {
     if (cmd.relocalize->node == 0)
       localization_->requestRelocalizeHere();

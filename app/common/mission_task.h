@@ -8,6 +8,13 @@
 // run starts, log + numbers + outcome when it ends; a few writes per run, never per cycle). It
 // publishes the executor's MissionStatus under the task-product key "mission".
 //
+// Faults (docs/safety.md): the engine's safe stop (frozen camera, silent or jumping odometry,
+// ...) reaches the executor with its reason, which pauses the mission (odometry faults: stop
+// and relocalize). resume() is the operator's confirmation: while a safe stop is latched it
+// first asks the engine to clear it (refused while the fault persists) and resumes the mission
+// only once the engine has answered. A run that cannot be stored (full disk, read-only
+// database) safe-stops the engine with a message naming the database.
+//
 //   auto mission = std::make_shared<MissionTask>(engine, behaviour, localization, executor, rec);
 //   engine.addTask("mission", 100ms, [mission](const engine::CycleContext& c) { (*mission)(c); });
 //   mission->launch({goal});  // any thread
@@ -44,6 +51,7 @@ class MissionTask {
   void launch(std::vector<std::int64_t> goals);
   void enqueue(std::int64_t goal);
   void pause();
+  /// The operator resumes / confirms after a fault (see above).
   void resume();
   void abort(std::string why = "operator abort");
   void acknowledgeLost(std::int64_t node = 0);
@@ -66,9 +74,14 @@ class MissionTask {
   std::unique_ptr<mission::MissionExecutor> executor_;
   std::unique_ptr<mission::MissionRunRecorder> recorder_;
   mutable std::mutex mutex_;
-  std::vector<std::function<void(mission::MissionExecutor&)>> commands_;
+  struct Queued {
+    std::function<void(mission::MissionExecutor&)> apply;
+    std::uint64_t notBeforeTelemetry = 0;  ///< applied once telemetry is of this cycle or later
+  };
+  std::vector<Queued> commands_;
   std::vector<std::int64_t> storedRuns_;
   double stackSince_ = -1.0;  ///< clock time the current stack was handed to the BehaviourTask
+  bool drove_ = false;        ///< the last step let the stack drive
   std::int64_t runId_ = 0;
   std::string storeError_;
 };

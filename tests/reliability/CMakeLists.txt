@@ -22,3 +22,10 @@ set_tests_properties(test_plugin_faults PROPERTIES RUN_SERIAL TRUE)  # measures 
 # The same during visual homing (the projected-feature homing episode of bench/).
 visnav_qtest(test_feature_loss SOURCES test_feature_loss.cpp
   LIBS visnav::servo visnav::sim visnav_homing_episode LABELS reliability TIMEOUT 120)
+# Faults in a running mission (wall clock): frozen camera -> paused until back and confirmed,
+# odometry jump / stale -> stop and relocalize, read-only database -> stopped, nothing written.
+if(TARGET visnav_appcommon)
+  visnav_qtest(test_mission_fault_stops SOURCES test_mission_fault_stops.cpp
+    LIBS visnav_appcommon visnav::faults LABELS reliability mission TIMEOUT 120)
+  set_tests_properties(test_mission_fault_stops PROPERTIES RUN_SERIAL TRUE)  # wall-clock latency
+endif()
