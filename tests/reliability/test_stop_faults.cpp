@@ -190,6 +190,28 @@ class TestStopFaults : public QObject {
     QVERIFY2(why.contains("base: odometry jumped 1.0"), qPrintable(why));
   }
 
+  void resumeFromATaskAfterAJumpDoesNotReportHealthyOdometrySilent() {
+    // While the base is faulted (jumped) the engine does not read it; a Resume handled after the
+    // tasks (posted by a task, or by another thread meanwhile) must read the base before its
+    // silence check, else healthy odometry faults again as silent (found by bench faults'
+    // mission rows: "readOdometry delivered no new reading for 669 ms").
+    auto cfg = lockStep(2.0);
+    cfg.odometrySilence = 100ms;
+    Rig rig(cfg, std::make_shared<hardware::SimulatedClock>());
+    rig.engine->addTask("operator", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle == 20) rig.base->jump(1.0);                 // stop at cycle 21
+      if (c.cycle == 30) rig.engine->post(engine::Resume{});  // 300 ms later, from a task
+      rig.engine->post(engine::TeleopTwist{{0.2, 0.0}});
+    });
+    rig.engine->start();
+    rig.engine->waitUntilStopped();
+    int driving = 0;
+    for (const auto& e : rig.base->log()) driving += cycleOf(e.t, cfg) > 31 && e.cmd.v == 0.2;
+    const QString why = QString::fromStdString(rig.engine->report().stopReason);
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    QVERIFY2(driving >= 20, qPrintable(QString::number(driving)));
+  }
+
   void odometryHeadingJumpAcrossPiIsWrapped() {
     auto cfg = lockStep(2.0);
     Rig rig(cfg, std::make_shared<hardware::SimulatedClock>());

@@ -72,6 +72,9 @@ struct Engine::State {
   std::optional<SensorWatchdog> watchdog;
   std::optional<Time> lastActuation;
   bool grabNow = false;  ///< a Resume asks for fresh frames before the cycle actuates
+  /// A Resume asks for fresh device readings before the silence checks (a faulted base was not
+  /// read, so its last reading is as old as the fault).
+  bool readNow = false;
   /// Read once at construction: a plugin that later throws or blocks in every call must not
   /// take the engine thread with it (limits() is not a guarded call).
   hardware::BaseLimits baseLimits;
@@ -281,6 +284,7 @@ void Engine::handleCommands(Time now) {
       guards_->clearFaults();  // a device still blocked in a call stays faulted
       s.watchdog->resume();
       s.grabNow = true;
+      s.readNow = true;
       const std::string fault = guards_->firstFault();
       s.estop = false;
       s.teleopTime.reset();
@@ -312,6 +316,7 @@ void Engine::latchFault(const std::string& message) {
 
 void Engine::readDevices(Time now) {
   auto& s = *state_;
+  s.readNow = false;
   if (auto base = devices_.base; base && !guards_->base->faulted()) {
     auto odo = guards_->base->call<hardware::Odometry>(
         "readOdometry", [base, now] { return base->readOdometry(now); });
@@ -349,6 +354,7 @@ void Engine::readDevices(Time now) {
 
 void Engine::checkSensors(Time now) {
   auto& s = *state_;
+  if (s.readNow) readDevices(now);  // no read since a Resume (one handled after the tasks)
   if (s.grabNow) grabCameras(now);  // no grab since a Resume: fresh frames before actuating
   if (devices_.base && !guards_->base->faulted())
     if (auto why = s.watchdog->odometrySilent(now)) guards_->base->fault(*why);
