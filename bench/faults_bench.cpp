@@ -12,6 +12,7 @@
 
 #include "bench_machine.h"
 #include "bench_statistics.h"
+#include "faults_bench_mission.h"
 #include "visnav/engine/engine.h"
 #include "visnav/faults/fault_devices.h"
 #include "visnav/faults/wall_wait.h"
@@ -329,6 +330,14 @@ nlohmann::json runFaultsBench(const FaultsBenchOptions& options) {
                      [&](const std::string& w) { return f.name.find(w) != std::string::npos; }))
       continue;
     out["rows"].push_back(measure(f, options.injections));
+  }
+  for (const auto& name : missionFaultNames()) {  // faults in a running mission
+    if (!options.only.empty() &&
+        std::none_of(options.only.begin(), options.only.end(),
+                     [&](const std::string& w) { return name.find(w) != std::string::npos; }))
+      continue;
+    const HarnessPriority priority;
+    out["rows"].push_back(measureMissionFault(name, options.injections));
   }
   {
     Rig probe;  // whether SCHED_FIFO was granted (the bound depends on it, docs/safety.md)

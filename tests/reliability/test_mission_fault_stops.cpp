@@ -357,22 +357,36 @@ class TestMissionFaultStops : public QObject {
     QCOMPARE(text(d, "PRAGMA integrity_check"), std::string("ok"));
   }
 
-  void databaseTurningReadOnlyMidMissionKeepsTheRunUnfinished() {
+  void databaseFailingMidMissionKeepsTheRunUnfinished_data() {
+    QTest::addColumn<bool>("diskFull");
+    QTest::newRow("read-only") << false;
+    QTest::newRow("disk full (max_page_count)") << true;
+  }
+  void databaseFailingMidMissionKeepsTheRunUnfinished() {
     // The run's row exists (written at its start); the end (log, numbers, outcome) cannot be
-    // written: none of it is, the robot stops, and the message names the database.
+    // written: none of it is, the robot stops, and the message names the database. A full disk:
+    // the file may not grow by a page, and the end's log (a 6000-character abort reason) needs
+    // new pages.
+    QFETCH(bool, diskFull);
     MissionRig rig(wallConfig());
     rig.engine->start();
     rig.launch();
     {
       std::lock_guard lock(rig.injectMutex);
-      rig.inject = [](store::Database& db) { db.exec("PRAGMA query_only = 1"); };
+      if (diskFull)
+        rig.inject = [](store::Database& db) {
+          db.exec("PRAGMA max_page_count = " + std::to_string(count(db, "PRAGMA page_count")));
+        };
+      else
+        rig.inject = [](store::Database& db) { db.exec("PRAGMA query_only = 1"); };
     }
     std::this_thread::sleep_for(100ms);
-    rig.host->mission()->abort("test over");
+    rig.host->mission()->abort("test over: " + std::string(6000, 'x'));
     QVERIFY(waitFor([&] { return rig.engine->telemetry()->safeStop; }));
     const QString why = QString::fromStdString(rig.engine->telemetry()->stopReason);
-    QVERIFY2(why.contains("mission run not stored"), qPrintable(why));
-    QVERIFY2(why.contains(QString::fromStdString(rig.db.string())), qPrintable(why));
+    QVERIFY2(why.contains(diskFull ? "full" : "readonly"), qPrintable(why.left(300)));
+    QVERIFY2(why.contains("mission run not stored"), qPrintable(why.left(300)));
+    QVERIFY2(why.contains(QString::fromStdString(rig.db.string())), qPrintable(why.left(300)));
     QVERIFY(waitFor([&] { return !moving(*rig.base); }));
     rig.engine->stop();
     auto d = store::Database::open(rig.db, store::OpenMode::MustExist);
@@ -381,6 +395,8 @@ class TestMissionFaultStops : public QObject {
                    "SELECT count(*) FROM mission_runs WHERE ended_at IS NULL AND outcome IS "
                    "NULL AND log = '' AND duration_s IS NULL"),
              1);
+    QCOMPARE(text(d, "PRAGMA integrity_check"), std::string("ok"));
+    qInfo("%s: %s", diskFull ? "disk full" : "read-only", qPrintable(why.left(200)));
   }
 };
 

@@ -440,7 +440,9 @@ void MissionExecutor::checkFaults(const MissionInput& in, MissionCommand& out) {
   // the mission pauses where it was; resuming needs the fault gone and the operator.
   if (!in.safeStop.empty() && s != MissionState::Paused && s != MissionState::EStopped &&
       s != MissionState::Lost && s != MissionState::AwaitingOperator)
-    pauseFor(in, out, "safe stop: " + in.safeStop, EventLevel::Fault);
+    pauseFor(in, out,
+             in.safeStop.rfind("safe stop", 0) == 0 ? in.safeStop : "safe stop: " + in.safeStop,
+             EventLevel::Fault);
 }
 
 MissionCommand MissionExecutor::step(const MissionInput& in) {
