@@ -28,6 +28,7 @@ commands:
       --no-render           kinematics only, no cameras
   mission --world office --demo docking [--seed S] [--json OUT] [--database FILE] [--time-limit S]
           [--from NODE] [--to NODE] [--without B1,B2] [--homing moments|polar] [--no-behaviours]
+          [--trace] [--engage-matches N] [--engage-percent P]
                             teach the docking route by a scripted drive, then run the mission with
                             the executor from the seed's start offset (docs/cli.md, docs/missions.md);
                             exits 3 when the robot does not arrive

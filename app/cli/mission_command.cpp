@@ -11,8 +11,8 @@ namespace visnav::cli {
 int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
   const CliArgs a(args,
                   {"world", "demo", "seed", "json", "database", "time-limit", "from", "to",
-                   "without", "homing"},
-                  {"no-behaviours"});
+                   "without", "homing", "engage-matches", "engage-percent"},
+                  {"no-behaviours", "trace"});
   app::MissionDemoOptions o;
   const auto world = a.value("world").value_or("office");
   // "office" names the default world; anything else is a world file.
@@ -38,7 +38,12 @@ int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>
     else
       throw UsageError("mission: --homing " + *v + ": unknown controller (moments, polar)");
   }
+  if (a.value("engage-matches"))
+    o.engageMatches = static_cast<int>(a.unsignedValue("engage-matches", 15));
+  if (a.value("engage-percent"))
+    o.engageFraction = static_cast<double>(a.unsignedValue("engage-percent", 25)) / 100.0;
   o.navigationBehaviours = !a.flag("no-behaviours");
+  o.traceLayers = a.flag("trace");
   o.interrupted = &interrupted;
   const auto result = app::runMissionDemo(o);
   std::cout << app::missionDemoSummary(result);

@@ -157,7 +157,13 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           ref.name = r.target.name;
           homing->setReferences({ref});
           navigation::HomingLayerSettings ls;
-          ls.engageMatches = corridorEdge(r) ? c->engageMatches : 0;
+          // On every leg (not the final homing) homing waits until its view is matched, so the
+          // layers below drive: a taught view may have too few features to home on (the
+          // docking station's pan-tilt view; the final homing there is controller (a)). On a
+          // corridor edge it also waits for a share of the view: a view down the corridor is
+          // matched by a few far features long before it can be homed on.
+          ls.engageMatches = r.finalHoming ? 0 : c->engageMatches;
+          ls.engageFraction = corridorEdge(r) ? c->engageFraction : 0.0;
           auto perception = c->perception;
           return std::make_shared<navigation::HomingLayer>(
               std::move(homing),

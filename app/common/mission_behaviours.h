@@ -45,6 +45,10 @@ struct MissionBehaviourContext {
   navigation::ReactiveSettings reactive;
   /// Matched features of the target's view at which homing takes over on a corridor edge.
   int engageMatches = 15;
+  /// ... and the share of the view's features that must be matched (HomingLayerSettings). Measured
+  /// on the demo's corridor leg (seed 1): 2-4 % of the 857 features of "corridor z 9" match from
+  /// 7-5 m, 14 % from 2 m; homing that took over at 2 % drove the robot backwards.
+  double engageFraction = 0.25;
   /// Behaviour names not to register (negative controls: a stack without them fails by name).
   std::set<std::string> leaveOut;
 };

@@ -6,13 +6,16 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <sstream>
 
+#include "behaviour_task.h"
 #include "mission_behaviours.h"
 #include "mission_task.h"
+#include "perception_task.h"
 #include "visnav/engine/drive_script.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/simulator_oracle.h"
@@ -329,6 +332,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     auto context = missionBehaviourContext(o.session.world, dbPath, taught.mapId, s.perception);
     context.leaveOut = o.leaveOut;
     context.homingController = o.homingController;
+    if (o.engageMatches) context.engageMatches = *o.engageMatches;
+    if (o.engageFraction) context.engageFraction = *o.engageFraction;
     missionBehaviours(context)(*factory);
   }
   if (o.behaviours) o.behaviours(*factory);
@@ -353,6 +358,11 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   bool limitHit = false;
   std::size_t eventsPrinted = 0;
   std::vector<double> cycleMs;  // engine work per cycle while the mission runs
+  // Which layer holds the motors: seconds per layer (from the 10 Hz decisions) and one row per
+  // second of clock time (the winner, its reason, every layer's reason, the true pose).
+  std::map<std::string, double> layerSeconds;
+  nlohmann::json layerTrace = nlohmann::json::array();
+  double lastDecision = -1.0, nextTrace = 0.0;
   const auto* interrupted = o.interrupted;
   eng.addTask("mission-demo", hardware::Duration(0), [&](const engine::CycleContext& c) {
     if (phase == Phase::Finished) return;
@@ -376,6 +386,40 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       return;
     }
     if (const auto tm = eng.telemetry()) cycleMs.push_back(tm->cycleMs);
+    if (const auto nav = c.products.get<NavigationDecision>(kNavigationProduct);
+        nav && nav->time != lastDecision) {
+      const auto& d = nav->decision;
+      const std::string winner = !d.fault.empty() ? "fault"
+                                 : d.winner >= 0  ? d.layers[std::size_t(d.winner)].name
+                                                  : "none";
+      if (lastDecision >= 0.0) layerSeconds[winner] += nav->time - lastDecision;
+      lastDecision = nav->time;
+      if (t - launchedAt >= nextTrace) {
+        nextTrace = std::floor(t - launchedAt) + 1.0;
+        const auto gt = oracle.groundTruth().pose;  // the trace only; no layer sees it
+        // How much of the target's view the pan-tilt features match (homing's engagement).
+        int matches = 0, referenceFeatures = 0;
+        if (const auto pf = c.products.get<vision::PerceptionFrame>(kPerceptionProduct);
+            pf && pf->features) {
+          matches = int(pf->features->matches.size());
+          if (pf->features->reference) referenceFeatures = int(pf->features->reference->size());
+        }
+        nlohmann::json layers = nlohmann::json::object();
+        for (const auto& l : d.layers) layers[l.name] = (l.active ? "* " : "") + l.reason;
+        layerTrace.push_back({{"t", std::round((t - launchedAt) * 10.0) / 10.0},
+                              {"winner", winner},
+                              {"why", d.describe()},
+                              {"true_pose", poseJson(gt)},
+                              {"matches", matches},
+                              {"reference_features", referenceFeatures},
+                              {"layers", layers}});
+        if (o.traceLayers)
+          std::cerr << "layers: t " << std::fixed << std::setprecision(1) << t - launchedAt
+                    << " s  (x " << std::setprecision(2) << gt.x << ", z " << gt.z << ", "
+                    << std::setprecision(0) << gt.theta / kDeg << " deg, " << matches << "/"
+                    << referenceFeatures << " matched)  " << d.describe() << "\n";
+      }
+    }
     if (interrupted && interrupted->load()) missionTask->abort("interrupted (SIGINT)");
     if (!limitHit && t - launchedAt > o.missionTimeLimit) {
       limitHit = true;
@@ -445,6 +489,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   out["goal_taught_pose"] = poseJson(g);
   out["final_pose"] = poseJson(final.pose);
   out["behaviours_available"] = factory->names();
+  out["layer_seconds"] = layerSeconds;
+  out["layer_trace"] = layerTrace;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : status->events) events.push_back(e.line());
   out["events"] = events;
@@ -476,6 +522,13 @@ std::string missionDemoSummary(const nlohmann::json& r) {
   std::string avail;
   for (const auto& b : r["behaviours_available"])
     avail += (avail.empty() ? "" : ", ") + b.get<std::string>();
+  if (r.contains("layer_seconds") && !r["layer_seconds"].empty()) {
+    s << "  motors held by  ";
+    s.precision(1);
+    for (const auto& [layer, secs] : r["layer_seconds"].items())
+      s << " " << layer << " " << secs.get<double>() << " s;";
+    s << "\n";
+  }
   s << "  behaviours       " << (avail.empty() ? "none in this build" : avail) << "\n";
   return s.str();
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,11 +36,17 @@ struct MissionDemoOptions {
   bool navigationBehaviours = true;
   std::set<std::string> leaveOut;  ///< behaviour names not registered (negative controls)
   navigation::HomingController homingController = navigation::HomingController::Moments;
+  /// Matched features at which homing takes over on a corridor edge (MissionBehaviourContext);
+  /// none = its default.
+  std::optional<int> engageMatches;
+  std::optional<double> engageFraction;  ///< the same for the matched share (0 = off)
   /// Registered after the navigation behaviours (replaces makers of the same name); may be empty.
   BehaviourRegistration behaviours;
   /// Node names of the route to start from / go to (empty = its first / last node): e.g.
   /// from "corridor z 2" to "corridor z 16" runs the corridor legs only.
   std::string from, to;
+  /// Print the per-second layer trace (the result's "layer_trace") to stderr while it runs.
+  bool traceLayers = false;
   const std::atomic<bool>* interrupted = nullptr;
 };
 

@@ -115,6 +115,39 @@ class TestMissionBehaviours : public QObject {
     QVERIFY(always.step(in).active);
   }
 
+  void homingLayerWaitsForAShareOfTheView() {
+    // A view down a corridor: 30 of its 857 features match from 7 m (measured, docs/missions.md);
+    // that is no view to home on yet. The share rule keeps the layer passive until a quarter of
+    // the view is matched, and holds it down to an eighth once engaged.
+    auto view = featureSet(857);
+    navigation::VisualHomingSettings hs;
+    auto homing = std::make_shared<navigation::VisualHoming>(
+        navigation::makeHomingControl(navigation::HomingController::Moments), hs);
+    homing->setReferences({{view, 0.0, 0.0, nullptr, "corridor z 9"}});
+    navigation::HomingLayerSettings ls;
+    ls.engageMatches = 15;
+    ls.engageFraction = 0.25;
+    navigation::HomingLayer layer(
+        homing, [](std::shared_ptr<const vision::FeatureSet>) {}, ls);
+    navigation::BehaviourInput in;
+    in.perception = frameAgainst(view, 30);
+    auto out = layer.step(in);
+    QVERIFY2(!out.active, out.reason.c_str());
+    QVERIFY2(out.reason.find("30 matches of 857 (4 % < 25 %)") != std::string::npos,
+             out.reason.c_str());
+    in.perception = frameAgainst(view, 220);  // 26 %
+    QVERIFY(layer.step(in).active);
+    in.perception = frameAgainst(view, 120);  // 14 %: above half of 25 %
+    QVERIFY(layer.step(in).active);
+    in.perception = frameAgainst(view, 100);  // 12 %
+    QVERIFY(!layer.step(in).active);
+    // Negative control: the count alone (as before) engages on the 30 far matches.
+    navigation::HomingLayer countOnly(homing, [](std::shared_ptr<const vision::FeatureSet>) {},
+                                      {15});
+    in.perception = frameAgainst(view, 30);
+    QVERIFY(countOnly.step(in).active);
+  }
+
   void factoryOrderComesFromTheLayerStacks() {
     store::MapGraph g;
     g.map.id = 1;

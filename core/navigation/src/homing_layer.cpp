@@ -1,5 +1,7 @@
 #include "visnav/navigation/homing_layer.h"
 
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "visnav/vision/perception_pipeline.h"
@@ -35,13 +37,25 @@ BehaviourOutput HomingLayer::step(const BehaviourInput& in) {
     if (ref && in.perception && in.perception->features &&
         in.perception->features->reference.get() == ref->view.get())
       matches = int(in.perception->features->matches.size());
+    const double scale = engaged_ ? 0.5 : 1.0;  // hysteresis
     const int needed = engaged_ ? (s_.engageMatches + 1) / 2 : s_.engageMatches;
-    engaged_ = matches >= needed;
+    const std::size_t total = ref && ref->view ? ref->view->size() : 0;
+    const double share = total > 0 ? double(matches) / double(total) : 0.0;
+    const bool enoughShare = s_.engageFraction <= 0.0 || share >= scale * s_.engageFraction;
+    engaged_ = matches >= needed && enoughShare;
     if (!engaged_) {
       BehaviourOutput out;
       out.reason = "visual homing waits for " +
                    (ref && !ref->name.empty() ? ref->name : "its view") + ": " +
-                   std::to_string(matches) + " matches < " + std::to_string(needed);
+                   std::to_string(matches) + " matches";
+      if (matches < needed) {
+        out.reason += " < " + std::to_string(needed);
+      } else {
+        std::ostringstream why;
+        why << " of " << total << " (" << std::fixed << std::setprecision(0) << 100.0 * share
+            << " % < " << 100.0 * scale * s_.engageFraction << " %)";
+        out.reason += why.str();
+      }
       return out;
     }
   }

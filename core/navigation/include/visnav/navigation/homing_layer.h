@@ -27,6 +27,11 @@ struct HomingLayerSettings {
   /// (as VisualHoming). Once engaged, homing keeps the motors until the matches fall below
   /// half of it (hysteresis).
   int engageMatches = 0;
+  /// ... and while fewer than this share of the reference view's features are matched (the
+  /// "enough of its features visible" of sec. 4.4.4, as ReferenceSwitchSettings::minFraction);
+  /// half of it once engaged. Only with engageMatches > 0. A view down a corridor is matched
+  /// by a few dozen far features long before the homing controller can use it (docs/missions.md).
+  double engageFraction = 0.0;
 };
 
 class HomingLayer final : public Behaviour {
