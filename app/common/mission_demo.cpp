@@ -25,8 +25,9 @@ namespace visnav::app {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kSpeed = 0.4;      // m/s while teaching
-constexpr double kTurnRate = 30.0;  // deg/s
+constexpr double kSpeed = 0.4;           // m/s while teaching
+constexpr double kTurnRate = 30.0;       // deg/s
+constexpr double kDoorClearance = 0.05;  // m: lateral start offset in a doorway, at most
 
 engine::DriveSegment forward(double metres) {
   return {std::abs(metres) / kSpeed, {metres >= 0 ? kSpeed : -kSpeed, 0.0}, 0.0, 0.0};
@@ -36,6 +37,12 @@ engine::DriveSegment turn(double degrees) {
           {0.0, (degrees >= 0 ? kTurnRate : -kTurnRate) * kDeg},
           0.0,
           0.0};
+}
+
+/// Tilts the pan-tilt head down by `radians` on the spot.
+engine::DriveSegment tiltDown(double radians) {
+  constexpr double kTiltRate = 0.3;  // rad/s
+  return {radians / kTiltRate, {0.0, 0.0}, 0.0, -kTiltRate};
 }
 
 /// One stretch of the teach drive, then (optionally) a waypoint capture.
@@ -66,8 +73,14 @@ std::vector<TeachLeg> dockingRoute() {
       {{forward(7.0), turn(90.0)},
        teach::CaptureRequest{NodeType::Corridor, "corridor z 16", {}},
        {forward(16.0), turn(90.0)}},
-      {{forward(1.2)}, teach::CaptureRequest{NodeType::Door, "door 4", {}}},
-      {{forward(3.1)}, teach::CaptureRequest{NodeType::Room, "docking station", {}}},
+      {{forward(1.2)},
+       teach::CaptureRequest{NodeType::Door, "door 4", {}},
+       {forward(16.0), turn(90.0), forward(1.2)}},
+      // The docking pose: about 0.95 m in front of the station's face (x 4.85; the drive
+      // overshoots by ~0.2 m), the head tilted down to the markers (0.15-0.45 m above the
+      // floor), so that the taught pan-tilt view shows the template for controller (a).
+      {{forward(2.5), tiltDown(0.48)},
+       teach::CaptureRequest{NodeType::Room, "docking station", {}}},
   };
 }
 
@@ -113,6 +126,8 @@ class ScriptedDrive {
       engine::DriveScript s{leg.drive};
       if (auto seg = s.at(t - *legStart_)) {
         eng_.post(engine::TeleopTwist{seg->twist});
+        if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
+          eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
         return false;
       }
       if (t - *legStart_ < s.duration() + 0.6) return false;  // the dead-man stops the base
@@ -290,7 +305,17 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   // heading.
   std::mt19937_64 rng(o.session.seed);
   std::uniform_real_distribution<double> lateral(-0.5, 0.5), heading(-15.0, 15.0);
-  const double dLat = lateral(rng), dHead = heading(rng);
+  double dLat = lateral(rng), dHead = heading(rng);
+  // A start in a doorway (0.9 m wide, robot radius 0.25 m) cannot be 0.5 m off its centre or
+  // 15 deg off its heading: the sidestep pushes the robot into a post, and the first metre
+  // forward into the open door's leaf, and the simulator pins it there. There both offsets
+  // are scaled to the door's clearance (+-0.05 m, +-1.5 deg).
+  const bool doorStart = routeFrom > 0 && route[routeFrom].capture &&
+                         route[routeFrom].capture->nodeType == store::NodeType::Door;
+  if (doorStart) {
+    dLat *= kDoorClearance / 0.5;
+    dHead *= kDoorClearance / 0.5;
+  }
   std::vector<TeachLeg> approach;
   if (routeFrom == 0) {  // room 0 faces -x: the lateral offset is along z
     approach.push_back(

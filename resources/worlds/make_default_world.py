@@ -130,6 +130,10 @@ POSTERS = [
     room_poster(1, 1.2, 1.0, 1.8, "poster_coffee.jpg"),
     room_poster(6, 2.0, 1.0, 2.0, "map_bluemarble.jpg"),
     room_poster(9, 0.8, 1.0, 1.8, "poster_camera.jpg"),
+    # Above the docking station (bottom 1.15 m: out of the pan-tilt view at the docking pose):
+    # the approach through door 4 looks at this wall; bare, it is a textureless field that
+    # turns the robot around in the doorway.
+    room_poster(4, 1.2, 1.15, 1.95, "poster_astronaut.jpg"),
 ]
 
 
