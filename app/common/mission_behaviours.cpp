@@ -75,13 +75,6 @@ const std::optional<std::array<navigation::PlanePoint, 4>>& dockingReference(
   return slot;
 }
 
-bool corridorEdge(const mission::BehaviourRequest& r) {
-  if (!r.leg) return false;
-  for (const auto& b : r.leg->behaviours)
-    if (b == "corridor_following" || b == "corridor_centering") return true;
-  return false;
-}
-
 }  // namespace
 
 MissionBehaviourContext missionBehaviourContext(const std::filesystem::path& world,
@@ -157,13 +150,13 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           ref.name = r.target.name;
           homing->setReferences({ref});
           navigation::HomingLayerSettings ls;
-          // On every leg (not the final homing) homing waits until its view is matched, so the
-          // layers below drive: a taught view may have too few features to home on (the
-          // docking station's pan-tilt view; the final homing there is controller (a)). On a
-          // corridor edge it also waits for a share of the view: a view down the corridor is
-          // matched by a few far features long before it can be homed on.
+          // On every leg (not the final homing) homing waits until its view is matched: 15
+          // matches AND a quarter of the view's features, so the layers below drive until the
+          // view can be homed on. A view down the corridor is matched by a few far features
+          // from anywhere in it, and the docking station's view by a few dozen from the doorway;
+          // homing (b) on those drove the robot backwards / wandered (docs/missions.md).
           ls.engageMatches = r.finalHoming ? 0 : c->engageMatches;
-          ls.engageFraction = corridorEdge(r) ? c->engageFraction : 0.0;
+          ls.engageFraction = c->engageFraction;
           auto perception = c->perception;
           return std::make_shared<navigation::HomingLayer>(
               std::move(homing),

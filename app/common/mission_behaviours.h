@@ -43,7 +43,8 @@ struct MissionBehaviourContext {
   std::optional<navigation::DockingTemplate> dockingTemplate;
   navigation::HomingController homingController = navigation::HomingController::Moments;
   navigation::ReactiveSettings reactive;
-  /// Matched features of the target's view at which homing takes over on a corridor edge.
+  /// Matched features of the target's view at which homing takes over on a leg (not the final
+  /// homing).
   int engageMatches = 15;
   /// ... and the share of the view's features that must be matched (HomingLayerSettings). Measured
   /// on the demo's corridor leg (seed 1): 2-4 % of the 857 features of "corridor z 9" match from

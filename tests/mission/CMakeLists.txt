@@ -16,18 +16,19 @@ endif()
 # perception and its engagement, the factory's layer order and per-stack reactive memory.
 visnav_qtest(test_mission_behaviours SOURCES test_mission_behaviours.cpp
   LIBS visnav::mission visnav::navigation LABELS mission navigation TIMEOUT 30)
-# A rendered corridor mission with the real behaviours (sim-osg, lock-step, seed 1) and its
-# negative control (no homing layer: fails by name). Two rendered cameras, SIFT on the pan-tilt
-# and the omni image: slow on a loaded 2-core machine (a 7 m leg took > 5 min of wall time at
-# load 14), hence the long timeouts; label "render" to leave it out (ctest -LE render).
+# A rendered mission with the real behaviours (sim-osg, lock-step, seed 1): the docking demo's
+# last leg, door 4 -> docking station, with controller (a) at the station, and its negative
+# control (homing always active: holds in the doorway). Two rendered cameras and SIFT: measured
+# wall time in docs/missions.md; label "render" to leave it out (ctest -LE render).
 if(TARGET visnav_osg_render)
   visnav_qtest(test_mission_render SOURCES test_mission_render.cpp LIBS visnav_appcommon
-    LABELS mission navigation render TIMEOUT 1200)
+    LABELS mission navigation render TIMEOUT 900)
   set_property(TEST test_mission_render APPEND PROPERTY ENVIRONMENT
-    "QTEST_FUNCTION_TIMEOUT=1100000")
+    "QTEST_FUNCTION_TIMEOUT=850000")
   add_dependencies(test_mission_render visnav-plugin-sim-osg)
-  # Disabled until the corridor leg arrives: measured at ba6d5e2 (seed 1) the leg timed out
-  # after 60 s with the robot ~2 m short of its start, z -0.09 instead of 9.2 (docs/missions.md).
-  # Run the executable directly to see it.
+  # Still disabled: measured at 6451ee9 (seed 1, load 7-9) the leg did not arrive: homing (b)
+  # took the motors in the doorway on the station's view and wandered 1.2 m in 60 s (its heading
+  # estimates swing +-50 deg between frames), the edge timed out (docs/missions.md). The negative
+  # control holds as asserted. Run the executable directly to see it.
   set_property(TEST test_mission_render PROPERTY DISABLED TRUE)
 endif()

@@ -1,14 +1,20 @@
-// A rendered mission with the real behaviours (issue 7 "Missions"): the corridor part of the
-// docking demo route, "corridor z 2" -> "corridor z 9", taught by the scripted drive and run
-// with the registration of app/common/mission_behaviours.h in the default world (sim-osg,
-// lock-step, seed 1): corridor centering drives, visual homing on the target's taught view
-// takes over once it is matched. Asserts arrival, the final lateral and heading errors against
-// ground truth (SimulatorOracle, through runMissionDemo) and no collision. Negative control:
-// the same mission without the homing layer fails, naming it.
+// A rendered mission with the real behaviours (issue 7 "Missions"): the last leg of the docking
+// demo route, "door 4" -> "docking station", taught by the scripted drive and run with the
+// registration of app/common/mission_behaviours.h in the default world (sim-osg, lock-step,
+// seed 1): constant velocity drives into the docking room below the homing layer (the station's
+// taught pan-tilt view has too few features to home on), localization recognises the goal, and
+// the final homing docks with controller (a) on the station's four markers. Asserts arrival, the
+// final lateral and heading errors against ground truth (SimulatorOracle, through
+// runMissionDemo: the issue's 2 cm and 2 deg), no collision, and the run stored with its
+// numbers. Negative control: with the homing layer always active on the leg (the wiring before
+// HomingLayerSettings::engageMatches applied to every leg) homing holds the robot still in the
+// doorway on a view it cannot match and the mission does not arrive.
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
 #include "mission_demo.h"
+#include "visnav/store/database.h"
+#include "visnav/store/mission_repository.h"
 
 using namespace visnav;
 
@@ -21,35 +27,53 @@ class TestMissionRender : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    options_.from = "corridor z 2";
-    options_.to = "corridor z 9";
-    options_.missionTimeLimit = 120.0;
+    options_.from = "door 4";
+    options_.to = "docking station";
+    options_.missionTimeLimit = 150.0;
     options_.session.seed = 1;
     taught_ = app::teachMissionDemo(options_, dir_.filePath("mission.db").toStdString());
-    QCOMPARE(taught_.names, (std::vector<std::string>{"corridor z 2", "corridor z 9"}));
+    QCOMPARE(taught_.names, (std::vector<std::string>{"door 4", "docking station"}));
   }
 
-  void corridorMissionArrives() {
+  void dockingLegArrives() {
     const auto r = app::runMissionDemo(options_, taught_);
     qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(r));
     QCOMPARE(r.at("outcome").get<std::string>(), std::string("arrived"));
     QCOMPARE(r.at("edges_done").get<int>(), 1);
     const double lateral = r.at("final_lateral_error_m").get<double>();
     const double heading = r.at("final_heading_error_deg").get<double>();
-    QVERIFY2(lateral <= 0.25, std::to_string(lateral).c_str());
-    QVERIFY2(heading <= 10.0, std::to_string(heading).c_str());
+    QVERIFY2(lateral <= 0.02, std::to_string(lateral).c_str());
+    QVERIFY2(heading <= 2.0, std::to_string(heading).c_str());
     QCOMPARE(r.at("collisions").get<std::uint64_t>(), std::uint64_t(0));
-    // It drove the 7 m leg (odometry), not a short cut.
-    QVERIFY2(r.at("distance_true_m").get<double>() > 5.0, r.dump().c_str());
+    // It drove into the room (about 3 m), not a short cut, and the final homing docked.
+    QVERIFY2(r.at("distance_true_m").get<double>() > 2.0, r.dump().c_str());
+    QVERIFY2(r.at("layer_seconds").contains("docking"), r.at("layer_seconds").dump().c_str());
+    // The run is stored with its outcome and numbers.
+    QVERIFY(r.at("stored").get<bool>());
+    auto db = store::Database::open(taught_.database, store::OpenMode::MustExist);
+    store::MissionRepository missions(db);
+    std::optional<store::MissionRunRecord> run;
+    for (const auto& m : missions.missions(taught_.mapId))
+      for (const auto& x : missions.runs(m.id))
+        if (x.id == r.at("run_id").get<std::int64_t>()) run = x;
+    QVERIFY(run.has_value());
+    QVERIFY(run->outcome == store::MissionOutcome::Succeeded);
+    QVERIFY(run->numbers.finalLateralErrorMetres.has_value());
+    QCOMPARE(*run->numbers.finalLateralErrorMetres, lateral);
+    QCOMPARE(run->numbers.collisions.value_or(-1), std::int64_t(0));
+    QVERIFY(run->numbers.distanceMetres.value_or(0.0) > 2.0);
   }
 
-  void withoutHomingTheMissionFailsByName() {
+  void homingAlwaysActiveHoldsInTheDoorway() {
     auto o = options_;
-    o.leaveOut = {"homing"};
+    o.engageMatches = 0;        // homing claims the motors from the first step
+    o.missionTimeLimit = 20.0;  // 20 s of holding still is enough to tell
     const auto r = app::runMissionDemo(o, taught_);
-    QCOMPARE(r.at("outcome").get<std::string>(), std::string("failed"));
-    QCOMPARE(r.at("edges_done").get<int>(), 0);
-    QVERIFY2(r.dump().find("not in this build: homing") != std::string::npos, r.dump().c_str());
+    qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(r));
+    QVERIFY(r.at("outcome").get<std::string>() != "arrived");
+    QVERIFY2(r.at("distance_true_m").get<double>() < 0.1, r.dump().c_str());
+    QVERIFY2(r.at("layer_seconds").value("visual homing", 0.0) > 15.0,
+             r.at("layer_seconds").dump().c_str());
   }
 };
 
