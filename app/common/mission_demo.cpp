@@ -507,7 +507,9 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
                                                    : nlohmann::json(nullptr);
   out["start_offset"] = {{"lateral_m", dLat}, {"heading_deg", dHead}};
   out["edges"] = status->legs;
-  out["edges_done"] = std::max(0, status->leg);
+  // status->leg is the index of the current leg; an arrived mission has traversed all of them.
+  out["edges_done"] =
+      status->state == mission::MissionState::Done ? status->legs : std::max(0, status->leg);
   out["taught_nodes"] = taught.nodes.size();
   out["from"] = taught.names[fromIndex];
   out["to"] = taught.names[goalIndex];

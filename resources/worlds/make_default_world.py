@@ -15,7 +15,7 @@ Layout (floor coordinates [x, z] in metres, y up; the robot starts at the origin
   poster on either side (the turn-around and time-to-contact tests need such stretches);
 - a pillar at x = 0.75, z = 20 (surface 0.55 m from the centre line, which stays free for a
   robot of radius 0.25 with 0.3 m to spare everywhere between z = 0 and z = 35);
-- a docking station with four markers in the left room at z = 14..18.
+- a docking station with four markers in the left room at z = 14..18, a poster above it.
 """
 
 import json
