@@ -18,17 +18,12 @@ visnav_qtest(test_mission_behaviours SOURCES test_mission_behaviours.cpp
   LIBS visnav::mission visnav::navigation LABELS mission navigation TIMEOUT 30)
 # A rendered mission with the real behaviours (sim-osg, lock-step, seed 1): the docking demo's
 # last leg, door 4 -> docking station, with controller (a) at the station, and its negative
-# control (homing always active: holds in the doorway). Two rendered cameras and SIFT: measured
-# wall time in docs/missions.md; label "render" to leave it out (ctest -LE render).
+# control (homing always active: holds in the doorway). Two rendered cameras and SIFT: 178-265 s
+# of wall time at load 7-9 (docs/missions.md); label "render" to leave it out (ctest -LE render).
 if(TARGET visnav_osg_render)
   visnav_qtest(test_mission_render SOURCES test_mission_render.cpp LIBS visnav_appcommon
-    LABELS mission navigation render TIMEOUT 900)
+    LABELS mission navigation render TIMEOUT 600)
   set_property(TEST test_mission_render APPEND PROPERTY ENVIRONMENT
-    "QTEST_FUNCTION_TIMEOUT=850000")
+    "QTEST_FUNCTION_TIMEOUT=550000")
   add_dependencies(test_mission_render visnav-plugin-sim-osg)
-  # Still disabled: measured at 6451ee9 (seed 1, load 7-9) the leg did not arrive: homing (b)
-  # took the motors in the doorway on the station's view and wandered 1.2 m in 60 s (its heading
-  # estimates swing +-50 deg between frames), the edge timed out (docs/missions.md). The negative
-  # control holds as asserted. Run the executable directly to see it.
-  set_property(TEST test_mission_render PROPERTY DISABLED TRUE)
 endif()
