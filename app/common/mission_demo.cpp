@@ -6,13 +6,16 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <sstream>
 
+#include "behaviour_task.h"
 #include "mission_behaviours.h"
 #include "mission_task.h"
+#include "perception_task.h"
 #include "visnav/engine/drive_script.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/simulator_oracle.h"
@@ -22,8 +25,9 @@ namespace visnav::app {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kSpeed = 0.4;      // m/s while teaching
-constexpr double kTurnRate = 30.0;  // deg/s
+constexpr double kSpeed = 0.4;           // m/s while teaching
+constexpr double kTurnRate = 30.0;       // deg/s
+constexpr double kDoorClearance = 0.05;  // m: lateral start offset in a doorway, at most
 
 engine::DriveSegment forward(double metres) {
   return {std::abs(metres) / kSpeed, {metres >= 0 ? kSpeed : -kSpeed, 0.0}, 0.0, 0.0};
@@ -33,6 +37,12 @@ engine::DriveSegment turn(double degrees) {
           {0.0, (degrees >= 0 ? kTurnRate : -kTurnRate) * kDeg},
           0.0,
           0.0};
+}
+
+/// Tilts the pan-tilt head down by `radians` on the spot.
+engine::DriveSegment tiltDown(double radians) {
+  constexpr double kTiltRate = 0.3;  // rad/s
+  return {radians / kTiltRate, {0.0, 0.0}, 0.0, -kTiltRate};
 }
 
 /// One stretch of the teach drive, then (optionally) a waypoint capture.
@@ -63,8 +73,14 @@ std::vector<TeachLeg> dockingRoute() {
       {{forward(7.0), turn(90.0)},
        teach::CaptureRequest{NodeType::Corridor, "corridor z 16", {}},
        {forward(16.0), turn(90.0)}},
-      {{forward(1.2)}, teach::CaptureRequest{NodeType::Door, "door 4", {}}},
-      {{forward(3.1)}, teach::CaptureRequest{NodeType::Room, "docking station", {}}},
+      {{forward(1.2)},
+       teach::CaptureRequest{NodeType::Door, "door 4", {}},
+       {forward(16.0), turn(90.0), forward(1.2)}},
+      // The docking pose: about 0.95 m in front of the station's face (x 4.85; the drive
+      // overshoots by ~0.2 m), the head tilted down to the markers (0.15-0.45 m above the
+      // floor), so that the taught pan-tilt view shows the template for controller (a).
+      {{forward(2.5), tiltDown(0.48)},
+       teach::CaptureRequest{NodeType::Room, "docking station", {}}},
   };
 }
 
@@ -110,6 +126,8 @@ class ScriptedDrive {
       engine::DriveScript s{leg.drive};
       if (auto seg = s.at(t - *legStart_)) {
         eng_.post(engine::TeleopTwist{seg->twist});
+        if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
+          eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
         return false;
       }
       if (t - *legStart_ < s.duration() + 0.6) return false;  // the dead-man stops the base
@@ -287,7 +305,17 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   // heading.
   std::mt19937_64 rng(o.session.seed);
   std::uniform_real_distribution<double> lateral(-0.5, 0.5), heading(-15.0, 15.0);
-  const double dLat = lateral(rng), dHead = heading(rng);
+  double dLat = lateral(rng), dHead = heading(rng);
+  // A start in a doorway (0.9 m wide, robot radius 0.25 m) cannot be 0.5 m off its centre or
+  // 15 deg off its heading: the sidestep pushes the robot into a post, and the first metre
+  // forward into the open door's leaf, and the simulator pins it there. There both offsets
+  // are scaled to the door's clearance (+-0.05 m, +-1.5 deg).
+  const bool doorStart = routeFrom > 0 && route[routeFrom].capture &&
+                         route[routeFrom].capture->nodeType == store::NodeType::Door;
+  if (doorStart) {
+    dLat *= kDoorClearance / 0.5;
+    dHead *= kDoorClearance / 0.5;
+  }
   std::vector<TeachLeg> approach;
   if (routeFrom == 0) {  // room 0 faces -x: the lateral offset is along z
     approach.push_back(
@@ -329,6 +357,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     auto context = missionBehaviourContext(o.session.world, dbPath, taught.mapId, s.perception);
     context.leaveOut = o.leaveOut;
     context.homingController = o.homingController;
+    if (o.engageMatches) context.engageMatches = *o.engageMatches;
+    if (o.engageFraction) context.engageFraction = *o.engageFraction;
     missionBehaviours(context)(*factory);
   }
   if (o.behaviours) o.behaviours(*factory);
@@ -353,6 +383,11 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   bool limitHit = false;
   std::size_t eventsPrinted = 0;
   std::vector<double> cycleMs;  // engine work per cycle while the mission runs
+  // Which layer holds the motors: seconds per layer (from the 10 Hz decisions) and one row per
+  // second of clock time (the winner, its reason, every layer's reason, the true pose).
+  std::map<std::string, double> layerSeconds;
+  nlohmann::json layerTrace = nlohmann::json::array();
+  double lastDecision = -1.0, nextTrace = 0.0;
   const auto* interrupted = o.interrupted;
   eng.addTask("mission-demo", hardware::Duration(0), [&](const engine::CycleContext& c) {
     if (phase == Phase::Finished) return;
@@ -376,6 +411,40 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       return;
     }
     if (const auto tm = eng.telemetry()) cycleMs.push_back(tm->cycleMs);
+    if (const auto nav = c.products.get<NavigationDecision>(kNavigationProduct);
+        nav && nav->time != lastDecision) {
+      const auto& d = nav->decision;
+      const std::string winner = !d.fault.empty() ? "fault"
+                                 : d.winner >= 0  ? d.layers[std::size_t(d.winner)].name
+                                                  : "none";
+      if (lastDecision >= 0.0) layerSeconds[winner] += nav->time - lastDecision;
+      lastDecision = nav->time;
+      if (t - launchedAt >= nextTrace) {
+        nextTrace = std::floor(t - launchedAt) + 1.0;
+        const auto gt = oracle.groundTruth().pose;  // the trace only; no layer sees it
+        // How much of the target's view the pan-tilt features match (homing's engagement).
+        int matches = 0, referenceFeatures = 0;
+        if (const auto pf = c.products.get<vision::PerceptionFrame>(kPerceptionProduct);
+            pf && pf->features) {
+          matches = int(pf->features->matches.size());
+          if (pf->features->reference) referenceFeatures = int(pf->features->reference->size());
+        }
+        nlohmann::json layers = nlohmann::json::object();
+        for (const auto& l : d.layers) layers[l.name] = (l.active ? "* " : "") + l.reason;
+        layerTrace.push_back({{"t", std::round((t - launchedAt) * 10.0) / 10.0},
+                              {"winner", winner},
+                              {"why", d.describe()},
+                              {"true_pose", poseJson(gt)},
+                              {"matches", matches},
+                              {"reference_features", referenceFeatures},
+                              {"layers", layers}});
+        if (o.traceLayers)
+          std::cerr << "layers: t " << std::fixed << std::setprecision(1) << t - launchedAt
+                    << " s  (x " << std::setprecision(2) << gt.x << ", z " << gt.z << ", "
+                    << std::setprecision(0) << gt.theta / kDeg << " deg, " << matches << "/"
+                    << referenceFeatures << " matched)  " << d.describe() << "\n";
+      }
+    }
     if (interrupted && interrupted->load()) missionTask->abort("interrupted (SIGINT)");
     if (!limitHit && t - launchedAt > o.missionTimeLimit) {
       limitHit = true;
@@ -438,13 +507,17 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
                                                    : nlohmann::json(nullptr);
   out["start_offset"] = {{"lateral_m", dLat}, {"heading_deg", dHead}};
   out["edges"] = status->legs;
-  out["edges_done"] = std::max(0, status->leg);
+  // status->leg is the index of the current leg; an arrived mission has traversed all of them.
+  out["edges_done"] =
+      status->state == mission::MissionState::Done ? status->legs : std::max(0, status->leg);
   out["taught_nodes"] = taught.nodes.size();
   out["from"] = taught.names[fromIndex];
   out["to"] = taught.names[goalIndex];
   out["goal_taught_pose"] = poseJson(g);
   out["final_pose"] = poseJson(final.pose);
   out["behaviours_available"] = factory->names();
+  out["layer_seconds"] = layerSeconds;
+  out["layer_trace"] = layerTrace;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : status->events) events.push_back(e.line());
   out["events"] = events;
@@ -476,6 +549,13 @@ std::string missionDemoSummary(const nlohmann::json& r) {
   std::string avail;
   for (const auto& b : r["behaviours_available"])
     avail += (avail.empty() ? "" : ", ") + b.get<std::string>();
+  if (r.contains("layer_seconds") && !r["layer_seconds"].empty()) {
+    s << "  motors held by  ";
+    s.precision(1);
+    for (const auto& [layer, secs] : r["layer_seconds"].items())
+      s << " " << layer << " " << secs.get<double>() << " s;";
+    s << "\n";
+  }
   s << "  behaviours       " << (avail.empty() ? "none in this build" : avail) << "\n";
   return s.str();
 }

@@ -15,7 +15,7 @@ Layout (floor coordinates [x, z] in metres, y up; the robot starts at the origin
   poster on either side (the turn-around and time-to-contact tests need such stretches);
 - a pillar at x = 0.75, z = 20 (surface 0.55 m from the centre line, which stays free for a
   robot of radius 0.25 with 0.3 m to spare everywhere between z = 0 and z = 35);
-- a docking station with four markers in the left room at z = 14..18.
+- a docking station with four markers in the left room at z = 14..18, a poster above it.
 """
 
 import json
@@ -130,6 +130,10 @@ POSTERS = [
     room_poster(1, 1.2, 1.0, 1.8, "poster_coffee.jpg"),
     room_poster(6, 2.0, 1.0, 2.0, "map_bluemarble.jpg"),
     room_poster(9, 0.8, 1.0, 1.8, "poster_camera.jpg"),
+    # Above the docking station (bottom 1.15 m: out of the pan-tilt view at the docking pose):
+    # the approach through door 4 looks at this wall; bare, it is a textureless field that
+    # turns the robot around in the doorway.
+    room_poster(4, 1.2, 1.15, 1.95, "poster_astronaut.jpg"),
 ]
 
 
