@@ -46,7 +46,7 @@ int benchCommand(const std::vector<std::string>& args) {
        "replay-step", "budget",     "threads",       "kinds",          "iterations",   "scenario",
        "seeds",       "pool",       "min-evaluated", "surrogate",      "sigma",        "model",
        "depth",       "injections", "only",          "roundtrips",     "base-views",   "shortlist",
-       "kd-checks"},
+       "world",       "kd-checks"},
       {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
@@ -69,7 +69,7 @@ int benchCommand(const std::vector<std::string>& args) {
     o.kills = static_cast<int>(a.unsignedValue("kills", 20));
     const auto maxNodes = a.unsignedValue("max-nodes", 10000);
     std::erase_if(o.nodeCounts, [&](int n) { return static_cast<std::uint64_t>(n) > maxNodes; });
-    o.worldFile = app::defaultWorldFile();
+    o.worldFile = a.value("world").value_or(app::defaultWorldFile().string());
     o.cacheDir = a.value("cache").value_or("");
     o.recallQueries = static_cast<int>(a.unsignedValue("recall-queries", 200));
     o.recallNodes = static_cast<int>(a.unsignedValue("recall-nodes", 0));
