@@ -22,7 +22,8 @@ add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_be
             navigation_bench_homing.cpp
             navigation_bench_docking_final.cpp navigation_bench_docking_mission.cpp
             reactive_scenario.cpp reactive_scenes.cpp navigation_bench_obstacles.cpp
-            navigation_bench_doors.cpp door_dataset.cpp door_dataset_failures.cpp faults_bench.cpp
+            navigation_bench_doors.cpp door_layouts.cpp door_visibility.cpp door_matching.cpp
+            door_set.cpp door_dump.cpp door_dataset_failures.cpp faults_bench.cpp
             hardware_bench.cpp recorded_corridor.cpp)
 target_sources(visnav_bench PRIVATE ${_visnav_commit_source})
 add_dependencies(visnav_bench visnav_git_commit)
