@@ -5,6 +5,7 @@
 // doors; the same wall with a real door frame (also with a leaf coloured like the wall) is.
 
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -12,11 +13,16 @@
 #include "door_dataset.h"
 #include "osg_render_service.h"
 #include "visnav/navigation/door_detector.h"
+#include "visnav/sim/world_loader.h"
 
 using namespace visnav;
 using namespace visnav::bench;
 
 namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Bounds of the 100-image subset (renderedSetMeetsThresholds).
+constexpr double kMaxFp = 0.06, kMaxFn = 0.06;
 
 std::filesystem::path resources() {
   return std::filesystem::path(VISNAV_SOURCE_DIR) / "resources";
@@ -76,10 +82,10 @@ struct Seen {
   std::vector<navigation::DoorDetection> panTilt, omni;
 };
 
-/// Renders the scene from the origin (heading +z) with both cameras and detects doors.
-Seen look(const sim::World& w, double robotZ = 0.0) {
+/// Renders the scene from `pose` with both cameras (pan-tilt straight ahead) and detects doors
+/// with the detectors' defaults.
+Seen look(const sim::World& w, const geometry::RobotPose& pose) {
   auto r = simosg::createOsgRenderService(w);
-  const geometry::RobotPose pose{0, robotZ, 0};
   Eigen::Isometry3d wMo = geometry::toIsometry(pose);
   wMo.translate(Eigen::Vector3d(0, w.robot.omniHeight, 0));
   Eigen::Isometry3d wMc = geometry::toIsometry(pose);
@@ -91,6 +97,10 @@ Seen look(const sim::World& w, double robotZ = 0.0) {
   s.omni = navigation::OmniDoorDetector(w.robot.omni, w.robot.omniHeight)
                .detect(r->renderOmni(wMo, w.robot.omni));
   return s;
+}
+/// ... from the origin, heading +z.
+Seen look(const sim::World& w) {
+  return look(w, geometry::RobotPose{0, 0, 0});
 }
 
 bool seesTheDoor(const std::vector<navigation::DoorDetection>& d, double robotZ = 0.0) {
@@ -124,10 +134,25 @@ class TestDoorDetection : public QObject {
     QCOMPARE(r.all.images, 100);
     QVERIFY(r.all.labelled >= 30);
     // The bench's targets are fp <= 0.03, fn <= 0.05 (issue 7) on 1 080 images; on these 100
-    // images (37 doors, 40 scored detections: one error moves a rate by 0.025-0.03) this guards
-    // the measured level (fp 0.075, fn 0.0; docs/benchmarks.md) against regressions.
-    QVERIFY(r.all.fpRate() <= 0.10);
-    QVERIFY(r.all.fnRate() <= 0.06);
+    // images (one error moves a rate by 0.02-0.03) this guards the measured level
+    // (docs/benchmarks.md) against regressions.
+    QVERIFY(r.all.fpRate() <= kMaxFp);
+    QVERIFY(r.all.fnRate() <= kMaxFn);
+  }
+
+  void renderedSetCatchesAWeakDetector() {
+    // Negative control of the rates: the same kind of set (fewer poses) with the frame pattern
+    // weakened — no lintel needed, posts may go on above it — must fail the fp bound above.
+    std::vector<DoorLayout> layouts{generatedDoorLayout(resources() / "textures", 1, false)};
+    DoorSetOptions o;
+    o.posesPerLayout = 10;
+    o.seed = 11;
+    o.detector.minTopSupport = 0.0;
+    o.detector.maxPostExtension = 1.0;
+    const auto r = runDoorSet(layouts, o);
+    qInfo("weak detector: TP %d FP %d FN %d, fp rate %.3f, fn rate %.3f", r.all.truePositives,
+          r.all.falsePositives, r.all.falseNegatives, r.all.fpRate(), r.all.fnRate());
+    QVERIFY(r.all.fpRate() > kMaxFp);
   }
 
   void matchingCountsErrors() {
@@ -227,6 +252,44 @@ class TestDoorDetection : public QObject {
     navigation::DoorDetectorOptions off;
     off.maxPostExtension = 1.0;
     QVERIFY2(!navigation::detectDoors(draw(true), cam, off).empty(), "rule switched off");
+  }
+
+  void doorAheadAtPassingRange() {
+    // A door straight ahead at 1.5-2.0 m (door passing's facing case; sec. 3.2 c) must be found
+    // by the omni detector with its defaults, both posts within 0.04 rad: doors 4 (open), 2
+    // (closed, wood) and 8 (closed, painted) of the default world, seen from the corridor.
+    // Negative control: 1.2 m from the door plane the lintel is above the mirror's upper rim
+    // (25 deg; docs/navigation.md "Doors"): nothing may be reported there.
+    const auto world = sim::loadWorld(resources() / "worlds" / "default.json");
+    auto r = simosg::createOsgRenderService(world);
+    const navigation::OmniDoorDetector detector(world.robot.omni, world.robot.omniHeight);
+    const auto detect = [&](double doorZ, double dist) {
+      const geometry::RobotPose pose{1.2 - dist, doorZ, 0.5 * kPi};  // facing +x, the left wall
+      Eigen::Isometry3d wMo = geometry::toIsometry(pose);
+      wMo.translate(Eigen::Vector3d(0, world.robot.omniHeight, 0));
+      return detector.detect(r->renderOmni(wMo, world.robot.omni));
+    };
+    int seen = 0, cases = 0;
+    for (const double doorZ : {16.0, 9.0, 30.0})
+      for (const double dist : {1.5, 1.6, 1.75, 1.9, 2.0}) {
+        // Posts' centres 0.48 m either side of the door centre, the frame's face 0.07 m in
+        // front of the wall's centre line.
+        const double expect = std::atan2(0.48, dist - 0.07);
+        bool ok = false;
+        for (const auto& d : detect(doorZ, dist))
+          ok = ok || (std::abs(d.bearingLeft - expect) < 0.04 &&
+                      std::abs(d.bearingRight + expect) < 0.04);
+        qInfo("door at z %.0f, %.2f m ahead: %s", doorZ, dist, ok ? "found" : "MISSED");
+        ++cases;
+        seen += ok ? 1 : 0;
+      }
+    QCOMPARE(seen, cases);
+    for (const double doorZ : {16.0, 9.0, 30.0}) {
+      const auto near = detect(doorZ, 1.2);
+      const bool ahead = std::any_of(near.begin(), near.end(),
+                                     [](const auto& d) { return std::abs(d.bearing) < 0.6; });
+      QVERIFY2(!ahead, "a door reported ahead with its lintel out of view");
+    }
   }
 
   void doorPaintedFlatOnTheWallIsNoDoor() {

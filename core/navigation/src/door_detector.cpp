@@ -76,6 +76,14 @@ double intervalOverlap(const DoorDetection& a, const DoorDetection& b) {
   return shorter > 0 ? std::max(0.0, hi - lo) / shorter : 0.0;
 }
 
+/// A door seen through a nearer doorway (from inside a room, a door across the corridor): its
+/// posts lie inside the nearer frame's, and it is a single frame standing on the floor (both
+/// feet ranged) more than 1 m behind it. Such a candidate is not suppressed by the nearer one.
+bool seenThrough(const DoorDetection& c, const DoorDetection& k) {
+  return !c.isDouble && c.footVisible && c.range > k.range + 1.0 &&
+         c.bearingLeft < k.bearingLeft - 0.5 * kDeg && c.bearingRight > k.bearingRight + 0.5 * kDeg;
+}
+
 }  // namespace
 
 std::vector<DoorDetection> detectDoors(const cv::Mat& image, const LevelCamera& camera,
@@ -171,30 +179,41 @@ std::vector<DoorDetection> detectDoors(const cv::Mat& image, const LevelCamera& 
   }
   // A double frame is two leaves under one lintel: a single frame that shares one post with it
   // must end at its middle (the seam). Otherwise the wide pair is a door plus something beside
-  // it.
-  std::erase_if(candidates, [&](const DoorDetection& d) {
+  // it. Nor may a single frame cover most of it (>= 70 % of its columns): then one of its posts
+  // stands inside a door (an open leaf's edge, a jamb seen beside the post) — a true double
+  // frame is >= 1.35 m wide, its single-width pairs (<= 1.1 m) end at its seam.
+  const auto falseDouble = [&](const DoorDetection& d) {
     if (!d.isDouble) return false;
     const double mid = 0.5 * (d.uLeft + d.uRight), span = d.uRight - d.uLeft;
     return std::any_of(candidates.begin(), candidates.end(), [&](const DoorDetection& s) {
       if (s.isDouble) return false;
       const bool left = std::abs(s.uLeft - d.uLeft) <= 3,
                  right = std::abs(s.uRight - d.uRight) <= 3;
+      const double cover = std::max(0.0, std::min(s.uRight, d.uRight) - std::max(s.uLeft, d.uLeft));
+      if (!(left && right) && cover >= 0.7 * span) return true;
       if (left == right) return false;
       const double inner = left ? s.uRight : s.uLeft;
       return inner < d.uRight - 3 && inner > d.uLeft + 3 && std::abs(inner - mid) > 0.15 * span;
     });
-  });
+  };
+  // Decided on the full candidate list first, then removed (the predicate reads the list).
+  std::vector<char> drop;
+  for (const auto& c : candidates) drop.push_back(falseDouble(c) ? 1 : 0);
+  std::size_t next = 0;
+  std::erase_if(candidates, [&](const DoorDetection&) { return drop[next++] != 0; });
   // One frame per door: double patterns first (a double door also contains single-width
   // pairs), then the widest (a door's posts beat a post paired with an open leaf's edge or a
-  // room corner seen through the doorway); overlapping candidates are suppressed.
+  // room corner seen through the doorway); overlapping candidates are suppressed, except a door
+  // seen through the nearer doorway.
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     if (a.isDouble != b.isDouble) return a.isDouble;
     return a.uRight - a.uLeft > b.uRight - b.uLeft;
   });
   std::vector<DoorDetection> out;
   for (const auto& c : candidates)
-    if (std::none_of(out.begin(), out.end(),
-                     [&](const auto& k) { return intervalOverlap(c, k) > 0.4; }))
+    if (std::none_of(out.begin(), out.end(), [&](const auto& k) {
+          return intervalOverlap(c, k) > 0.4 && !seenThrough(c, k);
+        }))
       out.push_back(c);
   return out;
 }
@@ -260,13 +279,15 @@ std::vector<DoorDetection> OmniDoorDetector::detect(const cv::Mat& omni) const {
   std::vector<DoorDetection> out;
   for (const auto& d : all) {
     const bool same = std::any_of(out.begin(), out.end(), [&](const DoorDetection& k) {
-      // Compare in k's frame of angles (both intervals are shorter than pi).
+      // Compare in k's frame of angles (both intervals are shorter than pi): shift d's posts by
+      // whole turns next to k's left post (k.bearing is wrapped on its own, k's posts are not:
+      // a door straddling +-180 deg was never merged before).
       DoorDetection shifted = d;
-      const double shift =
-          std::remainder(d.bearing - k.bearing, 2 * std::numbers::pi) - (d.bearing - k.bearing);
+      const double shift = std::remainder(d.bearingLeft - k.bearingLeft, 2 * std::numbers::pi) -
+                           (d.bearingLeft - k.bearingLeft);
       shifted.bearingLeft += shift;
       shifted.bearingRight += shift;
-      return intervalOverlap(shifted, k) > 0.4;
+      return intervalOverlap(shifted, k) > 0.4 && !seenThrough(shifted, k);
     });
     if (!same) out.push_back(d);
   }
