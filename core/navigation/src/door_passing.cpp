@@ -66,8 +66,11 @@ constexpr double kSearchDistance = 4.0;  ///< m driven along the corridor withou
 
 /// The detector as door passing was developed and measured with (tests/navigation
 /// test_door_passing): 8 views, range to 7 m, lintel support 0.6, no post-extension rule. The
-/// stricter defaults of door_detector.h lower false positives over the whole labelled set, but
-/// at the 1.5-2 m of a door ahead they drop the door being passed (docs/navigation.md).
+/// defaults of door_detector.h find a door straight ahead at 1.5-2.0 m (test_door_detection
+/// doorAheadAtPassingRange), but while backing off from 1.2 m they lose it at 1.3-1.45 m (the
+/// lintel's top within 1.5 deg of the mirror's rim) and a detection placing it 0.7 m too far
+/// is matched instead: corridorFacingDoor collides; with 12 views roomToCorridor also ends
+/// "door closed" (docs/navigation.md "Doors", 2026-12-14).
 OmniDoorDetector::Options passingDetectorOptions() {
   OmniDoorDetector::Options o;
   o.views = 8;
