@@ -76,6 +76,24 @@ double intervalOverlap(const DoorDetection& a, const DoorDetection& b) {
   return shorter > 0 ? std::max(0.0, hi - lo) / shorter : 0.0;
 }
 
+/// A lintel seen obliquely slopes in the image, and the posts' upper ends need not lie on the
+/// same edge of it (one post's outer edge ends at its top, the other's inner edge at its lower
+/// side): when the straight check fails, the line is searched with each end moved up to
+/// lintelSweep of the shorter post's span (at most lintelSweepMaxPx) and must then be backed
+/// by minSweptTopSupport of its columns within +-1 row.
+bool slopedLintel(const cv::Mat& edges, const detail::VerticalLine& l,
+                  const detail::VerticalLine& r, const DoorDetectorOptions& o) {
+  if (std::abs(l.vTop - r.vTop) <= o.minLintelSlopePx) return false;
+  const double reach =
+      std::clamp(o.lintelSweep * std::min(l.span(), r.span()), 3.0, o.lintelSweepMaxPx);
+  for (double dl = -reach; dl <= reach; dl += 2)
+    for (double dr = -reach; dr <= reach; dr += 2)
+      if (detail::edgeSupport(edges, {l.u + 2, l.vTop + dl}, {r.u - 2, r.vTop + dr}, 1) >=
+          o.minSweptTopSupport)
+        return true;
+  return false;
+}
+
 /// A door seen through a nearer doorway (from inside a room, a door across the corridor): its
 /// posts lie inside the nearer frame's, and it is a single frame standing on the floor (both
 /// feet ranged) more than 1 m behind it. Such a candidate is not suppressed by the nearer one.
@@ -149,7 +167,7 @@ std::vector<DoorDetection> detectDoors(const cv::Mat& image, const LevelCamera& 
           std::max({detail::edgeSupport(edges, {l.u + 2, l.vTop}, {r.u - 2, r.vTop}, 2),
                     detail::edgeSupport(edges, {l.u + 2, hi}, {r.u - 2, hi}, 2),
                     detail::edgeSupport(edges, {l.u + 2, lo}, {r.u - 2, lo}, 2)});
-      if (support < o.minTopSupport) continue;
+      if (support < o.minTopSupport && !slopedLintel(edges, l, r, o)) continue;
       // The posts end at the lintel: no edge continues straight up from their tops.
       const double ext = std::max(6.0, 0.25 * (std::max(l.vBottom, r.vBottom) - hi));
       const double aboveL = detail::verticalSupport(edges, l.uTop, l.vTop - ext, l.vTop - 3, 1),

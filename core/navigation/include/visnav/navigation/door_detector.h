@@ -41,9 +41,14 @@ struct DoorDetectorOptions {
   double minSingleWidth = 0.65, maxSingleWidth = 1.1;  ///< m, simple door frame
   double minDoubleWidth = 1.35, maxDoubleWidth = 2.1;  ///< m, double door frame
   double minTopSupport = 0.75;  ///< fraction of the top segment backed by edge pixels
-  double maxRange = 7.0;        ///< m
-  double minSeparationPx = 8;   ///< posts closer than this are no door frame
-  double maxObliqueDeg = 72;    ///< door normal against the line of sight
+  /// A sloped lintel (its ends > minLintelSlopePx rows apart) that fails minTopSupport on the
+  /// line through the posts' tops is searched with each end moved by up to lintelSweep of the
+  /// shorter post's span (3 px .. lintelSweepMaxPx); it needs minSweptTopSupport there.
+  double minLintelSlopePx = 4, lintelSweep = 0.06, lintelSweepMaxPx = 16;
+  double minSweptTopSupport = 0.9;
+  double maxRange = 7.0;       ///< m
+  double minSeparationPx = 8;  ///< posts closer than this are no door frame
+  double maxObliqueDeg = 72;   ///< door normal against the line of sight
   /// A door post ends at the lintel (the wall above a frame is plain): at most this fraction of
   /// the rows above a post's top (a quarter of the frame's image height, at least 6 px) may
   /// carry an edge pixel within a column of the post (pillar and shelf edges, room corners).
