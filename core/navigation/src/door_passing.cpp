@@ -64,19 +64,12 @@ constexpr double kMaxBackOff = 0.9;  ///< m backed off a door ahead (not seen, o
 constexpr double kMaxWidthDisagreement = 0.25;
 constexpr double kSearchDistance = 4.0;  ///< m driven along the corridor without a door: Failed
 
-/// The detector as door passing was developed and measured with (tests/navigation
-/// test_door_passing): 8 views, range to 7 m, lintel support 0.6, no post-extension rule. The
-/// defaults of door_detector.h find a door straight ahead at 1.5-2.0 m (test_door_detection
-/// doorAheadAtPassingRange), but while backing off from 1.2 m they lose it at 1.3-1.45 m (the
-/// lintel's top within 1.5 deg of the mirror's rim) and a detection placing it 0.7 m too far
-/// is matched instead: corridorFacingDoor collides; with 12 views roomToCorridor also ends
-/// "door closed" (docs/navigation.md "Doors", 2026-12-14).
+/// The detector's defaults (door_detector.h, as measured on the labelled door set) but 8 views:
+/// with 12, room 0 -> corridor (test_door_passing roomToCorridor) ends "door closed", the door
+/// placed 0.3 m too far behind the open leaf (docs/navigation.md "Doors", 2026-12-14).
 OmniDoorDetector::Options passingDetectorOptions() {
   OmniDoorDetector::Options o;
   o.views = 8;
-  o.maxRange = 7.0;
-  o.detector.minTopSupport = 0.6;
-  o.detector.maxPostExtension = 1.0;
   return o;
 }
 
