@@ -64,16 +64,12 @@ constexpr double kMaxBackOff = 0.9;  ///< m backed off a door ahead (not seen, o
 constexpr double kMaxWidthDisagreement = 0.25;
 constexpr double kSearchDistance = 4.0;  ///< m driven along the corridor without a door: Failed
 
-/// The detector as door passing was developed and measured with (tests/navigation
-/// test_door_passing): 8 views, range to 7 m, lintel support 0.6, no post-extension rule. The
-/// stricter defaults of door_detector.h lower false positives over the whole labelled set, but
-/// at the 1.5-2 m of a door ahead they drop the door being passed (docs/navigation.md).
+/// The detector's defaults (door_detector.h, as measured on the labelled door set) but 8 views:
+/// with 12, room 0 -> corridor (test_door_passing roomToCorridor) ends "door closed", the door
+/// placed 0.3 m too far behind the open leaf (docs/navigation.md "Doors", 2026-12-14).
 OmniDoorDetector::Options passingDetectorOptions() {
   OmniDoorDetector::Options o;
   o.views = 8;
-  o.maxRange = 7.0;
-  o.detector.minTopSupport = 0.6;
-  o.detector.maxPostExtension = 1.0;
   return o;
 }
 
