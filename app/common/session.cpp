@@ -44,6 +44,14 @@ SimSession openSimSession(const SimSessionOptions& options) {
     devices.panTilt = recording::recordTo(devices.panTilt, rec);
     for (auto& camera : devices.cameras) camera = recording::recordTo(camera, rec);
     session.recorder = std::move(rec);
+  } else {
+    session.recordSwitch = std::make_shared<recording::RecordingSwitch>(
+        recording::describeDevices(devices.base, devices.panTilt, devices.cameras),
+        !options.realtime, options.engine.period);
+    devices.base = recording::recordThrough(devices.base, session.recordSwitch);
+    devices.panTilt = recording::recordThrough(devices.panTilt, session.recordSwitch);
+    for (auto& camera : devices.cameras)
+      camera = recording::recordThrough(camera, session.recordSwitch);
   }
   auto perception = perceptionConfigFor(devices);
   perception.motionPeriod = options.perceptionPeriod;

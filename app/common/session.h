@@ -9,6 +9,7 @@
 #include "perception_task.h"
 #include "visnav/engine/engine.h"
 #include "visnav/recording/recorder.h"
+#include "visnav/recording/recording_switch.h"
 #include "visnav/sim/render_backend.h"
 #include "visnav/teach/teach_session.h"
 
@@ -55,6 +56,9 @@ struct SimSession {
   /// The recorder when SimSessionOptions::recordTo is set: every device call of the engine is
   /// recorded; close() it after the engine has stopped.
   std::shared_ptr<recording::Recorder> recorder;
+  /// Without recordTo: every device records through this while it is on (the GUI's Record
+  /// button, docs/recording.md).
+  std::shared_ptr<recording::RecordingSwitch> recordSwitch;
 };
 
 /// Throws hardware::PluginError (plugin missing, ABI, world file errors) with a clear message,

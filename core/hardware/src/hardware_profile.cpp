@@ -101,7 +101,11 @@ HardwareProfile loadHardwareProfile(const std::filesystem::path& file) {
   if (!in) throw ProfileError(file.string() + ": cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  auto profile = parseHardwareProfile(text.str(), file.string());
+  return resolveHardwareProfile(text.str(), file);
+}
+
+HardwareProfile resolveHardwareProfile(const std::string& text, const std::filesystem::path& file) {
+  auto profile = parseHardwareProfile(text, file.string());
   const auto dir = std::filesystem::absolute(file).parent_path().lexically_normal().string();
   for (auto& e : profile.devices) {
     auto settings = json::parse(e.settingsJson);

@@ -41,6 +41,9 @@ HardwareProfile parseHardwareProfile(const std::string& text, const std::string&
 /// profile file's folder, so a profile can name files beside it; other relative paths are
 /// resolved by the plugins against the working directory (docs/hardware.md).
 HardwareProfile loadHardwareProfile(const std::filesystem::path& file);
+/// Parse `text` as if it were the content of `file` (errors prefixed with the file name,
+/// "${profile_dir}" resolved to its folder): the connection dialog's edited, unsaved profile.
+HardwareProfile resolveHardwareProfile(const std::string& text, const std::filesystem::path& file);
 /// The profile as JSON text (the connection dialog's editor writes it back).
 std::string toJson(const HardwareProfile& profile);
 
