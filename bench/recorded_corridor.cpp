@@ -57,6 +57,10 @@ json recordCorridorRun(const CorridorRecordOptions& o) {
   sc.stopOnCollision = false;  // the recording runs its whole length
   sc.recordTo = o.folder;
   sc.recorder = o.recorder;
+  if (o.interrupt)
+    sc.done = [interrupt = o.interrupt, done = sc.done](double x, double z, double theta) {
+      return interrupt->load() || (done && done(x, z, theta));
+    };
   const json run{{"controller", kController},
                  {"scenario", "corridor centering, textured corridor, doors closed"},
                  {"offset_m", o.offset},
@@ -77,15 +81,27 @@ json recordCorridorRun(const CorridorRecordOptions& o) {
           {"frames_written", r.recording.framesWritten},
           {"frames_dropped", r.recording.framesDropped},
           {"index_lines", r.recording.lines},
-          {"stop_reason", r.stopReason}};
+          {"stop_reason", r.stopReason},
+          {"interrupted", o.interrupt != nullptr && o.interrupt->load()}};
 }
 
-CorridorReplayResult replayCorridorRun(const CorridorReplayOptions& o) {
+void ControllerOutputs::add(recording::TelemetryLine line) {
+  std::lock_guard lock(mutex_);
+  lines_.push_back(std::move(line));
+}
+
+std::vector<recording::TelemetryLine> ControllerOutputs::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return lines_;
+}
+
+CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused) {
   ReactiveScenario sc;
   app::ReplaySessionOptions ro;
   ro.folder = o.folder;
   ro.speed = o.speed;
   if (o.seekSeconds) ro.seek = hardware::fromSeconds(*o.seekSeconds);
+  if (o.seekTime) ro.seek = o.seekTime;
   // Open once to read the run; openReplaySession checks the whole recording.
   const auto probe = recording::Recording::open(o.folder);
   const std::string origin = (o.folder / recording::kManifestFile).string();
@@ -104,20 +120,34 @@ CorridorReplayResult replayCorridorRun(const CorridorReplayOptions& o) {
   ro.perception = so.perception;
   ro.perceptionPeriod = so.perceptionPeriod;
   ro.featurePeriod = so.featurePeriod;
-  auto session = app::openReplaySession(ro);
-  auto& eng = *session.engine;
-
+  CorridorReplayRun r{app::openReplaySession(ro), std::make_shared<ControllerOutputs>(),
+                      cc.lateralGain, cc.headingGain};
+  if (paused) r.session.clock->pause();
+  auto& eng = *r.session.engine;
   app::NavigationTaskSet set;
-  set.perception = session.perception;
+  set.perception = r.session.perception;
   set.addPerceptionTasks = false;
   set.arbiter = std::make_shared<navigation::SubsumptionArbiter>(
       std::vector<std::shared_ptr<navigation::Behaviour>>{
           std::make_shared<navigation::CorridorCentering>(cc)});
   app::addNavigationTasks(eng, app::NavigationSchedule{}, set);
+  eng.addTask("replay outputs", 0ns,
+              [outputs = r.outputs, last = -1.0](const engine::CycleContext& c) mutable {
+                const auto d = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
+                if (!d || d->time == last) return;
+                last = d->time;
+                outputs->add(telemetryLine(c, *d));
+              });
+  return r;
+}
 
+CorridorReplayResult replayCorridorRun(const CorridorReplayOptions& o) {
+  auto run = openCorridorReplay(o);
+  auto& session = run.session;
+  auto& eng = *session.engine;
   CorridorReplayResult result;
-  result.lateralGain = cc.lateralGain;
-  result.headingGain = cc.headingGain;
+  result.lateralGain = run.lateralGain;
+  result.headingGain = run.headingGain;
   result.startSeconds = hardware::toSeconds(session.start);
   const auto& recorded = session.recording->telemetry();
   double lastDecision = -1.0;

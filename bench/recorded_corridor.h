@@ -6,11 +6,15 @@
 // with the recorded commands. With a changed gain the outputs change (it recomputes, it does
 // not play back). `visnav-cli record / replay`, tests/recording and `bench hardware` use these.
 
+#include <atomic>
 #include <filesystem>
+#include <mutex>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <vector>
 
 #include "reactive_scenes.h"
+#include "replay_session.h"
 #include "visnav/recording/replay_provider.h"
 
 namespace visnav::bench {
@@ -22,6 +26,9 @@ struct CorridorRecordOptions {
   double seconds = 4.0;          ///< simulated time recorded
   std::uint64_t seed = 1;
   recording::RecorderOptions recorder;
+  /// When set and true (e.g. by a SIGINT handler) the run ends at the next cycle; the recording
+  /// is closed as at the end (manifest, index with its "end" line).
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 /// Records the run; returns its summary (commands, frames, bytes, dropped frames, final true
@@ -30,11 +37,34 @@ nlohmann::json recordCorridorRun(const CorridorRecordOptions& options);
 
 struct CorridorReplayOptions {
   std::filesystem::path folder;
-  std::optional<double> speed;        ///< nullopt = lock-step at full speed
-  std::optional<double> seekSeconds;  ///< start here (recorded clock time)
+  std::optional<double> speed;             ///< nullopt = lock-step at full speed
+  std::optional<double> seekSeconds;       ///< start here (recorded clock time)
+  std::optional<hardware::Time> seekTime;  ///< the same, exact (overrides seekSeconds)
   /// Replace the recorded gains of eq. 3.1 (k_y, k_psi) for the replay.
   std::optional<double> lateralGain, headingGain;
 };
+
+/// The controller's outputs of a replay, one per navigation step (the winner and its command,
+/// before the safety stage), appended by the engine thread; snapshot() from any thread.
+class ControllerOutputs {
+ public:
+  void add(recording::TelemetryLine line);
+  std::vector<recording::TelemetryLine> snapshot() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<recording::TelemetryLine> lines_;
+};
+
+/// One corridor-centering controller recomputing on a recording, not started: the replay
+/// session with the layer added and its outputs collected (the GUI's replay panel runs two of
+/// these side by side; replayCorridorRun one). `paused` starts the clock paused.
+struct CorridorReplayRun {
+  app::ReplaySession session;
+  std::shared_ptr<ControllerOutputs> outputs;
+  double lateralGain = 0, headingGain = 0;  ///< what the controller runs with
+};
+CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& options, bool paused = false);
 
 struct CorridorReplayResult {
   recording::CommandComparison commands;

@@ -4,6 +4,7 @@
 add_library(visnav_ui STATIC
   about_dialog.cpp
   camera_panel.cpp
+  connection_dialog.cpp
   engine_bridge.cpp
   estop_banner.cpp
   image_view.cpp
@@ -24,6 +25,10 @@ add_library(visnav_ui STATIC
   perception_overlays.cpp
   perception_panel.cpp
   perception_settings_page.cpp
+  profile_catalog.cpp
+  recording_control.cpp
+  replay_panel.cpp
+  replay_run.h
   scene_render_worker.cpp
   scene_view_3d.cpp
   servo_error_chart.cpp

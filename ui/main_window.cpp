@@ -27,6 +27,8 @@
 #include "operator_key_filter.h"
 #include "operator_status_bar.h"
 #include "perception_panel.h"
+#include "recording_control.h"
+#include "replay_panel.h"
 #include "scene_view_3d.h"
 #include "servo_panel.h"
 #include "shortcut_sheet.h"
@@ -89,6 +91,27 @@ QAbstractButton* MainWindow::resumeButton() const {
 }
 bool MainWindow::stopBannerShown() const {
   return !bannerBar_->isHidden();
+}
+
+void MainWindow::setConnectHandler(std::function<void()> open) {
+  connectHandler_ = std::move(open);
+  connectAction_->setEnabled(connectHandler_ != nullptr);
+}
+
+void MainWindow::setRecordingSwitch(std::shared_ptr<recording::RecordingSwitch> recordSwitch,
+                                    const std::filesystem::path& recordings) {
+  if (recording_ || !recordSwitch) return;
+  recording_ = new RecordingControl(std::move(recordSwitch), recordings, this);
+  auto* action = recording_->action();
+  action->setIcon(themedIcon(":/icons/record.svg"));
+  fileMenu_->insertAction(fileMenu_->actions().value(1), action);
+  operatorBar_->addSeparator();
+  operatorBar_->addAction(action);
+  if (auto* b = qobject_cast<QToolButton*>(operatorBar_->widgetForAction(action)))
+    b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  operatorBar_->addWidget(recording_->readout());
+  connect(recording_, &RecordingControl::message, this,
+          [this](const QString& m) { status_->showMessage(m, 8000); });
 }
 
 void MainWindow::buildToolBars() {
@@ -194,6 +217,10 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   servo_ = new ServoPanel(settings_, this);
   addPanel(servo_, tr("Visual servoing"), "servoDock", Qt::LeftDockWidgetArea,
            ":/icons/camera.svg");
+  // Replay a recording with two controllers side by side, a tab in the large left area.
+  replay_ = new ReplayPanel(this);
+  addPanel(replay_, tr("Replay"), "replayDock", Qt::LeftDockWidgetArea, ":/icons/replay.svg",
+           sceneDock);
 
   if (bridge_.canTeach()) {
     teach_ = new TeachPanel(bridge_, this);
@@ -275,6 +302,14 @@ void MainWindow::launchMission(qint64 nodeId) {
 
 void MainWindow::buildMenus() {
   auto* file = menuBar()->addMenu(tr("&File"));
+  fileMenu_ = file;
+  connectAction_ = file->addAction(tr("&Connect to hardware…"), this, [this] {
+    if (connectHandler_) connectHandler_();
+  });
+  connectAction_->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+  connectAction_->setToolTip(tr("Pick, edit or save a hardware profile and switch to its devices"));
+  connectAction_->setEnabled(false);
+  file->addSeparator();
   auto* quit = file->addAction(themedIcon(":/icons/quit.svg"), tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 

@@ -8,6 +8,8 @@
 // The window never touches the engine: EngineBridge carries commands in and telemetry out.
 
 #include <QMainWindow>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -25,6 +27,9 @@ class QToolButton;
 namespace visnav::sim {
 class RenderBackend;
 }
+namespace visnav::recording {
+class RecordingSwitch;
+}
 
 namespace visnav::ui {
 
@@ -36,6 +41,8 @@ class OperatorKeyFilter;
 class GamepadInput;
 class GamepadTeleop;
 class OperatorStatusBar;
+class RecordingControl;
+class ReplayPanel;
 class PerceptionPanel;
 class SceneView3D;
 class TeachPanel;
@@ -76,12 +83,24 @@ class MainWindow : public QMainWindow {
   void launchMission(qint64 nodeId);
   /// The visual-servoing panel; app/gui gives it the renderer factory and the map database.
   ServoPanel* servoPanel() const { return servo_; }
+  /// Replay a recording with two controllers (app/gui gives it the run factory).
+  ReplayPanel* replayPanel() const { return replay_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
   QAbstractButton* emergencyStopButton() const;
   QAbstractButton* resumeButton() const;
   bool stopBannerShown() const;
   KeyboardTeleop& keyboard() { return keys_; }
   EngineBridge& bridge() { return bridge_; }
+
+  /// File > Connect to hardware… (Ctrl+Shift+H) calls `open` (app/gui shows the
+  /// ConnectionDialog and switches the session); disabled until set.
+  void setConnectHandler(std::function<void()> open);
+  QAction* connectAction() const { return connectAction_; }
+  /// Record (Ctrl+R, toolbar, File menu) through the session's switch into sub-folders of
+  /// `recordings`; without it the action is absent.
+  void setRecordingSwitch(std::shared_ptr<recording::RecordingSwitch> recordSwitch,
+                          const std::filesystem::path& recordings);
+  RecordingControl* recordingControl() const { return recording_; }
 
   /// Before the engine starts: let the layout settle and render the 3D view once, so its
   /// one-time set-up in the render service never delays a camera grab of the running engine.
@@ -140,7 +159,12 @@ class MainWindow : public QMainWindow {
   TeachPanel* teach_ = nullptr;
   MissionPanel* mission_ = nullptr;
   ServoPanel* servo_ = nullptr;
+  ReplayPanel* replay_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
+  QAction* connectAction_ = nullptr;
+  QMenu* fileMenu_ = nullptr;
+  RecordingControl* recording_ = nullptr;
+  std::function<void()> connectHandler_;
   bool defaultSizesPending_ = false;
   bool shownOnce_ = false;
 };

@@ -54,6 +54,16 @@ void OperatorStatusBar::setBadge(QLabel* label, const QString& text, const QColo
   if (label->styleSheet() != style) label->setStyleSheet(style);  // re-polishing is not free
 }
 
+QString OperatorStatusBar::deviceText(const QString& name) const {
+  const auto it = devices_.find(name);
+  return it == devices_.end() ? QString() : it->second->text();
+}
+
+double OperatorStatusBar::deviceRateHz(const QString& name) const {
+  const auto it = rates_.find(name);
+  return it == rates_.end() ? 0.0 : it->second.hz;
+}
+
 QString OperatorStatusBar::rateText() const {
   return rate_->text();
 }
@@ -98,9 +108,21 @@ void OperatorStatusBar::showTelemetry(const TelemetryPtr& t) {
     }
     const bool ok = d.state == engine::DeviceState::Ok;
     deviceOk_[name] = ok;
-    setBadge(badge, name, ok ? status::ok() : status::fault());
-    badge->setToolTip(ok ? tr("%1: ok, last call %2 ms, %3 calls")
-                               .arg(name)
+    auto& w = rates_[name];
+    if (w.calls == 0 && w.start == hardware::Time{0}) {
+      w.start = t->time;
+      w.calls = d.calls;
+    } else if (t->time - w.start >= std::chrono::seconds(1)) {
+      w.hz = double(d.calls - w.calls) / hardware::toSeconds(t->time - w.start);
+      w.start = t->time;
+      w.calls = d.calls;
+    }
+    const QString rate = w.hz > 0 ? QString::number(w.hz, 'f', w.hz < 10 ? 1 : 0) : "–";
+    setBadge(badge, tr("%1 %2 Hz · %3 ms").arg(name, rate).arg(d.lastCallMs, 0, 'f', 1),
+             ok ? status::ok() : status::fault());
+    badge->setToolTip(ok ? tr("%1: ok, %2 calls/s over the last second, last call %3 ms, %4 "
+                              "calls")
+                               .arg(name, rate)
                                .arg(d.lastCallMs, 0, 'f', 1)
                                .arg(d.calls)
                          : tr("%1: FAULT — %2").arg(name, QString::fromStdString(d.message)));

@@ -23,6 +23,9 @@ QList<QPair<QString, QString>> ShortcutSheet::rows() {
                                   "double-click: reset view")},
       {tr("F1 or ?"), tr("This cheat sheet")},
       {tr("Ctrl+Shift+R"), tr("Reset the window layout")},
+      {tr("Ctrl+R"), tr("Record the running session / stop recording")},
+      {tr("Ctrl+O"), tr("Open a recording in the Replay panel")},
+      {tr("Ctrl+Shift+H"), tr("Connect to hardware (pick or edit a profile)")},
       {tr("Ctrl+Q"), tr("Quit")},
   };
 }

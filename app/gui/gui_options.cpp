@@ -38,7 +38,20 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
       "Show the mission console and launch a mission to this node of the map shown in the map "
       "dock; with --screenshot the console is floated and grabbed alone.",
       "NODE");
-  p.addOptions({world, profile, database, seed, screenshot, delay, servo, missionGoal});
+  const QCommandLineOption replay(
+      "replay",
+      "Open this recording in the Replay panel and play it in lock-step (controller B with "
+      "--replay-lateral-gain); with --screenshot the panel is floated and grabbed alone.",
+      "FOLDER");
+  const QCommandLineOption replayGain(
+      "replay-lateral-gain", "k_y of controller B in the --replay (default: recorded).", "K");
+  const QCommandLineOption connectDialog(
+      "connect-dialog",
+      "Open the connection dialog at start; with --screenshot it is grabbed alone.");
+  const QCommandLineOption record(
+      "record", "Start recording the session at once (as File > Record does; Ctrl+R stops).");
+  p.addOptions({world, profile, database, seed, screenshot, delay, servo, missionGoal, replay,
+                replayGain, connectDialog, record});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
@@ -58,6 +71,17 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
     if (!ok || o.missionGoal <= 0) {
       error = QStringLiteral("--mission-goal wants a node id (> 0), not \"%1\"")
                   .arg(p.value(missionGoal));
+      return std::nullopt;
+    }
+  }
+  o.replay = p.value(replay);
+  o.connectDialog = p.isSet(connectDialog);
+  o.record = p.isSet(record);
+  if (p.isSet(replayGain)) {
+    o.replayLateralGain = p.value(replayGain).toDouble(&ok);
+    if (!ok || o.replayLateralGain <= 0) {
+      error = QStringLiteral("--replay-lateral-gain wants a gain > 0, not \"%1\"")
+                  .arg(p.value(replayGain));
       return std::nullopt;
     }
   }

@@ -24,3 +24,16 @@ visnav_qtest(test_servo_panel SOURCES test_servo_panel.cpp
 find_package(SDL2 REQUIRED)
 visnav_qtest(test_gamepad SOURCES test_gamepad.cpp LIBS visnav_ui SDL2::SDL2 LABELS ui hardware
              TIMEOUT 60)
+
+# The connection dialog, a profile session's status bar and the Record action (issue 9).
+visnav_qtest(test_hardware_ui SOURCES test_hardware_ui.cpp LIBS visnav_ui Qt6::Widgets
+             LABELS ui hardware recording TIMEOUT 120)
+add_dependencies(test_hardware_ui visnav-plugin-sim-osg)
+# The replay panel: two corridor-centering controllers on a recorded run (issue 9).
+if(TARGET visnav_bench AND TARGET visnav_osg_render)
+  visnav_qtest(test_replay_panel SOURCES test_replay_panel.cpp
+    ${CMAKE_SOURCE_DIR}/app/gui/corridor_replay_run.cpp
+    LIBS visnav_ui visnav_bench Qt6::Widgets LABELS ui recording render TIMEOUT 180)
+  target_include_directories(test_replay_panel PRIVATE ${CMAKE_SOURCE_DIR}/app/gui)
+  add_dependencies(test_replay_panel visnav-plugin-sim-osg)
+endif()

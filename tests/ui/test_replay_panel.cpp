@@ -1,0 +1,163 @@
+// The replay panel (issue 9, docs/recording.md "Replay in the window"): a recorded
+// corridor-centering run replayed with two controllers side by side through the application's
+// runs (app/gui/corridor_replay_run, bench::openCorridorReplay). Equal gains: the overlaid
+// series are identical and equal the recorded controller outputs; changed gains: they differ.
+// 2x covers 2 s of recording per wall-clock second (0.5x: half a second); a seek lands on the
+// first recorded frame at or after the time; a step lets exactly one engine cycle through.
+
+#include <QElapsedTimer>
+#include <QLineSeries>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "corridor_replay_run.h"
+#include "recorded_corridor.h"
+#include "replay_panel.h"
+
+using namespace visnav;
+namespace fs = std::filesystem;
+
+namespace {
+
+double maxAbsDifference(const QLineSeries* a, const QLineSeries* b) {
+  if (a->count() != b->count()) return 1e9;
+  double d = 0;
+  for (int i = 0; i < a->count(); ++i) {
+    if (a->at(i).x() != b->at(i).x()) return 1e9;
+    d = std::max(d, std::abs(a->at(i).y() - b->at(i).y()));
+  }
+  return d;
+}
+
+}  // namespace
+
+class TestReplayPanel : public QObject {
+  Q_OBJECT
+  QTemporaryDir tmp_;
+  fs::path folder_;
+  std::unique_ptr<ui::ReplayPanel> panel_;
+
+  void runToEnd() {
+    panel_->play();
+    QTRY_VERIFY_WITH_TIMEOUT(panel_->runA()->finished() && panel_->runB()->finished(), 60000);
+    panel_->refresh();
+  }
+
+ private slots:
+  void initTestCase() {
+    folder_ = fs::path(tmp_.path().toStdString()) / "corridor";
+    bench::CorridorRecordOptions o;
+    o.folder = folder_;
+    o.paths = {VISNAV_SOURCE_DIR "/resources/worlds/default.json",
+               VISNAV_SOURCE_DIR "/resources/textures", tmp_.path().toStdString()};
+    o.offset = 0.4;
+    o.seconds = 3.0;
+    bench::recordCorridorRun(o);
+    panel_ = std::make_unique<ui::ReplayPanel>();
+    panel_->setRunFactory(app::corridorReplayRuns());
+    panel_->resize(900, 600);
+    panel_->show();
+  }
+
+  void equalGainsMatchAndReproduceTheRecording() {
+    panel_->setSpeed(0);  // lock-step: the recorded cycles exactly
+    QVERIFY2(panel_->openRecording(folder_), qPrintable(panel_->lastError()));
+    QVERIFY(panel_->isPaused());
+    const double ky = panel_->runA()->lateralGain(), kpsi = panel_->runA()->headingGain();
+    panel_->setGainsB(ky, kpsi);
+    runToEnd();
+    const int n = panel_->seriesA()->count();
+    qInfo("equal gains (k_y %.3g, k_psi %.3g): %d steps each", ky, kpsi, n);
+    QVERIFY(n >= 20);
+    QCOMPARE(maxAbsDifference(panel_->seriesA(), panel_->seriesB()), 0.0);
+    // A recomputes what the recorded controller output at every recorded step.
+    const auto& recorded = panel_->recording()->telemetry();
+    const auto a = panel_->runA()->outputs();
+    QCOMPARE(a.size(), recorded.size());
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      QCOMPARE(a[i].t, recorded[i].t);
+      d = std::max(d, std::abs(a[i].twist.omega - recorded[i].twist.omega));
+    }
+    QVERIFY(d <= 1e-9);
+  }
+
+  void changedGainsDiffer() {
+    const double ky = panel_->runA()->lateralGain(), kpsi = panel_->runA()->headingGain();
+    panel_->setGainsB(ky * 2.5, kpsi);
+    QVERIFY(panel_->isPaused());
+    runToEnd();
+    const double d = maxAbsDifference(panel_->seriesA(), panel_->seriesB());
+    qInfo("k_y %.3g vs %.3g: max |omega_B - omega_A| %.3f rad/s over %d steps", ky, ky * 2.5, d,
+          panel_->seriesA()->count());
+    QVERIFY(d > 0.02 && d < 1e9);
+  }
+
+  void speedScalesRecordedTime_data() {
+    QTest::addColumn<double>("speed");
+    QTest::newRow("2x") << 2.0;
+    QTest::newRow("0.5x (control)") << 0.5;
+  }
+  void speedScalesRecordedTime() {
+    QFETCH(double, speed);
+    panel_->setSpeed(speed);
+    QVERIFY(panel_->openRecording(folder_));
+    const auto t0 = panel_->timeNow();
+    QElapsedTimer wall;
+    panel_->play();
+    wall.start();
+    QTest::qWait(1000);
+    const double recorded = hardware::toSeconds(panel_->timeNow() - t0);
+    const double elapsed = wall.nsecsElapsed() / 1e9;
+    panel_->pause();
+    qInfo("%.2fx: %.3f s of recording in %.3f s wall (ratio %.3f)", speed, recorded, elapsed,
+          recorded / elapsed);
+    QVERIFY(std::abs(recorded / elapsed - speed) < 0.05 * speed);
+  }
+
+  void seekLandsOnTheFirstFrameAtOrAfter() {
+    panel_->setSpeed(1.0);
+    QVERIFY(panel_->openRecording(folder_));
+    const auto& rec = *panel_->recording();
+    const auto& frames = rec.frames(rec.manifest().cameras.at(0).name);
+    const double target = 1.234;
+    panel_->seekTo(target);
+    const auto t = rec.start() + hardware::fromSeconds(target);
+    QVERIFY(panel_->seekTime() >= t);
+    bool found = false;
+    for (std::size_t i = 1; i < frames.size(); ++i)
+      if (frames[i].t == panel_->seekTime()) {
+        found = true;
+        QVERIFY(frames[i - 1].t < t);  // no earlier frame at or after the time
+      }
+    QVERIFY(found);
+    qInfo("seek %.3f s -> %.3f s (frame)", target, hardware::toSeconds(panel_->seekTime()));
+    // Paused at the seek: time stands still there; each step lets one cycle through.
+    QVERIFY(panel_->isPaused());
+    QTest::qWait(300);
+    const auto period = rec.manifest().period;
+    const auto before = panel_->timeNow();
+    QVERIFY(before - panel_->seekTime() <= period);
+    panel_->step();
+    QTRY_COMPARE(panel_->timeNow(), before + period);
+    panel_->step();
+    QTRY_COMPARE(panel_->timeNow(), before + 2 * period);
+    QTest::qWait(300);
+    QCOMPARE(panel_->timeNow(), before + 2 * period);  // and no further
+  }
+
+  void badRecordingIsNamed() {
+    const auto empty = fs::path(tmp_.path().toStdString()) / "empty";
+    fs::create_directories(empty);
+    QVERIFY(!panel_->openRecording(empty));
+    QVERIFY2(panel_->lastError().contains("manifest.json"), qPrintable(panel_->lastError()));
+    QVERIFY(panel_->runA());  // the open replay stays
+  }
+
+  void cleanupTestCase() { panel_.reset(); }
+};
+
+QTEST_MAIN(TestReplayPanel)
+#include "test_replay_panel.moc"
