@@ -18,7 +18,7 @@ int servoCommand(const std::vector<std::string>& args);
 /// Gain tuning by (model-assisted) CMA-ES on a scenario's tuning starts (docs/cli.md).
 int tuneCommand(const std::vector<std::string>& args);
 /// record FOLDER: a corridor-centering run of the simulator to a recording (docs/recording.md).
-int recordCommand(const std::vector<std::string>& args);
+int recordCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 /// replay FOLDER: recompute the controller on a recording; 3 with --check when not reproduced,
 /// 5 when the replay stopped on a fault (a damaged frame).
 int replayCommand(const std::vector<std::string>& args);

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     } else if (cmd == "tune") {
       rc = visnav::cli::tuneCommand(rest);
     } else if (cmd == "record") {
-      rc = visnav::cli::recordCommand(rest);
+      rc = visnav::cli::recordCommand(rest, interrupted);
     } else if (cmd == "replay") {
       rc = visnav::cli::replayCommand(rest);
     } else if (cmd == "plugins") {

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -38,7 +39,7 @@ std::string folderArgument(const CliArgs& a, const char* command) {
 
 }  // namespace
 
-int recordCommand(const std::vector<std::string>& args) {
+int recordCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
   const CliArgs a(args, {"seconds", "seed", "offset", "json"}, {});
   bench::CorridorRecordOptions o;
   o.folder = folderArgument(a, "record");
@@ -51,6 +52,7 @@ int recordCommand(const std::vector<std::string>& args) {
   const auto work = fs::temp_directory_path() / ("visnav-record-" + std::to_string(getpid()));
   o.paths = {app::defaultWorldFile(), app::resourceDir() / "textures", work};
   nlohmann::json result;
+  o.interrupt = &interrupted;  // Ctrl-C: stop, close the recording, print the summary
   try {
     result = bench::recordCorridorRun(o);
   } catch (...) {
@@ -67,6 +69,9 @@ int recordCommand(const std::vector<std::string>& args) {
       result["frames_written"].get<unsigned long long>(),
       result["frames_dropped"].get<unsigned long long>(),
       result["index_lines"].get<unsigned long long>(), result["final_offset_m"].get<double>());
+  if (result["interrupted"].get<bool>())
+    std::printf("  interrupted      at %.2f s simulated; the recording is closed and complete\n",
+                result["simulated_s"].get<double>());
   if (auto out = a.value("json")) writeJson(*out, result);
   return 0;
 }

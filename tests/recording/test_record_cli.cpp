@@ -1,12 +1,16 @@
 // `visnav-cli record` / `replay` end to end (docs/cli.md): a 1.5 s recording, its replay
 // reproduces the commands (--check exits 0, JSON max |diff| 0), a changed gain does not
-// (--check exits 3), and bad input exits with a message naming what is wrong.
+// (--check exits 3), and bad input exits with a message naming what is wrong. Ctrl-C (SIGINT)
+// ends a recording cleanly: the index ends with its "end" line and the replay reads it (a
+// SIGKILL, the control, leaves no "end" line).
 
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
 
 namespace {
 
@@ -70,6 +74,44 @@ class TestRecordCli : public QObject {
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("not empty"), qPrintable(r.err));
     QVERIFY(QFile::exists(folder + "/manifest.json"));
+  }
+
+  /// Starts a long recording, waits for some index lines, sends `signal`; returns the last
+  /// index line and the exit code.
+  std::pair<QJsonObject, int> interruptedRecording(const QString& name, int signal) {
+    const QString folder = dir_.filePath(name);
+    QProcess p;
+    p.start(VISNAV_CLI, {"record", folder, "--seconds", "600"});
+    if (!p.waitForStarted(10000)) return {{}, -1};
+    QFile index(folder + "/index.jsonl");
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 60000 && (!index.exists() || index.size() < 20000)) QTest::qWait(100);
+    ::kill(pid_t(p.processId()), signal);
+    if (!p.waitForFinished(60000)) return {{}, -2};
+    std::printf("%s", p.readAllStandardOutput().constData());
+    if (!index.open(QIODevice::ReadOnly)) return {{}, -3};
+    const auto lines = index.readAll().trimmed().split('\n');
+    return {QJsonDocument::fromJson(lines.last()).object(),
+            p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -signal};
+  }
+
+  void sigintEndsTheRecordingCleanly() {
+    auto [last, code] = interruptedRecording("interrupted", SIGINT);
+    QCOMPARE(code, 0);
+    QCOMPARE(last["type"].toString(), QString("end"));
+    QCOMPARE(last["dropped_frames"].toInt(), 0);
+    // readable by replay, and the recomputed commands are the recorded ones
+    const QString out = dir_.filePath("interrupted.json");
+    auto r = runCli({"replay", dir_.filePath("interrupted"), "--json", out, "--check"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    const auto j = readJson(out);
+    QVERIFY(j["reproduced"].toBool());
+    QVERIFY(j["twist_commands_compared"].toInt() > 5);
+    // Negative control: a SIGKILL cannot be handled; the index has no "end" line.
+    auto [killed, killedCode] = interruptedRecording("killed", SIGKILL);
+    QCOMPARE(killedCode, -SIGKILL);
+    QVERIFY(killed["type"].toString() != QString("end"));
   }
 
   void badInput() {
