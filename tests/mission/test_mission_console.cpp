@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "chain_map.h"
 #include "engine_bridge.h"
 #include "mission_host.h"
 #include "mission_panel.h"
@@ -84,24 +85,8 @@ class TestMissionConsole : public QObject {
     std::int64_t mapId = 0, goal = 0, start = 0;
     {
       auto db = store::Database::open(dbPath);
-      store::MapRepository maps(db);
-      mapId = maps.createMap("console");
       std::vector<std::int64_t> n;
-      for (int i = 0; i < 3; ++i) {
-        store::NodeRecord r;
-        r.mapId = mapId;
-        r.type = store::NodeType::Corridor;
-        r.name = "c" + std::to_string(i);
-        r.pose = {0.0, 0.4 * i, 0.0};
-        n.push_back(maps.addNode(r));
-      }
-      for (int i = 0; i < 2; ++i) {
-        store::EdgeRecord e;
-        e.mapId = mapId;
-        e.fromNode = n[std::size_t(i)];
-        e.toNode = n[std::size_t(i + 1)];
-        maps.addEdge(e);
-      }
+      mapId = mission::testing::makeChainMap(db, "console", n, 3, 0.4, false);
       start = n[0];
       goal = n[2];
     }
@@ -152,7 +137,7 @@ class TestMissionConsole : public QObject {
     bridge.start();
 
     QVERIFY(!panel.launchAction()->isEnabled());  // no goal yet
-    panel.addGoal(goal, "node c2");
+    panel.addGoal(goal, "node c");
     QVERIFY(panel.launchAction()->isEnabled());
     panel.launchAction()->trigger();
     auto state = [&panel] { return panel.stateLabel()->text(); };

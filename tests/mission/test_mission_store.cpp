@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "chain_map.h"
 #include "mission_doubles.h"
 #include "visnav/mission/mission_executor.h"
 #include "visnav/mission/mission_run_recorder.h"
@@ -27,25 +28,7 @@ std::int64_t count(store::Database& db, const std::string& sql) {
 
 /// A map of three nodes 1.5 m apart with edges a -> b -> c.
 std::int64_t makeMap(store::Database& db, std::vector<std::int64_t>& nodes) {
-  store::MapRepository maps(db);
-  const auto map = maps.createMap("floor");
-  for (int i = 0; i < 3; ++i) {
-    store::NodeRecord n;
-    n.mapId = map;
-    n.type = i == 2 ? store::NodeType::Room : store::NodeType::Corridor;
-    n.name = std::string(1, char('a' + i));
-    n.pose = {0.0, 1.5 * i, 0.0};
-    nodes.push_back(maps.addNode(n));
-  }
-  for (int i = 0; i < 2; ++i) {
-    store::EdgeRecord e;
-    e.mapId = map;
-    e.fromNode = nodes[std::size_t(i)];
-    e.toNode = nodes[std::size_t(i + 1)];
-    e.type = store::EdgeType::Corridor;
-    maps.addEdge(e);
-  }
-  return map;
+  return testing::makeChainMap(db, "floor", nodes);
 }
 
 /// Runs one mission to `goal` with scripted behaviours, storing it; `abortAfter` > 0 aborts.

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../mission/chain_map.h"
 #include "../mission/mission_doubles.h"
 #include "mission_host.h"
 #include "visnav/engine/engine.h"
@@ -63,24 +64,7 @@ struct MissionRig {
     std::int64_t mapId = 0;
     {
       auto d = store::Database::open(db);
-      store::MapRepository maps(d);
-      mapId = maps.createMap("floor");
-      for (int i = 0; i < 3; ++i) {
-        store::NodeRecord n;
-        n.mapId = mapId;
-        n.type = i == 2 ? store::NodeType::Room : store::NodeType::Corridor;
-        n.name = std::string(1, char('a' + i));
-        n.pose = {0.0, 1.5 * i, 0.0};
-        nodes.push_back(maps.addNode(n));
-      }
-      for (int i = 0; i < 2; ++i) {
-        store::EdgeRecord e;
-        e.mapId = mapId;
-        e.fromNode = nodes[std::size_t(i)];
-        e.toNode = nodes[std::size_t(i + 1)];
-        e.type = store::EdgeType::Corridor;
-        maps.addEdge(e);
-      }
+      mapId = mission::testing::makeChainMap(d, "floor", nodes);
     }
     seenNode = nodes[0];
     engine::DeviceSet d;

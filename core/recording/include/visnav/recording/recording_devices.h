@@ -3,6 +3,7 @@
 // through (samples read, commands sent, with the call's clock time) to a Recorder. The engine
 // calls them from its guarded device workers; recording only queues.
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -10,6 +11,18 @@
 
 namespace visnav::recording {
 
+/// Where a decorator's calls are recorded: the recorder, or null while not recording (called on
+/// every device call, from the engine's device workers).
+using RecorderSource = std::function<std::shared_ptr<Recorder>()>;
+
+std::shared_ptr<hardware::MobileBase> recordVia(std::shared_ptr<hardware::MobileBase> base,
+                                                RecorderSource source);
+std::shared_ptr<hardware::PanTilt> recordVia(std::shared_ptr<hardware::PanTilt> panTilt,
+                                             RecorderSource source);
+std::shared_ptr<hardware::Camera> recordVia(std::shared_ptr<hardware::Camera> camera,
+                                            RecorderSource source);
+
+/// Always recording to `recorder`.
 std::shared_ptr<hardware::MobileBase> recordTo(std::shared_ptr<hardware::MobileBase> base,
                                                std::shared_ptr<Recorder> recorder);
 std::shared_ptr<hardware::PanTilt> recordTo(std::shared_ptr<hardware::PanTilt> panTilt,
