@@ -146,6 +146,14 @@ void TestRosbridgeProtocol::envelopeErrors() {
            QString("message: op: expected a string"));
   QCOMPARE(errorOf([&] { parseIncoming(R"({"op": "publish", "topic": "/odom", "msg": 3})", doc); }),
            QString("/odom: msg: expected an object"));
+  // A number beyond double's range is nlohmann's out_of_range, not a parse_error: it must be
+  // the same clear refusal (it aborted the plugin before; found by fuzz_drive_script in CI).
+  QVERIFY(errorOf([&] {
+            parseIncoming(R"({"op": "publish", "topic": "/odom", "msg": {"x": 1e99999}})", doc);
+          }).startsWith("message: not JSON"));
+  QVERIFY(errorOf([] {
+            parseRosbridgeSettings(R"({"url": 1e99999})");
+          }).startsWith("settings: not JSON"));
   const auto other = parseIncoming(R"({"op": "call_service", "service": "/x"})", doc);
   QVERIFY(other.kind == Incoming::Kind::Other);
   QCOMPARE(other.op, std::string("call_service"));

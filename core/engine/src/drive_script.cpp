@@ -12,7 +12,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-[[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& what) {
+[[noreturn]] void fail(const std::string& source, const std::string& field,
+                       const std::string& what) {
   throw DriveScriptError(source + ": " + field + ": " + what);
 }
 
@@ -24,7 +25,9 @@ double number(const nlohmann::json& obj, const char* key, const std::string& sou
   if (!it->is_number()) fail(source, field, "expected a number");
   const double v = it->get<double>();
   if (!std::isfinite(v) || v < lo || v > hi) {
-    fail(source, field, "value " + it->dump() + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(source, field,
+         "value " + it->dump() + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+             "]");
   }
   return v;
 }
@@ -35,7 +38,7 @@ DriveScript DriveScript::parse(const std::string& text, const std::string& sourc
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range (1e99999)
     fail(source, "(syntax)", std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) fail(source, "(top level)", "expected a JSON object");
@@ -48,7 +51,8 @@ DriveScript DriveScript::parse(const std::string& text, const std::string& sourc
   if (!doc.contains("version") || !doc["version"].is_number_integer())
     fail(source, "version", "expected an integer");
   if (doc["version"].get<int>() > 1)
-    fail(source, "version", "version " + doc["version"].dump() + " is newer than this VisNav reads (1)");
+    fail(source, "version",
+         "version " + doc["version"].dump() + " is newer than this VisNav reads (1)");
   if (!doc.contains("segments") || !doc["segments"].is_array() || doc["segments"].empty())
     fail(source, "segments", "expected a non-empty array");
   DriveScript script;

@@ -32,7 +32,7 @@ HardwareProfile parseHardwareProfile(const std::string& text, const std::string&
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range (1e99999)
     throw ProfileError(origin + ": not JSON: " + e.what());
   }
   if (!j.is_object()) throw ProfileError(origin + ": expected a JSON object");

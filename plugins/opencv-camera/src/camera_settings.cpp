@@ -73,7 +73,7 @@ CameraSettings parseCameraSettings(const std::string& text) {
   json s;
   try {
     s = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range (1e99999)
     throw std::runtime_error(std::string("settings: not JSON: ") + e.what());
   }
   if (!s.is_object()) throw std::runtime_error("settings: expected a JSON object");

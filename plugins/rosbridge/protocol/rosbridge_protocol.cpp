@@ -33,7 +33,7 @@ std::string publishOp(const std::string& topic, const json& msg) {
 Incoming parseIncoming(const std::string& text, json& doc) {
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range (1e99999)
     throw ProtocolError("message: not JSON (" + std::to_string(text.size()) +
                         " bytes): " + e.what());
   }

@@ -90,7 +90,7 @@ struct FakeRosbridgeRobot::Server {
     json doc;
     try {
       doc = json::parse(text.toStdString());
-    } catch (const json::parse_error&) {
+    } catch (const json::exception&) {
       problem("not JSON: " + text.left(80).toStdString());
       return;
     }
