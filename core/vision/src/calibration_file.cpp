@@ -67,8 +67,12 @@ struct Reader {
         }
       } else if (!n["dt"].empty()) {
         cv::Mat m;  // OpenCV may hand a typed matrix whose data is not a plain sequence
-        n >> m;
-        m.convertTo(m, CV_64F);
+        try {
+          n >> m;
+          m.convertTo(m, CV_64F);
+        } catch (const cv::Exception& e) {  // found by fuzzing: data count != rows x cols
+          fail(field, "'data' does not fit 'rows', 'cols' and 'dt': " + e.err);
+        }
         data.assign(m.begin<double>(), m.end<double>());
       } else {
         fail(field, "'data' is not a list");
