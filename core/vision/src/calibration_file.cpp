@@ -119,6 +119,12 @@ CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
   CameraCalibration out;
   const auto first = text.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   const bool xml = first != std::string::npos && text[first] == '<';
+  // Found by fuzzing: OpenCV 4.6's XML reader dereferences a null pointer on a truncated
+  // document ("<?xml version="). An OpenCV XML calibration is one <opencv_storage> element.
+  if (xml && (text.find("<opencv_storage>") == std::string::npos ||
+              text.find("</opencv_storage>") == std::string::npos))
+    throw CalibrationError(r.file, "",
+                           "not an OpenCV XML storage: no <opencv_storage> ... </opencv_storage>");
   try {
     if (xml)
       r.fs.open(text,
