@@ -1,0 +1,3 @@
+           -matrix">
+  <              -matrix">
+  <         •
