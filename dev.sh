@@ -11,6 +11,8 @@
 #                   target for FUZZ_SECONDS (default 10) each.
 #   ./dev.sh asan | tsan | fuzz [SECONDS]   one safety stage alone; `./dev.sh fuzz 600` is the
 #                   long fuzzing run (docs/safety.md)
+#   ./dev.sh fuzz-gate [SECONDS]   the test command's fixed-seed fuzzing, for longer: a clean
+#                   60 s here means the test command's 10 s cannot find a crash
 # Environment: BUILD_DIR (default: build), JOBS (default: nproc), FUZZ_SECONDS,
 #   VISNAV_SAFETY=0 (`test` without the safety stages, for a quick local run).
 set -euo pipefail
@@ -116,10 +118,15 @@ tsan_stage() {
 }
 
 # Every libFuzzer target of tests/fuzz: first the fixed crashes (tests/fuzz/regressions/<t>/),
-# then `seconds` of fuzzing from the seeds (tests/fuzz/corpus/<t>/) and what earlier runs found
-# (build-asan/corpus/<t>/). A crash leaves its input in build-asan/artifacts/.
+# then `seconds` of fuzzing. A crash leaves its input in build-asan/artifacts/.
+#   mode "gate" (./dev.sh test): from the seeds only (tests/fuzz/corpus/<t>/) with a fixed
+#     -seed, so every run explores the same inputs in the same order and a longer run with that
+#     seed (./dev.sh fuzz-gate 60) has checked, in advance, everything a shorter one will reach:
+#     the test command's verdict does not depend on luck.
+#   mode "explore" (./dev.sh fuzz): a random seed, and the corpus earlier runs grew
+#     (build-asan/corpus/<t>/): the long runs that find new crashes (docs/safety.md).
 fuzz_stage() {
-  local seconds=$1 dir=$asan_dir t0=$SECONDS
+  local seconds=$1 mode=${2:-explore} dir=$asan_dir t0=$SECONDS
   configure_sanitizer_tree "$dir" "${asan_options[@]}" || return 1
   cmake --build "$dir" -j "$jobs" --target visnav_fuzzers || return 1
   local build_s=$((SECONDS - t0))
@@ -129,18 +136,28 @@ fuzz_stage() {
   while read -r t; do
     [ -n "$t" ] || continue
     local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
-    mkdir -p "$dir/corpus/$t" || return 1
-    [ -d "$seeds" ] || seeds=$dir/corpus/$t
+    local grown=$dir/corpus/$t seed_opt=() run=() scratch=$fuzz_tmp
+    if [ "$mode" = gate ]; then
+      # Same inputs in the same order every run: a fixed seed, no periodic corpus reload (a
+      # timer), addresses without ASLR (libFuzzer's comparison dictionary picks up pointer
+      # values), scratch files under one fixed name (tests/fuzz/scratch_file.h).
+      grown=$dir/gate-corpus/$t seed_opt=(-seed=1 -reload=0) run=(setarch -R env VISNAV_FUZZ_GATE=1)
+      scratch=$fuzz_tmp/visnav-fuzz-gate-$$
+      rm -rf "$grown" "$scratch"
+      mkdir -p "$scratch" || return 1
+    fi
+    mkdir -p "$grown" || return 1
+    [ -d "$seeds" ] || seeds=$grown
     if compgen -G "$regressions/*" >/dev/null; then
       "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
         { cat "$dir/artifacts/$t.regressions.log"; echo "dev.sh: $t: a fixed crash is back" >&2; return 1; }
     fi
     # Scratch files (the parsers take paths; map import writes SQLite with synchronous=FULL) in
     # memory when /dev/shm is there: 3-4x the executions of a disk-backed /tmp.
-    TMPDIR=$fuzz_tmp \
+    TMPDIR=$scratch \
     ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "$dir/bin/$t" "$dir/corpus/$t" "$seeds" -max_total_time="$seconds" -timeout=10 \
+      "${run[@]}" "$dir/bin/$t" "$grown" "$seeds" "${seed_opt[@]}" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$dir/artifacts/$t-" </dev/null >"$dir/artifacts/$t.log" 2>&1 ||
       { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
@@ -148,8 +165,9 @@ fuzz_stage() {
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/artifacts/$t.log")
     cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1 | tr -dc 0-9)
     echo "dev.sh: $t: $runs executions in $seconds s, $cov edges, no crash"
+    [ "$mode" != gate ] || rm -rf "$scratch"
   done <"$dir/fuzz-targets.txt"
-  stage_done "stage fuzz (build $build_s s, $seconds s per target)" $((SECONDS - t0))
+  stage_done "stage fuzz $mode (build $build_s s, $seconds s per target)" $((SECONDS - t0))
 }
 
 # All three, each even when an earlier one failed, so one run reports every finding.
@@ -157,7 +175,7 @@ failed=()
 run_safety_stages() {
   asan_stage || failed+=(asan)
   tsan_stage || failed+=(tsan)
-  fuzz_stage "${FUZZ_SECONDS:-10}" || failed+=(fuzz)
+  fuzz_stage "${FUZZ_SECONDS:-10}" gate || failed+=(fuzz)
 }
 
 case "$mode" in
@@ -199,9 +217,10 @@ case "$mode" in
     ;;
   asan) asan_stage ;;
   tsan) tsan_stage ;;
-  fuzz) fuzz_stage "${1:-${FUZZ_SECONDS:-600}}" ;;
+  fuzz) fuzz_stage "${1:-${FUZZ_SECONDS:-600}}" explore ;;
+  fuzz-gate) fuzz_stage "${1:-${FUZZ_SECONDS:-10}}" gate ;;
   *)
-    echo "usage: $0 run|test [args...] | safety | asan | tsan | fuzz [SECONDS]" >&2
+    echo "usage: $0 run|test [args...] | safety | asan | tsan | fuzz [SECONDS] | fuzz-gate [SECONDS]" >&2
     exit 2
     ;;
 esac

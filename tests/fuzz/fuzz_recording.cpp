@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "scratch_file.h"
 #include "visnav/recording/recording.h"
 #include "visnav/recording/replay_provider.h"
 
@@ -21,9 +22,7 @@ namespace {
 struct ScratchFolder {
   std::filesystem::path path;
   ScratchFolder() {
-    const char* tmp = std::getenv("TMPDIR");
-    path = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
-           ("visnav-fuzz-" + std::to_string(::getpid()) + ".recording");
+    path = fuzz::scratchPath(".recording");
     for (const char* camera : {"omni", "pantilt"}) {
       std::filesystem::create_directories(path / "cameras" / camera);
       std::ofstream(path / "cameras" / camera / "00000000.png");

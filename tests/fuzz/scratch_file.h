@@ -12,13 +12,20 @@
 
 namespace fuzz {
 
+/// $TMPDIR/visnav-fuzz-<pid><suffix>. The fixed-seed gate (dev.sh fuzz-gate) runs one fuzzer
+/// at a time in a private $TMPDIR and sets VISNAV_FUZZ_GATE=1: the name is then the same in
+/// every run, so nothing the parsers see (an error message's length, SQLite's journal name)
+/// differs between two runs with the same seed.
+inline std::filesystem::path scratchPath(const std::string& suffix) {
+  const char* dir = std::getenv("TMPDIR");
+  const char* gate = std::getenv("VISNAV_FUZZ_GATE");
+  const std::string stem = gate && *gate ? "gate" : std::to_string(::getpid());
+  return std::filesystem::path(dir && *dir ? dir : "/tmp") / ("visnav-fuzz-" + stem + suffix);
+}
+
 class ScratchFile {
  public:
-  explicit ScratchFile(const std::string& suffix) {
-    const char* dir = std::getenv("TMPDIR");
-    path_ = std::filesystem::path(dir && *dir ? dir : "/tmp") /
-            ("visnav-fuzz-" + std::to_string(::getpid()) + suffix);
-  }
+  explicit ScratchFile(const std::string& suffix) : path_(scratchPath(suffix)) {}
   ~ScratchFile() {
     std::error_code ec;
     std::filesystem::remove(path_, ec);

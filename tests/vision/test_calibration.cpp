@@ -153,6 +153,22 @@ class CalibrationTests : public QObject {
     writeText(path("ros_h.yaml"), replaced("image_height: 480", "image_height: -4"));
     expectError(path("ros_h.yaml"), "image_height", "positive");
 
+    // A document whose first line is indented is refused before OpenCV's YAML reader sees it
+    // (that reader never returns on some of them: tests/fuzz/regressions/calibration/
+    // yaml-indented-first-line-hang.yml); comments and directives before it do not count.
+    std::string indented = "# a comment\n%YAML:1.0\n";
+    for (std::size_t at = 0, end; at < ros.size(); at = end + 1) {
+      end = std::min(ros.find('\n', at), ros.size());
+      indented += "  " + ros.substr(at, end - at) + "\n";
+    }
+    writeText(path("indented.yaml"), indented);
+    expectError(path("indented.yaml"), "", "indented");
+    writeText(path("hang.yaml"), " -x\n<  -\nA");
+    expectError(path("hang.yaml"), "", "column 0");
+    writeText(path("commented.yaml"), "# a comment\n\n" + ros);
+    QCOMPARE(vision::loadCameraCalibration(path("commented.yaml").toStdString()).intrinsics.fx,
+             523.5);
+
     writeText(path("garbage.yaml"), "camera_matrix: [1, 2\n  : : :\n");
     try {
       vision::loadCameraCalibration(path("garbage.yaml").toStdString());

@@ -140,7 +140,7 @@ Extrinsics loadExtrinsics(const std::filesystem::path& file) {
   const Reader rd{file};
   const json doc = readJson(file);
   if (!doc.is_object()) rd.fail("(top level)", "expected a JSON object");
-  if (doc.value("format", "") != "visnav-extrinsics")
+  if (!doc.contains("format") || doc["format"] != "visnav-extrinsics")  // any JSON type
     rd.fail("format", "expected \"visnav-extrinsics\"");
   if (!doc.contains("transform")) rd.fail("transform", "missing");
   Extrinsics e;

@@ -46,7 +46,9 @@ DriveScript DriveScript::parse(const std::string& text, const std::string& sourc
     if (key != "format" && key != "version" && key != "segments" && key != "description")
       fail(source, key, "unknown field");
   }
-  if (doc.value("format", std::string()) != "visnav-drive-script")
+  // Compared as JSON values: a "format" that is not a string is just not ours (value<string>()
+  // would throw type_error on it; found by fuzz_drive_script).
+  if (!doc.contains("format") || doc["format"] != "visnav-drive-script")
     fail(source, "format", "expected \"visnav-drive-script\"");
   if (!doc.contains("version") || !doc["version"].is_number_integer())
     fail(source, "version", "expected an integer");
