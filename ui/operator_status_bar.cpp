@@ -52,6 +52,12 @@ void OperatorStatusBar::setBadge(QLabel* label, const QString& text, const QColo
   label->setText(text);
   const QString style = colour.isValid() ? status::badgeStyle(colour) : QString();
   if (label->styleSheet() != style) label->setStyleSheet(style);  // re-polishing is not free
+  // A badge is bold with padding: wider than the plain sample its minimum width was measured
+  // on, so the bar clipped "Engine" to "ngine". Grow the minimum to what the styled text needs
+  // (never shrink it, or the bar would jitter as numbers change).
+  label->ensurePolished();
+  const int needed = label->sizeHint().width();
+  if (needed > label->minimumWidth()) label->setMinimumWidth(needed);
 }
 
 QString OperatorStatusBar::deviceText(const QString& name) const {
@@ -81,10 +87,8 @@ void OperatorStatusBar::showTelemetry(const TelemetryPtr& t) {
   if (!t || (t->time - lastRefresh_ < kRefresh && t->time >= lastRefresh_)) return;
   lastRefresh_ = t->time;
 
-  rate_->setText(tr("Engine %1 Hz · %2 ms").arg(t->rateHz, 0, 'f', 1).arg(t->cycleMs, 0, 'f', 1));
-  rate_->setStyleSheet(t->rateHz > 0 && t->rateHz < 0.85 * nominalRateHz_
-                           ? status::badgeStyle(status::warning())
-                           : QString());
+  setBadge(rate_, tr("Engine %1 Hz · %2 ms").arg(t->rateHz, 0, 'f', 1).arg(t->cycleMs, 0, 'f', 1),
+           t->rateHz > 0 && t->rateHz < 0.85 * nominalRateHz_ ? status::warning() : QColor());
   odometry_->setText(tr("Odometry %1").arg(poseText(t->odometry.pose)));
   if (t->groundTruth) {
     truth_->setText(tr("Sim truth %1").arg(poseText(t->groundTruth->pose)));

@@ -198,6 +198,18 @@ class TestHardwareUi : public QObject {
     qInfo("base %.1f Hz, engine %.1f Hz (nominal %.1f Hz): %s", bar->deviceRateHz("base"), engineHz,
           bridge.nominalRateHz(), qPrintable(bar->deviceText("base")));
     QVERIFY(std::abs(bar->deviceRateHz("base") - 2 * engineHz) < 0.3 * 2 * engineHz);
+    // Every readout and badge shows its whole text (a bold, padded badge measured on plain
+    // text was clipped: "ngine 19.1 Hz · 48.5 m").
+    QApplication::processEvents();
+    for (auto* label : bar->findChildren<QLabel*>()) {
+      if (!label->isVisible() || label->text().isEmpty()) continue;
+      QVERIFY2(label->width() >= label->sizeHint().width(),
+               qPrintable(QString("'%1' is %2 px wide, needs %3 px (window %4 px)")
+                              .arg(label->text())
+                              .arg(label->width())
+                              .arg(label->sizeHint().width())
+                              .arg(window->width())));
+    }
 
     // Record while the engine runs; the readout shows the size and frames of the recording.
     auto* rc = window->recordingControl();
