@@ -142,7 +142,7 @@ fuzz_stage() {
       # timer), addresses without ASLR (libFuzzer's comparison dictionary picks up pointer
       # values), scratch files under one fixed name (tests/fuzz/scratch_file.h).
       grown=$dir/gate-corpus/$t seed_opt=(-seed=1 -reload=0) run=(setarch -R env VISNAV_FUZZ_GATE=1)
-      scratch=$fuzz_tmp/visnav-fuzz-gate-$$
+      scratch=$fuzz_tmp/visnav-fuzz-gate  # one fixed path: names reach error messages
       rm -rf "$grown" "$scratch"
       mkdir -p "$scratch" || return 1
     fi

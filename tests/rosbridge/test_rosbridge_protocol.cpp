@@ -297,6 +297,54 @@ void TestRosbridgeProtocol::inboxRefusesWrongFramesAndImages() {
            std::string("server status error: Unknown topic /odom"));
 }
 
+void TestRosbridgeProtocol::inboxCropsOmniFramesAroundTheMirrorCentre() {
+  // The robot publishes its omni camera's full 160 x 120 frame; mirror.centre (100, 50) (what
+  // `visnav-cli calibrate mirror` measures) crops the mirror.size 64 square around it, so the
+  // marked centre pixel lands on the model's centre (31.5, 31.5 -> pixel 31 or 32).
+  const auto settings = parseRosbridgeSettings(
+      R"({"url": ")" + kWs + R"(robot:9090", "cameras": [{"topic": "/cam/raw", "type": "raw",
+      "kind": "omni", "mirror": {"size": 64, "h": 20, "centre": [100, 50]}}]})");
+  QVERIFY(settings.cameras[0].mirror.centre);
+  RobotInbox inbox(settings);
+  const auto wall = std::chrono::system_clock::now();
+  const auto steady = std::chrono::steady_clock::now();
+  auto rawMsg = [](const cv::Mat& rgb) {
+    return json{{"header", headerMsg(wallNow(), "camera", RosVersion::Ros2)},
+                {"width", rgb.cols},
+                {"height", rgb.rows},
+                {"encoding", "rgb8"},
+                {"is_bigendian", 0},
+                {"step", rgb.cols * 3},
+                {"data", base64Encode(rgb.data, rgb.total() * 3)}};
+  };
+  cv::Mat frame(120, 160, CV_8UC3, cv::Scalar(10, 10, 10));
+  frame.at<cv::Vec3b>(50, 100) = cv::Vec3b(255, 255, 255);  // rgb8: the marked centre
+  QCOMPARE(inbox.receive(publish("/cam/raw", rawMsg(frame)), wall, steady), std::string());
+  const cv::Mat got = inbox.image(0)->sample;
+  QCOMPARE(got.cols, 64);
+  QCOMPARE(got.rows, 64);
+  cv::Point at;
+  for (int y = 0; y < got.rows; ++y)
+    for (int x = 0; x < got.cols; ++x)
+      if (got.at<cv::Vec3b>(y, x)[0] > 128) at = {x, y};
+  QVERIFY2(std::abs(at.x - 31.5) < 1 && std::abs(at.y - 31.5) < 1,
+           qPrintable(QString("marker at %1, %2").arg(at.x).arg(at.y)));
+  // A frame that does not hold the centre is refused, naming the setting.
+  const cv::Mat small(40, 60, CV_8UC3, cv::Scalar(10, 10, 10));
+  const auto problem = inbox.receive(publish("/cam/raw", rawMsg(small)), wall, steady);
+  QVERIFY2(
+      QString::fromStdString(problem).contains("image 60x40 does not hold the mirror centre") &&
+          QString::fromStdString(problem).contains("settings.cameras[0].mirror.centre"),
+      problem.c_str());
+  // Settings: the centre is two non-negative pixel coordinates.
+  QCOMPARE(errorOf([] {
+             parseRosbridgeSettings(R"({"url": ")" + kWs + R"(r:9090", "cameras": [{"topic":
+               "/cam", "kind": "omni", "mirror": {"centre": [-3, 4]}}]})");
+           }),
+           QString("settings.cameras[0].mirror.centre: expected [x, y], pixels in the camera's "
+                   "image"));
+}
+
 void TestRosbridgeProtocol::settingsRefusedNamingTheField() {
   QVERIFY(errorOf([] { parseRosbridgeSettings(settingsJson()); }).isEmpty());  // control
   QCOMPARE(

@@ -18,6 +18,7 @@ class TestRosbridgeProtocol : public QObject {
   void base64RoundTrip();
   void inboxStampsFromHeaders();
   void inboxRefusesWrongFramesAndImages();
+  void inboxCropsOmniFramesAroundTheMirrorCentre();
   void settingsRefusedNamingTheField();
   void shippedProfileIsValid();
 };

@@ -37,34 +37,15 @@ bool allDigits(const std::string& t) {
 }
 
 void parseMirror(const json& m, CameraSettings& c) {
-  geometry::ParabolicOmniModel& omni = c.omni;
-  if (!m.is_object())
-    fail("mirror", "expected an object {size, h, min_elevation_deg, max_elevation_deg, centre}");
-  for (const auto& [key, value] : m.items())
-    if (key != "size" && key != "h" && key != "min_elevation_deg" && key != "max_elevation_deg" &&
-        key != "centre")
-      fail("mirror." + key, "unknown setting");
-  if (m.contains("centre")) {
-    const json& p = m["centre"];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
-        !(p[0].get<double>() >= 0.0 && p[0].get<double>() <= c.width - 1) ||
-        !(p[1].get<double>() >= 0.0 && p[1].get<double>() <= c.height - 1))
-      fail("mirror.centre", "expected [x, y] pixels inside the " + std::to_string(c.width) + "x" +
-                                std::to_string(c.height) + " image (settings.width, height)");
-    c.mirrorCentre = std::array<double, 2>{p[0].get<double>(), p[1].get<double>()};
+  try {
+    c.mirror = hardware::parseOmniMirror(m, "mirror", c.mirror);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("settings.") + e.what());
   }
-  omni.size = positiveInt(m, "size", omni.size);
-  omni.h = positive(m, "h", omni.h);
-  auto elevation = [&](const char* key, double fallback) {
-    if (!m.contains(key)) return fallback;
-    if (!m[key].is_number() || std::abs(m[key].get<double>()) >= 89.0)
-      fail(std::string("mirror.") + key, "expected degrees in (-89, 89)");
-    return m[key].get<double>();
-  };
-  omni.minElevationDeg = elevation("min_elevation_deg", omni.minElevationDeg);
-  omni.maxElevationDeg = elevation("max_elevation_deg", omni.maxElevationDeg);
-  if (omni.minElevationDeg >= omni.maxElevationDeg)
-    fail("mirror", "min_elevation_deg must be below max_elevation_deg");
+  const auto& centre = c.mirror.centre;
+  if (centre && ((*centre)[0] > c.width - 1 || (*centre)[1] > c.height - 1))
+    fail("mirror.centre", "expected [x, y] pixels inside the " + std::to_string(c.width) + "x" +
+                              std::to_string(c.height) + " image (settings.width, height)");
 }
 
 }  // namespace

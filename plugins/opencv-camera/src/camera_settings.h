@@ -2,13 +2,13 @@
 // Settings of one opencv-camera instance (docs/hardware.md), parsed and checked before any
 // device is opened. Every error names the setting ("settings.fps: expected a number > 0").
 
-#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/hardware/devices.h"
+#include "visnav/hardware/omni_mirror.h"
 
 namespace visnav::cvcam {
 
@@ -26,10 +26,9 @@ struct CameraSettings {
   double staleMs = 500.0;  ///< no new frame for this long is a device fault
   std::optional<std::filesystem::path> calibration;
   geometry::CameraIntrinsics intrinsics;  ///< from the calibration file (perspective)
-  geometry::ParabolicOmniModel omni;      ///< settings.mirror (omni)
-  /// settings.mirror.centre (omni): the disc's centre in the camera's width x height image
-  /// (visnav-cli calibrate mirror); the camera crops the mirror.size square centred on it.
-  std::optional<std::array<double, 2>> mirrorCentre;
+  /// settings.mirror (omni); with mirror.centre the camera crops each width x height frame to
+  /// the mirror.size square centred on it.
+  hardware::OmniMirror mirror;
 };
 
 /// Parse the plugin's settings JSON text; throws std::runtime_error naming the field.

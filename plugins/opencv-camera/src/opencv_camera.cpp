@@ -37,27 +37,19 @@ cv::Mat toBgr8(const cv::Mat& image, int width, int height, const std::string& o
 }
 
 int CameraBase::expectedWidth() const {
-  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirrorCentre
-             ? settings_.omni.size
+  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirror.centre
+             ? settings_.mirror.model.size
              : settings_.width;
 }
 int CameraBase::expectedHeight() const {
-  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirrorCentre
-             ? settings_.omni.size
+  return settings_.kind == hardware::CameraKind::Omnidirectional && !settings_.mirror.centre
+             ? settings_.mirror.model.size
              : settings_.height;
 }
 
 cv::Mat CameraBase::centredOnMirror(const cv::Mat& bgr) const {
-  if (settings_.kind != hardware::CameraKind::Omnidirectional || !settings_.mirrorCentre)
-    return bgr;
-  const int s = settings_.omni.size;
-  const double c = 0.5 * (s - 1);  // the model's centre (ParabolicOmniModel::centre)
-  const cv::Point origin(int(std::lround((*settings_.mirrorCentre)[0] - c)),
-                         int(std::lround((*settings_.mirrorCentre)[1] - c)));
-  cv::Mat out(s, s, CV_8UC3, cv::Scalar::all(0));
-  const cv::Rect window = cv::Rect(origin, cv::Size(s, s)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-  if (!window.empty()) bgr(window).copyTo(out(window - origin));
-  return out;
+  return settings_.kind == hardware::CameraKind::Omnidirectional ? settings_.mirror.centred(bgr)
+                                                                 : bgr;
 }
 
 // --- RecordedCamera ---------------------------------------------------------------------------

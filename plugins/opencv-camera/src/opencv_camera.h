@@ -34,7 +34,7 @@ class CameraBase : public hardware::Camera {
   std::string name() const override { return settings_.name; }
   hardware::CameraKind kind() const override { return settings_.kind; }
   geometry::CameraIntrinsics intrinsics() const override { return settings_.intrinsics; }
-  geometry::ParabolicOmniModel omniModel() const override { return settings_.omni; }
+  geometry::ParabolicOmniModel omniModel() const override { return settings_.mirror.model; }
 
  protected:
   /// The image size the source must deliver: the calibration's, mirror.size (omni), or

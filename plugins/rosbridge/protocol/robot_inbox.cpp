@@ -117,11 +117,22 @@ std::string RobotInbox::receiveOnTopic(const Incoming& in, WallTime wallNow, Ste
       return topic + ": msg.header.frame_id: \"" + img.header.frameId + "\", expected \"" +
              cam.frameId + "\" (settings.cameras[" + std::to_string(i) + "].frame_id)";
     const bool perspective = cam.kind == hardware::CameraKind::Perspective;
-    const int w = perspective ? cam.intrinsics.width : cam.omni.size;
-    const int h = perspective ? cam.intrinsics.height : cam.omni.size;
+    const auto size = [](const cv::Mat& m) {
+      return std::to_string(m.cols) + "x" + std::to_string(m.rows);
+    };
+    if (!perspective && cam.mirror.centre) {
+      // The robot's full camera frame: it must hold the mirror's centre; cropped around it.
+      const auto [cx, cy] = *cam.mirror.centre;
+      if (cx > img.bgr.cols - 1 || cy > img.bgr.rows - 1)
+        return topic + ": image " + size(img.bgr) + " does not hold the mirror centre (" +
+               std::to_string(cx) + ", " + std::to_string(cy) + ") of camera " + cam.name +
+               " (settings.cameras[" + std::to_string(i) + "].mirror.centre)";
+      img.bgr = cam.mirror.centred(img.bgr);
+    }
+    const int w = perspective ? cam.intrinsics.width : cam.mirror.model.size;
+    const int h = perspective ? cam.intrinsics.height : cam.mirror.model.size;
     if (img.bgr.cols != w || img.bgr.rows != h)
-      return topic + ": image " + std::to_string(img.bgr.cols) + "x" +
-             std::to_string(img.bgr.rows) + ", but camera " + cam.name + " expects " +
+      return topic + ": image " + size(img.bgr) + ", but camera " + cam.name + " expects " +
              std::to_string(w) + "x" + std::to_string(h);
     const auto acquired = acquisition(img.header, wallNow, steadyNow, topic, problem);
     std::lock_guard lock(mutex_);

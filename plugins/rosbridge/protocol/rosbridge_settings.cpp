@@ -122,30 +122,6 @@ PanTiltSettings parsePanTilt(const json& s) {
   return p;
 }
 
-void parseMirror(const json& m, const std::string& path, geometry::ParabolicOmniModel& omni) {
-  if (!m.is_object())
-    fail(path, "expected an object {size, h, min_elevation_deg, max_elevation_deg}");
-  for (const auto& [key, value] : m.items())
-    if (key != "size" && key != "h" && key != "min_elevation_deg" && key != "max_elevation_deg")
-      fail(path + "." + key, "unknown setting");
-  if (m.contains("size")) {
-    if (!m["size"].is_number_integer() || m["size"].get<long long>() < 16 ||
-        m["size"].get<long long>() > 8192)
-      fail(path + ".size", "expected an integer between 16 and 8192");
-    omni.size = m["size"].get<int>();
-  }
-  omni.h = positive(m, "h", path, omni.h);
-  for (const char* key : {"min_elevation_deg", "max_elevation_deg"}) {
-    if (!m.contains(key)) continue;
-    if (!m[key].is_number() || std::abs(m[key].get<double>()) >= 89.0)
-      fail(path + "." + key, "expected degrees in (-89, 89)");
-    (std::string(key) == "min_elevation_deg" ? omni.minElevationDeg : omni.maxElevationDeg) =
-        m[key].get<double>();
-  }
-  if (omni.minElevationDeg >= omni.maxElevationDeg)
-    fail(path, "min_elevation_deg must be below max_elevation_deg");
-}
-
 CameraSettings parseCamera(const json& c, const std::string& path) {
   if (!c.is_object()) fail(path, "expected an object");
   for (const auto& [k, v] : c.items())
@@ -171,7 +147,11 @@ CameraSettings parseCamera(const json& c, const std::string& path) {
   if (c.contains("mirror")) {
     if (cam.kind != hardware::CameraKind::Omnidirectional)
       fail(path + ".mirror", "only for \"kind\": \"omni\"");
-    parseMirror(c["mirror"], path + ".mirror", cam.omni);
+    try {
+      cam.mirror = hardware::parseOmniMirror(c["mirror"], path + ".mirror", cam.mirror);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("settings.") + e.what());
+    }
   }
   if (c.contains("calibration")) {
     const auto file = str(c, "calibration", path, "");

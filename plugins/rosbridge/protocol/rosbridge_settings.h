@@ -11,6 +11,7 @@
 #include "ros_messages.h"
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/hardware/devices.h"
+#include "visnav/hardware/omni_mirror.h"
 
 namespace visnav::rosbridge {
 
@@ -54,7 +55,9 @@ struct CameraSettings {
   double throttleMs = 0, staleMs = 500;
   hardware::CameraKind kind = hardware::CameraKind::Perspective;
   geometry::CameraIntrinsics intrinsics;  ///< from settings.calibration (perspective)
-  geometry::ParabolicOmniModel omni;      ///< settings.mirror (omni)
+  /// settings.mirror (omni); with mirror.centre each image is cropped to the mirror.size square
+  /// centred on it, so the robot may publish its camera's full frame.
+  hardware::OmniMirror mirror;
 };
 
 struct RosbridgeSettings {

@@ -85,7 +85,7 @@ constexpr const char* kSchema = R"json({
   "reconnect_min_ms": {"type": "number", "default": 100}, "reconnect_max_ms": {"type": "number", "default": 2000},
   "base": {"type": "object", "description": "odometry_topic (/odom), odom_frame (odom), base_frame (base_link), cmd_vel_topic (/cmd_vel), odometry_throttle_ms (0), cmd_rate_hz (20), silence_ms (100), robot_cmd_timeout_s (required), max_v, max_omega"},
   "pantilt": {"type": "object", "description": "joint_states_topic (/joint_states), pan_joint, tilt_joint, command (velocity_array | joint_state | servo_twist), command_topic, servo_frame, cmd_rate_hz (20), silence_ms (200), robot_cmd_timeout_s (required)"},
-  "cameras": {"type": "array", "description": "[{name, topic, type (compressed | raw), frame_id, throttle_ms, stale_ms (500), kind (perspective | omni), calibration, mirror}]"}
+  "cameras": {"type": "array", "description": "[{name, topic, type (compressed | raw), frame_id, throttle_ms, stale_ms (500), kind (perspective | omni), calibration, mirror {size, h, min_elevation_deg, max_elevation_deg, centre: [x, y] in the published frame (crops a size square around it)}}]"}
 })json";
 
 }  // namespace

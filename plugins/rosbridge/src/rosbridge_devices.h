@@ -63,7 +63,7 @@ class RosCamera final : public hardware::Camera {
   std::string name() const override { return settings_.name; }
   hardware::CameraKind kind() const override { return settings_.kind; }
   geometry::CameraIntrinsics intrinsics() const override { return settings_.intrinsics; }
-  geometry::ParabolicOmniModel omniModel() const override { return settings_.omni; }
+  geometry::ParabolicOmniModel omniModel() const override { return settings_.mirror.model; }
   hardware::Frame grab(hardware::Time t) override;
 
  private:
