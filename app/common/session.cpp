@@ -68,7 +68,9 @@ SimSession openSimSession(const SimSessionOptions& options) {
   addPerceptionTasks(*session.engine, perception, session.perception);
   if (!options.teachDatabase.empty()) {
     session.teach = std::make_shared<teach::TeachSession>(
-        store::Database::open(options.teachDatabase), std::move(cameras), options.teach);
+        options.openTeachDatabase ? options.openTeachDatabase(options.teachDatabase)
+                                  : store::Database::open(options.teachDatabase),
+        std::move(cameras), options.teach);
     teach::TeachSession::addTask(session.teach, *session.engine);
   }
   return session;

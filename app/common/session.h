@@ -3,6 +3,7 @@
 // real hardware takes), its devices handed to an Engine on a lock-step or wall clock.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -32,6 +33,9 @@ struct SimSessionOptions {
   vision::PerceptionSettings perception;
   /// Non-empty: teach mode on this database (its own writer connection; TeachSession).
   std::filesystem::path teachDatabase;
+  /// Opens that writer connection (default store::Database::open); a caller may bring its own
+  /// settings, e.g. a size limit (PRAGMA max_page_count) where a disk quota applies.
+  std::function<store::Database(const std::filesystem::path&)> openTeachDatabase;
   teach::TeachSettings teach;
   /// Non-empty: record the run to this folder (docs/recording.md; a non-empty folder is
   /// refused); `recordRun` is the manifest's "run" object (JSON text: what runs, its gains).

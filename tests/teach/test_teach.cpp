@@ -67,7 +67,8 @@ struct Run {
   app::SimSession session;
   std::int64_t mapId = 0;
 
-  explicit Run(const std::string& world = kWorld) {
+  explicit Run(const std::string& world = kWorld,
+               std::function<store::Database(const std::filesystem::path&)> openTeach = {}) {
     db = std::filesystem::path(tmp.filePath("teach.db").toStdString());
     {
       auto conn = store::Database::open(db);
@@ -83,6 +84,7 @@ struct Run {
     o.engine.deviceDeadline = 5s;
     o.engine.cameraPeriod = 100ms;  // 10 Hz is plenty for teaching; a third of the rendering
     o.teachDatabase = db;
+    o.openTeachDatabase = std::move(openTeach);
     session = app::openSimSession(o);
   }
   void runScript(std::function<void(const engine::CycleContext&)> step) {
@@ -243,6 +245,116 @@ class TestTeach : public QObject {
           anyContains(status.captured[std::size_t(&node - graph.nodes.data())].warnings,
                       "pantilt: " + std::to_string(monoCount) + " features (< 80)");
       QCOMPARE(fewReported, monoCount < 80);
+    }
+  }
+
+  void fullDiskStopsTheRobotAndWritesNothing_data() {
+    QTest::addColumn<bool>("full");
+    QTest::newRow("disk full (max_page_count)") << true;
+    QTest::newRow("control: writable") << false;
+  }
+
+  // The operator drives at 0.25 m/s and captures a waypoint the database cannot take: the
+  // capture is reported with the database's name, nothing of it is written, the engine keeps
+  // cycling, and the robot stops (a safe stop) although the operator keeps driving; it moves
+  // again only after a Resume. Control: the same drive on a writable database stores the
+  // waypoint and never stops.
+  void fullDiskStopsTheRobotAndWritesNothing() {
+    QFETCH(bool, full);
+    std::function<store::Database(const std::filesystem::path&)> open;
+    if (full)
+      open = [](const std::filesystem::path& file) {
+        auto db = store::Database::open(file);
+        auto st = db.prepare("PRAGMA page_count");
+        st.step();
+        db.exec("PRAGMA max_page_count = " + std::to_string(st.columnInt64(0)));
+        return db;
+      };
+    Run run(kWorld, open);
+    auto& teach = *run.session.teach;
+    Script s{run.session.engine.get(), &teach};
+    std::uint64_t id = 0;
+    std::optional<teach::CaptureOutcome> outcome;
+    double zAtOutcome = 0, zAtResume = 0, zEnd = 0;
+    std::uint64_t cycleAtOutcome = 0, cycleEnd = 0;
+    std::string stopReason;  // before the Resume
+    run.runScript([&](const engine::CycleContext& c) {
+      const double z = c.odometry.pose.z;
+      switch (s.phase) {
+        case 0:
+          if (c.cycle < 3) return;
+          teach.startTeaching({run.mapId, "corridor", std::nullopt});
+          s.next(c);
+          return;
+        case 1:  // drive; capture after 1 s; keep driving 2 s past the outcome
+          run.session.engine->post(engine::TeleopTwist{{0.25, 0.0}});
+          if (!id && s.inPhase(c) >= 1.0) id = teach.requestCapture({NodeType::Corridor, "a", {}});
+          if (!outcome)
+            if (auto st = teach.status(); st.lastCapture && st.lastCapture->requestId == id) {
+              outcome = st.lastCapture;
+              zAtOutcome = z;
+              cycleAtOutcome = c.cycle;
+              s.next(c);
+            }
+          if (s.inPhase(c) > 60.0) {
+            s.failure = "no capture outcome in 60 s";
+            run.session.engine->post(engine::Shutdown{});
+          }
+          return;
+        case 2:
+          run.session.engine->post(engine::TeleopTwist{{0.25, 0.0}});
+          if (s.inPhase(c) >= 2.0) {
+            zAtResume = z;
+            stopReason = run.session.engine->telemetry()->stopReason;
+            run.session.engine->post(engine::Resume{});  // the operator has seen the message
+            s.next(c);
+          }
+          return;
+        case 3:  // after the resume the operator's (fresh) commands move it again
+          run.session.engine->post(engine::TeleopTwist{{0.25, 0.0}});
+          if (s.inPhase(c) >= 1.0) {
+            zEnd = z;
+            cycleEnd = c.cycle;
+            run.session.engine->post(engine::Shutdown{});
+            s.next(c);
+          }
+          return;
+        default:
+          return;
+      }
+    });
+    QVERIFY2(s.failure.empty(), s.failure.c_str());
+    QVERIFY(outcome);
+    const double driftAfter = zAtResume - zAtOutcome, afterResume = zEnd - zAtResume;
+    qInfo(
+        "%s: capture '%s'; moved %.3f m in the 2 s after it, %.3f m in 1 s after Resume; "
+        "%llu cycles after it; stop reason '%s'",
+        full ? "full" : "writable", outcome->ok ? "stored" : outcome->error.c_str(), driftAfter,
+        afterResume, (unsigned long long)(cycleEnd - cycleAtOutcome), stopReason.c_str());
+    QVERIFY(cycleEnd - cycleAtOutcome >= 60);  // the engine kept its loop (30 Hz, 3 s)
+    auto db = store::Database::open(run.db, store::OpenMode::MustExist);
+    const auto graph = store::MapRepository(db).graph(run.mapId);
+    auto integrity = db.prepare("PRAGMA integrity_check");
+    QVERIFY(integrity.step());
+    QCOMPARE(QString::fromStdString(integrity.columnText(0)), QString("ok"));
+    if (full) {
+      QVERIFY(!outcome->ok);
+      QVERIFY(outcome->status == store::CaptureStatus::DiskFull);
+      QVERIFY2(outcome->error.find("disk full") != std::string::npos, outcome->error.c_str());
+      QCOMPARE(graph.nodes.size(), std::size_t(0));  // nothing of the waypoint
+      // The stop names what happened and the file; the robot stood while the operator drove.
+      QVERIFY2(stopReason.find("waypoint not stored: disk full") != std::string::npos &&
+                   stopReason.find(run.db.filename().string()) != std::string::npos,
+               stopReason.c_str());
+      // Stopped from the next cycle on (the fault is posted in the cycle the outcome is seen);
+      // the simulated base coasts a few centimetres.
+      QVERIFY2(driftAfter < 0.05, qPrintable(QString::number(driftAfter)));
+      QVERIFY2(afterResume > 0.1, qPrintable(QString::number(afterResume)));
+    } else {
+      QVERIFY2(outcome->ok, outcome->error.c_str());
+      QCOMPARE(graph.nodes.size(), std::size_t(1));
+      QVERIFY2(stopReason.empty(), stopReason.c_str());
+      QVERIFY2(driftAfter > 0.4, qPrintable(QString::number(driftAfter)));  // 0.25 m/s x 2 s
     }
   }
 

@@ -165,6 +165,21 @@ class CalibrationTests : public QObject {
     expectError(path("indented.yaml"), "", "indented");
     writeText(path("hang.yaml"), " -x\n<  -\nA");
     expectError(path("hang.yaml"), "", "column 0");
+    // Only the YAML that calibration files use reaches OpenCV's reader; the refusal names the
+    // line (yaml-flow-anchor-hang.yml: "[&" made OpenCV 4.6 loop forever).
+    const std::vector<std::pair<std::string, std::string>> subset = {
+        {"----A\n[&--A\n", "line 1: expected \"key: value\""},
+        {"image_width: 640\ncamera_matrix: &m [1, 2]\n", "line 2: '&' in a value"},
+        {"image_width: 640\n   rows: 3\n", "line 2: indented deeper"},
+        {"a:\n    b: 1\n  c: 2\n", "line 3: the indentation matches no enclosing level"},
+        {"data: [1, 2,\n  3, 4\n", "line 1 is never closed"},
+        {"data: [1, {a: 2}]\n", "line 1: '{' in a list"},
+        {"a: 1\n\tb: 2\n", "line 2: a tab in the indentation"},
+    };
+    for (const auto& [text, what] : subset) {
+      writeText(path("subset.yaml"), text);
+      expectError(path("subset.yaml"), "", what.c_str());
+    }
     writeText(path("commented.yaml"), "# a comment\n\n" + ros);
     QCOMPARE(vision::loadCameraCalibration(path("commented.yaml").toStdString()).intrinsics.fx,
              523.5);

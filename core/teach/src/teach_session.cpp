@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
+#include <utility>
 
 #include "visnav/store/feature_codec.h"
 #include "visnav/store/map_repository.h"
@@ -99,8 +100,16 @@ TeachSession::~TeachSession() {
 }
 
 void TeachSession::addTask(const std::shared_ptr<TeachSession>& session, engine::Engine& engine) {
-  engine.addTask("teach", hardware::Duration(0),
-                 [session](const engine::CycleContext& c) { session->runCycle(c); });
+  engine.addTask("teach", hardware::Duration(0), [session, &engine](const engine::CycleContext& c) {
+    session->runCycle(c);
+    if (auto fault = session->takeStorageFault())
+      engine.post(engine::SafeStop{*fault});  // applied at the next cycle's start
+  });
+}
+
+std::optional<std::string> TeachSession::takeStorageFault() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(storageFault_, std::nullopt);
 }
 
 void TeachSession::runCycle(const engine::CycleContext& c) {
@@ -359,7 +368,16 @@ void TeachSession::processCapture(CaptureJob job) {
   if (!result.ok()) {
     out.error = std::string(store::captureStatusName(result.status)) +
                 (result.error.empty() ? std::string() : ": " + result.error);
+    const bool storage = result.status == store::CaptureStatus::DiskFull ||
+                         result.status == store::CaptureStatus::ReadOnly ||
+                         result.status == store::CaptureStatus::DatabaseError;
     std::lock_guard lock(mutex_);
+    if (storage) {
+      std::string fault = "waypoint not stored: " + out.error;
+      if (fault.find(databasePath_.string()) == std::string::npos)
+        fault += " (database " + databasePath_.string() + ")";
+      storageFault_ = std::move(fault);
+    }
     finish(std::move(out));
     return;
   }

@@ -1,5 +1,7 @@
 #include "visnav/vision/calibration_file.h"
 
+#include "calibration_yaml_subset.h"
+
 #include <cmath>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -107,24 +109,6 @@ std::string asOpenCvYaml(std::string text) {
   return "%YAML:1.0\n" + text;
 }
 
-/// The first line that is not blank, a comment, a %YAML/%TAG directive or a "---" marker starts
-/// in column 0 (true for a document with no such line).
-bool firstContentLineAtColumnZero(const std::string& text) {
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const auto end = std::min(text.find('\n', pos), text.size());
-    std::string line = text.substr(pos, end - pos);
-    if (pos == 0 && line.rfind("\xEF\xBB\xBF", 0) == 0) line = line.substr(3);  // UTF-8 BOM
-    pos = end + 1;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#' || line[0] == '%' ||
-        line.rfind("---", 0) == 0)
-      continue;
-    return first == 0;
-  }
-  return true;
-}
-
 }  // namespace
 
 CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
@@ -143,12 +127,11 @@ CameraCalibration loadCameraCalibration(const std::filesystem::path& file) {
               text.find("</opencv_storage>") == std::string::npos))
     throw CalibrationError(r.file, "",
                            "not an OpenCV XML storage: no <opencv_storage> ... </opencv_storage>");
-  // Found by fuzzing: OpenCV 4.6's YAML reader never returns on some documents whose first line
-  // is indented (" -x\n<  -\nA"). A calibration file is a mapping at column 0.
-  if (!xml && !firstContentLineAtColumnZero(text))
-    throw CalibrationError(r.file, "",
-                           "the first line of content is indented: a calibration file is a "
-                           "YAML mapping starting at column 0 (\"camera_matrix: ...\")");
+  // Found by fuzzing: OpenCV 4.6's YAML reader never returns on some documents (an indented
+  // first line, "[&" after a "----" line). Only the YAML calibration files use gets to it.
+  if (!xml)
+    if (const auto problem = detail::checkCalibrationYaml(text))
+      throw CalibrationError(r.file, "", "not a calibration YAML file: " + *problem);
   try {
     if (xml)
       r.fs.open(text,

@@ -81,8 +81,13 @@ class TeachSession {
   TeachSession& operator=(const TeachSession&) = delete;
 
   /// Register the engine task "teach" (before engine.start()); the task holds `session`, so it
-  /// lives as long as the engine.
+  /// lives as long as the engine. A waypoint the database cannot take (disk full, read-only,
+  /// another SQLite failure) latches a safe stop through this engine: the robot stops until the
+  /// operator has seen it and resumes (docs/safety.md).
   static void addTask(const std::shared_ptr<TeachSession>& session, engine::Engine& engine);
+  /// The storage fault of the last failed commit, once ("waypoint not stored: disk full: ...
+  /// (database FILE)"); addTask's task turns it into a SafeStop. Thread-safe.
+  std::optional<std::string> takeStorageFault();
   /// The engine task's body (engine thread; public for tests that drive it by hand).
   void runCycle(const engine::CycleContext& cycle);
 
@@ -146,6 +151,7 @@ class TeachSession {
   std::uint64_t epoch_ = 0;  ///< grows with every start/stop: results of an older map are dropped
   std::size_t inWorker_ = 0;
   TeachStatus status_;
+  std::optional<std::string> storageFault_;
   bool stopping_ = false;
 
   std::uint64_t publishedRevision_ = ~std::uint64_t(0);  ///< engine thread only
