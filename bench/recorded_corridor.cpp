@@ -106,13 +106,19 @@ CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused
   const auto probe = recording::Recording::open(o.folder);
   const std::string origin = (o.folder / recording::kManifestFile).string();
   const json run = json::parse(probe->manifest().runJson);
-  if (run.value("controller", std::string()) != kController)
-    throw recording::RecordingError(origin + ": run.controller is not \"" + kController +
+  // A recording of another controller is refused; one that ran none (the operator window's
+  // Record button while driving by hand) replays corridor centering with its default gains.
+  const bool ranController = run.is_object() && run.contains("controller");
+  if (ranController && run["controller"] != kController)
+    throw recording::RecordingError(origin + ": run.controller is " + run["controller"].dump() +
+                                    ", not \"" + kController +
                                     "\": this replay recomputes corridor centering only");
-  auto cc = settingsFromJson(run.value("corridor_centering", json::object()), origin);
+  auto cc = ranController
+                ? settingsFromJson(run.value("corridor_centering", json::object()), origin)
+                : navigation::CorridorCenteringSettings{};
   if (o.lateralGain) cc.lateralGain = *o.lateralGain;
   if (o.headingGain) cc.headingGain = *o.headingGain;
-  sc.flowBaselineFrames = run.value("flow_baseline_frames", 2);
+  if (ranController) sc.flowBaselineFrames = run.value("flow_baseline_frames", 2);
   const auto so = reactiveSessionOptions(sc);
   ro.engine = so.engine;
   ro.engine.stopAfter.reset();
@@ -121,7 +127,7 @@ CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused
   ro.perceptionPeriod = so.perceptionPeriod;
   ro.featurePeriod = so.featurePeriod;
   CorridorReplayRun r{app::openReplaySession(ro), std::make_shared<ControllerOutputs>(),
-                      cc.lateralGain, cc.headingGain};
+                      cc.lateralGain, cc.headingGain, ranController};
   if (paused) r.session.clock->pause();
   auto& eng = *r.session.engine;
   app::NavigationTaskSet set;

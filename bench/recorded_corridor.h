@@ -63,6 +63,9 @@ struct CorridorReplayRun {
   app::ReplaySession session;
   std::shared_ptr<ControllerOutputs> outputs;
   double lateralGain = 0, headingGain = 0;  ///< what the controller runs with
+  /// The recording's run named corridor centering (its gains are the recorded ones); false for
+  /// a recording that ran no controller (driven by hand): the defaults.
+  bool recordedController = true;
 };
 CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& options, bool paused = false);
 

@@ -183,8 +183,19 @@ void ReplayPanel::openDialog() {
 
 bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
   error_.clear();
+  std::unique_ptr<ReplayRun> first;
   try {
     auto rec = recording::Recording::open(folder);
+    // Controller A's run first: a recording the factory refuses (another controller's) leaves
+    // the open replay as it was.
+    if (factory_) {
+      ReplayRequest r;
+      r.folder = rec->folder();
+      if (speed_ > 0) r.speed = speed_;
+      r.seek = rec->start();
+      r.paused = true;
+      first = factory_(r);
+    }
     a_.reset();
     b_.reset();
     recording_ = std::move(rec);
@@ -205,7 +216,7 @@ bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
                      .arg(length, 0, 'f', 2)
                      .arg(recording_->frameCount())
                      .arg(recording_->complete() ? QString() : tr(", not closed (cut short)")));
-  restartRuns();
+  restartRuns(std::move(first));
   if (a_) {
     lateralB_->setValue(a_->lateralGain());
     headingB_->setValue(a_->headingGain());
@@ -213,7 +224,11 @@ bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
   return a_ != nullptr;
 }
 
-void ReplayPanel::restartRuns() {
+QString ReplayPanel::gainsText() const {
+  return gainsA_->text();
+}
+
+void ReplayPanel::restartRuns(std::unique_ptr<ReplayRun> preparedA) {
   a_.reset();  // stops the engines before new ones start
   b_.reset();
   if (!recording_ || !factory_) return;
@@ -223,7 +238,7 @@ void ReplayPanel::restartRuns() {
   r.seek = seekTime_;
   r.paused = paused_;
   try {
-    a_ = factory_(r);
+    a_ = preparedA ? std::move(preparedA) : factory_(r);
     if (gainsBSet_) {
       r.lateralGain = gainBLateral_;
       r.headingGain = gainBHeading_;
@@ -238,7 +253,9 @@ void ReplayPanel::restartRuns() {
     message_->setText(error_);
   }
   if (a_) {
-    gainsA_->setText(tr("k_y %1, k_ψ %2 (the recording's run)")
+    gainsA_->setText((a_->recordedController()
+                          ? tr("k_y %1, k_ψ %2 (the recording's run)")
+                          : tr("k_y %1, k_ψ %2 (defaults: the recording ran no controller)"))
                          .arg(a_->lateralGain(), 0, 'g', 4)
                          .arg(a_->headingGain(), 0, 'g', 4));
     timer_->start();

@@ -55,6 +55,8 @@ class ReplayPanel : public QWidget {
   ReplayRun* runB() const { return b_.get(); }
   std::shared_ptr<const recording::Recording> recording() const { return recording_; }
   QString lastError() const { return error_; }
+  /// Controller A's gains as shown, with where they come from.
+  QString gainsText() const;
   /// The plotted series (ω of A and B): points as (recorded s, rad/s).
   QLineSeries* seriesA() const { return seriesA_; }
   QLineSeries* seriesB() const { return seriesB_; }
@@ -63,7 +65,8 @@ class ReplayPanel : public QWidget {
 
  private:
   void buildUi();
-  void restartRuns();
+  /// New runs A and B from seekTime_ (A may be made already: openRecording's).
+  void restartRuns(std::unique_ptr<ReplayRun> preparedA = nullptr);
   void updateTransport();
   void openDialog();
 

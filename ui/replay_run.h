@@ -37,6 +37,8 @@ class ReplayRun {
   virtual std::string stopReason() const = 0;
   virtual double lateralGain() const = 0;
   virtual double headingGain() const = 0;
+  /// The gains are the recording's own controller's (false: it ran none, these are defaults).
+  virtual bool recordedController() const = 0;
 };
 
 /// Opens and starts a run; throws (recording::RecordingError naming the file and line, ...)

@@ -22,6 +22,7 @@ class CorridorRun final : public ui::ReplayRun {
   }
   double lateralGain() const override { return run_.lateralGain; }
   double headingGain() const override { return run_.headingGain; }
+  bool recordedController() const override { return run_.recordedController; }
 
  private:
   bench::CorridorReplayRun run_;

@@ -10,11 +10,16 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "corridor_replay_run.h"
+#include "reactive_scenario.h"
+#include "reactive_scenes.h"
 #include "recorded_corridor.h"
 #include "replay_panel.h"
+#include "session.h"
+#include "visnav/recording/recording.h"
 
 using namespace visnav;
 namespace fs = std::filesystem;
@@ -146,6 +151,66 @@ class TestReplayPanel : public QObject {
     QTRY_COMPARE(panel_->timeNow(), before + 2 * period);
     QTest::qWait(300);
     QCOMPARE(panel_->timeNow(), before + 2 * period);  // and no further
+  }
+
+  // What the operator window's Record button makes while someone drives by hand: the devices
+  // recorded through the session's RecordingSwitch, a run that names no controller, no
+  // telemetry lines. It replays with corridor centering's default gains, said so in the panel;
+  // a recording of another controller is refused naming the manifest.
+  void aRecordingDrivenByHandReplaysWithDefaultGains() {
+    const fs::path work = fs::path(tmp_.path().toStdString());
+    auto sc = bench::centeringScenario({VISNAV_SOURCE_DIR "/resources/worlds/default.json",
+                                        VISNAV_SOURCE_DIR "/resources/textures", work.string()},
+                                       0.4, bench::CenteringVariant::Centering, 3.0);
+    auto options = bench::reactiveSessionOptions(sc);
+    options.recordTo.clear();
+    options.engine.stopAfter = std::chrono::seconds(3);
+    auto session = app::openSimSession(options);
+    QVERIFY(session.recordSwitch);
+    const fs::path byHand = work / "by-hand";
+    session.recordSwitch->start(byHand, R"({"source": "visnav operator window"})");
+    auto& engine = *session.engine;
+    engine.addTask("operator", std::chrono::nanoseconds(0), [&engine](const engine::CycleContext&) {
+      engine.post(engine::TeleopTwist{{0.3, 0.05}});
+    });
+    engine.start();
+    engine.waitUntilStopped();
+    session.recordSwitch->stop();
+    const auto rec = recording::Recording::open(byHand);
+    QVERIFY(rec->telemetry().empty());
+    qInfo("by hand: %zu frames, %.2f s", rec->frameCount(),
+          hardware::toSeconds(rec->end() - rec->start()));
+
+    panel_->setSpeed(0);
+    QVERIFY2(panel_->openRecording(byHand), qPrintable(panel_->lastError()));
+    QVERIFY(!panel_->runA()->recordedController());
+    QVERIFY2(panel_->gainsText().contains("defaults"), qPrintable(panel_->gainsText()));
+    const navigation::CorridorCenteringSettings defaults;
+    QCOMPARE(panel_->runA()->lateralGain(), defaults.lateralGain);
+    panel_->setGainsB(defaults.lateralGain * 2.5, defaults.headingGain);
+    runToEnd();
+    const int n = panel_->seriesA()->count();
+    const double d = maxAbsDifference(panel_->seriesA(), panel_->seriesB());
+    qInfo("by hand, defaults vs k_y x 2.5: %d steps, max |omega_B - omega_A| %.3f rad/s", n, d);
+    QVERIFY(n >= 20);
+    QVERIFY(d > 0.0 && d < 1e9);  // both controllers ran on the recorded frames
+
+    // Another controller's recording: refused, naming the manifest and the controller.
+    const fs::path other = work / "other";
+    fs::copy(byHand, other, fs::copy_options::recursive);
+    {
+      const auto manifest = other / recording::kManifestFile;
+      std::ifstream in(manifest);
+      auto m = nlohmann::json::parse(in);
+      m["run"] = {{"controller", "visual_homing"}};
+      std::ofstream(manifest) << m.dump(2);
+    }
+    QVERIFY(!panel_->openRecording(other));
+    QVERIFY2(panel_->lastError().contains("manifest.json") &&
+                 panel_->lastError().contains("visual_homing"),
+             qPrintable(panel_->lastError()));
+    QVERIFY(panel_->runA());  // the open replay stays
+    QCOMPARE(panel_->recording()->folder(), byHand);
   }
 
   void badRecordingIsNamed() {
