@@ -136,13 +136,9 @@ fuzz_stage() {
   while read -r t; do
     [ -n "$t" ] || continue
     local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
-    local grown=$dir/corpus/$t seed_opt=() run=() scratch=$fuzz_tmp
+    local grown=$dir/corpus/$t scratch=$fuzz_tmp
     if [ "$mode" = gate ]; then
-      # Same inputs in the same order every run: a fixed seed, no periodic corpus reload (a
-      # timer), addresses without ASLR (libFuzzer's comparison dictionary picks up pointer
-      # values), scratch files under one fixed name (tests/fuzz/scratch_file.h).
-      grown=$dir/gate-corpus/$t seed_opt=(-seed=1 -reload=0) run=(setarch -R env VISNAV_FUZZ_GATE=1)
-      scratch=$fuzz_tmp/visnav-fuzz-gate  # one fixed path: names reach error messages
+      grown=$dir/gate-corpus/$t scratch=$fuzz_tmp/visnav-fuzz-gate
       rm -rf "$grown" "$scratch"
       mkdir -p "$scratch" || return 1
     fi
@@ -154,13 +150,24 @@ fuzz_stage() {
     fi
     # Scratch files (the parsers take paths; map import writes SQLite with synchronous=FULL) in
     # memory when /dev/shm is there: 3-4x the executions of a disk-backed /tmp.
-    TMPDIR=$scratch \
-    ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
-    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "${run[@]}" "$dir/bin/$t" "$grown" "$seeds" "${seed_opt[@]}" -max_total_time="$seconds" -timeout=10 \
-      -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$dir/artifacts/$t-" </dev/null >"$dir/artifacts/$t.log" 2>&1 ||
-      { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
+    local asan=halt_on_error=1:abort_on_error=1:detect_leaks=1 ubsan=halt_on_error=1:print_stacktrace=1
+    local common=(-timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+    if [ "$mode" = gate ]; then
+      # The same inputs in the same order in every run and every checkout: a fixed seed; no
+      # periodic corpus reload (a timer); no ASLR, and the same environment and argument
+      # strings (paths relative to build-asan), because libFuzzer's comparison dictionary
+      # records operand values, pointers among them, and stack addresses move with the
+      # environment; scratch files under one fixed name (tests/fuzz/scratch_file.h).
+      (cd "$dir" && env -i PATH=/usr/local/bin:/usr/bin:/bin TMPDIR="$scratch" VISNAV_FUZZ_GATE=1 \
+        ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
+        setarch -R "./bin/$t" "gate-corpus/$t" "../tests/fuzz/corpus/${t#fuzz_}" -seed=1 -reload=0 \
+        -max_total_time="$(printf %05d "$seconds")" "${common[@]}" -artifact_prefix="artifacts/$t-" \
+        </dev/null >"artifacts/$t.log" 2>&1)
+    else
+      TMPDIR=$scratch ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
+        "$dir/bin/$t" "$grown" "$seeds" -max_total_time="$seconds" "${common[@]}" \
+        -artifact_prefix="$dir/artifacts/$t-" </dev/null >"$dir/artifacts/$t.log" 2>&1
+    fi || { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
     local runs cov
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/artifacts/$t.log")
     cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1 | tr -dc 0-9)
