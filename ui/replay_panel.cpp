@@ -189,12 +189,7 @@ bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
     // Controller A's run first: a recording the factory refuses (another controller's) leaves
     // the open replay as it was.
     if (factory_) {
-      ReplayRequest r;
-      r.folder = rec->folder();
-      if (speed_ > 0) r.speed = speed_;
-      r.seek = rec->start();
-      r.paused = true;
-      first = factory_(r);
+      first = factory_(request(rec->folder(), rec->start(), true));
     }
     a_.reset();
     b_.reset();
@@ -224,6 +219,16 @@ bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
   return a_ != nullptr;
 }
 
+ReplayRequest ReplayPanel::request(const std::filesystem::path& folder, hardware::Time seek,
+                                   bool paused) const {
+  ReplayRequest r;
+  r.folder = folder;
+  if (speed_ > 0) r.speed = speed_;
+  r.seek = seek;
+  r.paused = paused;
+  return r;
+}
+
 QString ReplayPanel::gainsText() const {
   return gainsA_->text();
 }
@@ -232,11 +237,7 @@ void ReplayPanel::restartRuns(std::unique_ptr<ReplayRun> preparedA) {
   a_.reset();  // stops the engines before new ones start
   b_.reset();
   if (!recording_ || !factory_) return;
-  ReplayRequest r;
-  r.folder = recording_->folder();
-  if (speed_ > 0) r.speed = speed_;
-  r.seek = seekTime_;
-  r.paused = paused_;
+  ReplayRequest r = request(recording_->folder(), seekTime_, paused_);
   try {
     a_ = preparedA ? std::move(preparedA) : factory_(r);
     if (gainsBSet_) {

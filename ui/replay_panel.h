@@ -65,6 +65,9 @@ class ReplayPanel : public QWidget {
 
  private:
   void buildUi();
+  /// A run of `folder` from `seek` at the panel's speed (controller A's gains).
+  ReplayRequest request(const std::filesystem::path& folder, hardware::Time seek,
+                        bool paused) const;
   /// New runs A and B from seekTime_ (A may be made already: openRecording's).
   void restartRuns(std::unique_ptr<ReplayRun> preparedA = nullptr);
   void updateTransport();

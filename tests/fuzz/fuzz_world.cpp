@@ -3,19 +3,17 @@
 // finding is a bug. The file name sits in resources/worlds so texture_dir resolves as for the
 // shipped worlds.
 #include <cstdint>
-#include <cstdlib>
 #include <string>
 
+#include "scratch_file.h"
 #include "visnav/sim/world_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The fixed-seed gate (dev.sh) runs in build-asan/ and must not see the checkout's path in
   // any string (error messages name the file): there the path is relative.
-  static const std::filesystem::path file = [] {
-    const char* gate = std::getenv("VISNAV_FUZZ_GATE");
-    const std::filesystem::path root = gate && *gate ? ".." : VISNAV_SOURCE_DIR;
-    return root / "resources/worlds/fuzz-input.json";
-  }();
+  static const std::filesystem::path file =
+      std::filesystem::path(fuzz::inGate() ? ".." : VISNAV_SOURCE_DIR) /
+      "resources/worlds/fuzz-input.json";
   try {
     const auto world =
         visnav::sim::parseWorld(std::string(reinterpret_cast<const char*>(data), size), file);

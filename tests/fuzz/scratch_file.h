@@ -16,10 +16,14 @@ namespace fuzz {
 /// at a time in a private $TMPDIR and sets VISNAV_FUZZ_GATE=1: the name is then the same in
 /// every run, so nothing the parsers see (an error message's length, SQLite's journal name)
 /// differs between two runs with the same seed.
+inline bool inGate() {
+  const char* gate = std::getenv("VISNAV_FUZZ_GATE");
+  return gate && *gate;
+}
+
 inline std::filesystem::path scratchPath(const std::string& suffix) {
   const char* dir = std::getenv("TMPDIR");
-  const char* gate = std::getenv("VISNAV_FUZZ_GATE");
-  const std::string stem = gate && *gate ? "gate" : std::to_string(::getpid());
+  const std::string stem = inGate() ? "gate" : std::to_string(::getpid());
   return std::filesystem::path(dir && *dir ? dir : "/tmp") / ("visnav-fuzz-" + stem + suffix);
 }
 
