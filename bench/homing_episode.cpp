@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/homing_moments_controller.h"
@@ -28,6 +29,29 @@ Eigen::Isometry3d panTiltCameraPose(const geometry::RobotPose& r, double pan, do
   Eigen::Isometry3d pMc = Eigen::Isometry3d::Identity();
   pMc.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
   return geometry::toIsometry(r) * rMp * pMc;
+}
+
+// Two side walls at x = +-1 m (textured from the floor to 2.2 m, z -2..8) and an end wall at
+// z = 8 m, their normals towards the corridor; ids renumbered across the walls.
+sim::FeatureScene corridorScene(int perWall, std::uint64_t seed) {
+  sim::FeatureScene scene;
+  const auto add = [&](const Eigen::Isometry3d& wMo, double w, double h, std::uint64_t s) {
+    for (auto f : sim::texturedPoster(w, h, perWall, s, wMo).features) {
+      f.id = int(scene.features.size());
+      scene.features.push_back(f);
+    }
+  };
+  for (double side : {1.0, -1.0}) {
+    Eigen::Isometry3d wMo = Eigen::Isometry3d::Identity();
+    wMo.translate(Eigen::Vector3d(side, 1.1, 3.0));
+    wMo.rotate(Eigen::AngleAxisd(side * M_PI / 2, Eigen::Vector3d::UnitY()));  // normal -x side
+    add(wMo, 10.0, 2.2, seed * 3 + (side > 0 ? 1 : 2));
+  }
+  Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
+  end.translate(Eigen::Vector3d(0.0, 1.1, 8.0));
+  add(end, 2.0, 2.2, seed * 3 + 3);
+  scene.centre = end.translation();
+  return scene;
 }
 
 namespace {
@@ -58,18 +82,22 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
   } else {
     wMo.translate(Eigen::Vector3d(0.0, kPanTiltHeight + 0.25, posterZ));
   }
+  auto scene = spec.corridor ? corridorScene(spec.corridorFeaturesPerWall, spec.seed)
+                             : sim::texturedPoster(1.2, 0.9, spec.posterFeatures, spec.seed, wMo);
+  if (spec.corridor) wMo.translation() = scene.centre;
   sim::ProjectedFeatureCamera camera(
-      k, sim::texturedPoster(1.2, 0.9, spec.posterFeatures, spec.seed, wMo),
-      sim::FeatureNoise{spec.pixelNoise, 1.0, 0.01}, spec.seed * 7919 + 1);
+      k, std::move(scene), sim::FeatureNoise{spec.pixelNoise, 1.0, 0.01}, spec.seed * 7919 + 1);
 
-  const double refTilt =
-      spec.ceiling ? std::atan2(1.5, 0.5) : std::atan2(0.25, spec.posterDistance);
+  const double refTilt = spec.corridor  ? 0.0
+                         : spec.ceiling ? std::atan2(1.5, 0.5)
+                                        : std::atan2(0.25, spec.posterDistance);
   auto refView = camera.view(panTiltCameraPose(goal, 0.0, refTilt));
   auto refSet = std::make_shared<vision::FeatureSet>(refView.features);
 
   navigation::VisualHomingSettings hs;
   hs.camera = k;
   hs.virtualPlane = spec.virtualPlane;
+  hs.compensateAge = spec.compensateAge;
   hs.dt = spec.dt;
   navigation::VisualHoming homing(makeControl(spec), hs);
   homing.setReferences({navigation::HomingReference{refSet, 0.0, refTilt, nullptr, "goal"}});
@@ -84,12 +112,29 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
 
   sim::DiffDriveModel drive;
   HomingEpisodeResult r;
+  struct Seen {
+    sim::ProjectedView view;
+    double yaw, pan, tilt, time;
+  };
+  std::optional<Seen> seen, pending;
   const int steps = int(spec.maxTime / spec.dt);
   for (int i = 0; i < steps; ++i) {
     const double t = i * spec.dt;
     auto view = camera.view(panTiltCameraPose(pose, pan, tilt));
+    // The image of the previous feature period, with the state it was taken in.
+    const int every = std::max(1, spec.featureEverySteps);
+    if (i % every == 0) {
+      seen = pending.value_or(Seen{view, pose.theta, pan, tilt, t});
+      pending = Seen{view, pose.theta, pan, tilt, t};
+    }
+    if (every > 1) view = seen->view;
     auto fp = std::make_shared<vision::FeatureProducts>();
-    fp->time = t;
+    fp->time = every > 1 ? seen->time : t;
+    if (every > 1 && spec.stampFeatures) {
+      fp->robotYaw = seen->yaw;
+      fp->pan = seen->pan;
+      fp->tilt = seen->tilt;
+    }
     fp->features = view.features;
     fp->reference = refSet;
     fp->matches = sim::matchByIdentity(view, refView);

@@ -17,6 +17,7 @@
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/homing_polar_controller.h"
 #include "visnav/navigation/visual_homing.h"
+#include "visnav/sim/projected_feature_camera.h"
 #include "visnav/vision/matcher.h"
 
 namespace visnav::bench {
@@ -41,7 +42,19 @@ struct HomingEpisodeSpec {
   /// The texture on the ceiling 1.5 m above the camera, ahead of the goal, the reference view
   /// looking up at it (tilt > 45 deg): homing on the horizontal virtual plane.
   bool ceiling = false;
-  bool trace = false;  ///< print every step to stderr (debugging)
+  /// Instead of the poster: a 2 m wide corridor, textured side walls from 2 m behind to 8 m
+  /// ahead of the goal and an end wall 8 m ahead; the reference view looks level down it. The
+  /// features lie on three planes, none facing the camera as one plane (the default world's
+  /// corridor nodes; docs/navigation.md "Homing on several planes").
+  bool corridor = false;
+  int corridorFeaturesPerWall = 150;
+  /// Features as the engine's schedule delivers them: a new set every `featureEverySteps` steps,
+  /// extracted from the image of the period before (1: a fresh set every step).
+  int featureEverySteps = 1;
+  /// The late features carry the joints and the odometry yaw of their image.
+  bool stampFeatures = true;
+  bool compensateAge = true;  ///< VisualHomingSettings::compensateAge
+  bool trace = false;         ///< print every step to stderr (debugging)
   /// Fault injection (tests/reliability): may remove matches of step `i` before the behaviour
   /// sees them (an occluder: feature loss below the controller's minimum).
   std::function<void(int i, std::vector<vision::FeatureMatch>& matches)> loseMatches;
@@ -71,6 +84,10 @@ struct HomingEpisodeResult {
 };
 
 HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec);
+
+/// The corridor of HomingEpisodeSpec::corridor in the goal frame (W = the goal robot frame):
+/// side walls at x = +-1 m textured from the floor to 2.2 m for z -2..8 m, an end wall at 8 m.
+sim::FeatureScene corridorScene(int perWall, std::uint64_t seed);
 
 /// wMc of the pan-tilt camera (docs/frames.md: wMr rMp(pan, tilt) pMc, the pan-tilt point at
 /// (0, 1.1, 0.1) m in R).

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "homing_episode.h"
+#include "visnav/navigation/homing_errors.h"
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/visual_homing.h"
 #include "visnav/vision/perception_pipeline.h"
@@ -50,6 +51,10 @@ class TestHoming : public QObject {
  private slots:
   void homingFromOffset_data();
   void homingFromOffset();
+  void corridorHeadingFromTheEssentialMatrix();
+  void lateFeaturesWithTheirOwnJoints_data();
+  void lateFeaturesWithTheirOwnJoints();
+  void polarHomesOnACorridorView();
   void withoutVirtualPlaneMissesTheGoal_data();
   void withoutVirtualPlaneMissesTheGoal();
   void regularisationKeepsTheGoalFinite();
@@ -99,6 +104,95 @@ void TestHoming::homingFromOffset() {
   QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
   // The gaze kept the features in the image all the way (they never left it).
   QVERIFY2(r.maxCentroidOffset < 0.25, qPrintable(QString::number(r.maxCentroidOffset)));
+}
+
+// A corridor view (features on both side walls and the end wall, homing_episode.h): one
+// homography explains one wall and its decomposition misreads the parallax of the others as
+// rotation; the essential matrix reads the heading. Negative control: homography only.
+void TestHoming::corridorHeadingFromTheEssentialMatrix() {
+  geometry::CameraIntrinsics k;
+  sim::ProjectedFeatureCamera camera(k, bench::corridorScene(150, 1), sim::FeatureNoise{}, 17);
+  const auto ref = camera.view(bench::panTiltCameraPose({0.0, 0.0, 0.0}, 0.0, 0.0));
+  HomingErrorSettings epipolar, homographyOnly;
+  epipolar.focal = homographyOnly.focal = k.fx;
+  homographyOnly.epipolarShare = 0.0;
+  double worstEpipolar = 0.0, worstHomography = 0.0;
+  const geometry::RobotPose starts[] = {
+      {0.3, -3.0, -0.12}, {-0.3, -3.0, 0.12}, {0.2, -2.0, 0.05}, {-0.4, -1.5, -0.08}};
+  for (const auto& pose : starts) {
+    const auto cur = camera.view(bench::panTiltCameraPose(pose, 0.0, 0.0));
+    std::vector<HomingPair> pairs;
+    for (const auto& m : sim::matchByIdentity(cur, ref)) {
+      const auto& c = cur.features.features[std::size_t(m.query)];
+      const auto& r = ref.features.features[std::size_t(m.train)];
+      pairs.push_back({(c.u - k.cx) / k.fx, (c.v - k.cy) / k.fy, (r.u - k.cx) / k.fx,
+                       (r.v - k.cy) / k.fy, c.sigma, r.sigma, 0.0, -1});
+    }
+    const auto e = planarHomingErrors(pairs, VirtualPlaneKind::Vertical, epipolar);
+    const auto h = planarHomingErrors(pairs, VirtualPlaneKind::Vertical, homographyOnly);
+    QVERIFY2(e.valid && h.valid, qPrintable(QString::fromStdString(e.reason + h.reason)));
+    QVERIFY(e.model == HomingErrorModel::Epipolar);
+    const double truth = -pose.theta;  // the turn back to the goal heading, + left
+    const double de = std::abs(e.heading - truth) * 180 / M_PI;
+    const double dh = std::abs(h.heading - truth) * 180 / M_PI;
+    qInfo(
+        "start (%.1f, %.1f, %.1f deg), %zu pairs: heading error %.2f deg (essential, %d "
+        "inliers), %.2f deg (homography, %d inliers)",
+        pose.x, pose.z, pose.theta * 180 / M_PI, pairs.size(), de, e.inliers, dh, h.inliers);
+    worstEpipolar = std::max(worstEpipolar, de);
+    worstHomography = std::max(worstHomography, dh);
+  }
+  QVERIFY2(worstEpipolar < 0.5, qPrintable(QString::number(worstEpipolar)));
+  QVERIFY2(worstHomography > 1.5 && worstHomography > 4.0 * worstEpipolar,
+           qPrintable(QString::number(worstHomography)));
+}
+
+// Features as the navigation schedule delivers them: 2 Hz, from the image of the period before
+// (0.5 s old), homing at 10 Hz. Mapped with the joints of their image and turned by the yaw
+// since, (b) and (c) arrive; mapped with the current joints (the negative control) they steer by
+// a heading half a second stale and miss.
+void TestHoming::lateFeaturesWithTheirOwnJoints_data() {
+  QTest::addColumn<HomingController>("controller");
+  QTest::newRow("moments") << HomingController::Moments;
+  QTest::newRow("polar") << HomingController::Polar;
+}
+
+void TestHoming::lateFeaturesWithTheirOwnJoints() {
+  QFETCH(HomingController, controller);
+  HomingEpisodeSpec s;
+  s.controller = controller;
+  s.lateral = 0.5;
+  s.heading = 8.0 * M_PI / 180.0;
+  s.featureEverySteps = 5;
+  const auto r = runHomingEpisode(s);
+  const QString what = describe(r);
+  qInfo("with the image's joints: %s", qPrintable(what));
+  QVERIFY2(r.done && r.finite, qPrintable(what));
+  QVERIFY2(r.lateralError <= 0.05 && r.longitudinalError <= 0.05, qPrintable(what));
+  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
+
+  s.compensateAge = false;
+  const auto stale = runHomingEpisode(s);
+  const QString staleWhat = describe(stale);
+  qInfo("with the current joints: %s", qPrintable(staleWhat));
+  QVERIFY2(!stale.done || stale.lateralError > 0.05 || stale.longitudinalError > 0.05 ||
+               stale.headingErrorDeg > 2.0,
+           qPrintable(staleWhat));
+}
+
+// Controller (c) homes on that corridor view from 0.3 m lateral, 3 m behind, 10 deg turned.
+void TestHoming::polarHomesOnACorridorView() {
+  HomingEpisodeSpec s;
+  s.corridor = true;
+  s.controller = HomingController::Polar;
+  s.lateral = 0.3;
+  s.heading = 10.0 * M_PI / 180.0;
+  const auto r = runHomingEpisode(s);
+  const QString what = describe(r);
+  qInfo("%s", qPrintable(what));
+  QVERIFY2(r.done && r.finite, qPrintable(what));
+  QVERIFY2(r.lateralError <= 0.05 && r.longitudinalError <= 0.05, qPrintable(what));
+  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
 }
 
 void TestHoming::withoutVirtualPlaneMissesTheGoal_data() {

@@ -61,6 +61,7 @@ class TestHomingGaze : public QObject {
  private slots:
   void virtualPlaneIsIndependentOfPanTilt();
   void planeChoiceAt45Degrees();
+  void turnedVirtualIsTheTurnedRobotsView();
   void gazeKeepsCentroidWhileTurning();
   void gazeRespectsJointLimits();
   void referenceViewSwitchOnOmniVisibility();
@@ -122,6 +123,38 @@ void TestHomingGaze::virtualPlaneIsIndependentOfPanTilt() {
   const VirtualCameraPlane h(k, VirtualPlaneKind::Horizontal);
   QVERIFY(!h.toVirtual(k.cx, k.cy + 100.0, 0.0, 0.0));
   QVERIFY(!h.toVirtual(std::nan(""), 0.0, 0.0, 0.0));
+}
+
+// turnedVirtual: a virtual point of the robot, turned by a yaw, equals the virtual point of the
+// robot turned by that yaw about the pan axis (a pure rotation through the focal point, sec. 4.2
+// assumption 1), on both planes. Negative control: the unturned point differs.
+void TestHomingGaze::turnedVirtualIsTheTurnedRobotsView() {
+  const geometry::RobotPose robot{0.3, -1.0, 0.4};
+  const auto virtualOf = [](const Eigen::Isometry3d& wMc, const Eigen::Vector3d& pw,
+                            VirtualPlaneKind kind) {
+    const Eigen::Vector3d b = wMc.inverse() * pw;
+    return kind == VirtualPlaneKind::Vertical ? PlanePoint{b.x() / b.z(), b.y() / b.z()}
+                                              : PlanePoint{b.x() / -b.y(), b.z() / -b.y()};
+  };
+  const Eigen::Isometry3d wMc0 = panTiltCameraPose(robot, 0.0, 0.0);
+  double worst = 0.0, unturned = 0.0;
+  for (double yaw : {-0.3, -0.05, 0.12, 0.4})
+    for (auto kind : {VirtualPlaneKind::Vertical, VirtualPlaneKind::Horizontal})
+      for (const Eigen::Vector3d& local :
+           {Eigen::Vector3d(-0.6, -0.9, 2.0), Eigen::Vector3d(0.4, -1.5, 3.0),
+            Eigen::Vector3d(0.1, -0.5, 4.0)}) {
+        const Eigen::Vector3d pw = wMc0 * local;
+        const auto a = virtualOf(wMc0, pw, kind);
+        const auto b = virtualOf(panTiltCameraPose(robot, yaw, 0.0), pw, kind);
+        const auto t = turnedVirtual(a, yaw, kind);
+        QVERIFY(t);
+        worst = std::max(worst, std::hypot(t->x - b.x, t->y - b.y));
+        unturned = std::max(unturned, std::hypot(a.x - b.x, a.y - b.y));
+      }
+  QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
+  QVERIFY2(unturned > 0.3, qPrintable(QString::number(unturned)));
+  // A ray turned behind the vertical plane's camera is refused.
+  QVERIFY(!turnedVirtual({0.0, 0.0}, 1.7, VirtualPlaneKind::Vertical));
 }
 
 void TestHomingGaze::planeChoiceAt45Degrees() {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "epipolar_motion.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/servo/virtual_plane_controller.h"
 
@@ -28,14 +29,35 @@ PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, Virt
   // (ceiling-like, parallel to the plane) on the horizontal one.
   vs.referenceNormal = Eigen::Vector3d(0, 0, 1);
   // Steps 1-3 of tables 4.2/4.3: homography, decomposition, back-rotation, centroids.
-  const auto e = servo::virtualPlaneErrors(mp, k, vs);
-  out.matches = e.matches;
+  auto e = servo::virtualPlaneErrors(mp, k, vs);
+  out.matches = int(pairs.size());
   out.inliers = e.inliers;
+  // Features on several planes (a corridor's walls): one homography explains one of them and
+  // its decomposition misreads the rest as rotation. Where the essential matrix explains clearly
+  // more pairs, its yaw back-rotates them instead (docs/thesis-errata.md, table 4.2 step 1).
+  bool epipolar = false;
+  Eigen::Vector3d t = e.translation;
+  if (s.epipolarShare > 0.0 && int(pairs.size()) >= 8) {
+    const auto em = epipolarMotion(pairs, plane, s.focal, s.ransacThresholdPx);
+    if (em.valid && (!e.valid || double(e.inliers) < s.epipolarShare * double(em.inliers))) {
+      servo::VirtualPlaneEstimate ee;
+      ee.matches = out.matches;
+      ee.inliers = em.inliers;
+      ee.rotation = em.rotation;
+      if (servo::virtualPlaneMoments(mp, em.inlierIndex, em.rotation, k, ee)) {
+        ee.valid = true;
+        e = ee;
+        t = em.translation;
+        epipolar = true;
+        out.inliers = em.inliers;
+      }
+    }
+  }
+  out.model = epipolar ? HomingErrorModel::Epipolar : HomingErrorModel::Homography;
   if (!e.valid) {
     out.reason = e.reason;
     return out;
   }
-  const Eigen::Vector3d& t = e.translation;
   double tForward = 0.0;
   if (plane == VirtualPlaneKind::Vertical) {
     // e_x ~ Delta x / z (current depth), e_z = 1 - z / z* ~ Delta z / z*: in units of z*,
@@ -53,7 +75,9 @@ PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, Virt
     out.heading = -e.e[servo::kGamma];
     tForward = t.y();
   }
-  out.translationNorm = std::hypot(t.x(), tForward);
+  // The essential matrix's translation has no scale: its size comes from the centroids.
+  out.translationNorm =
+      epipolar ? std::hypot(out.lateral, out.longitudinal) : std::hypot(t.x(), tForward);
   if (out.translationNorm >= s.minTranslation) {
     out.bearing = std::atan2(-t.x(), tForward);  // eq. 4.23, measured from the heading
     out.bearingFromTranslation = true;

@@ -74,4 +74,15 @@ std::optional<PlanePoint> virtualToNormalised(const PlanePoint& p, double pan, d
   return PlanePoint{c.x() / c.z(), c.y() / c.z()};
 }
 
+std::optional<PlanePoint> turnedVirtual(const PlanePoint& p, double yaw, VirtualPlaneKind kind,
+                                        double parallel) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  if (kind == VirtualPlaneKind::Horizontal)  // x right, y forward: the turn is in the plane
+    return PlanePoint{c * p.x + s * p.y, -s * p.x + c * p.y};
+  // x right, y down, z forward: world rays turn by R_y(yaw) in the frame of a left-turned robot.
+  const double x = c * p.x + s, z = -s * p.x + c;
+  if (!(z > parallel)) return std::nullopt;
+  return PlanePoint{x / z, p.y / z};
+}
+
 }  // namespace visnav::navigation

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "visnav/geometry/robot_pose.h"
+
 #include "visnav/navigation/homing_jacobian_controller.h"
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/homing_polar_controller.h"
@@ -91,7 +93,14 @@ BehaviourOutput VisualHoming::step(const BehaviourInput& in) {
 
   // The pairs on the virtual plane; the reference's plane follows its own tilt (sec. 4.2).
   const VirtualCameraPlane plane(s_.camera, choosePlane(ref->tilt));
-  const double pan = s_.virtualPlane ? in.pan : 0.0, tilt = s_.virtualPlane ? in.tilt : ref->tilt;
+  // The features were seen with the joints of their image, and the robot has turned since
+  // (features run at 2 Hz and come half a second late, homing at 10 Hz): map them with those
+  // joints and turn them by the odometry's yaw since (docs/navigation.md "Feature age").
+  const double seenPan = fp.pan.value_or(in.pan), seenTilt = fp.tilt.value_or(in.tilt);
+  const double turned =
+      s_.compensateAge && fp.robotYaw ? geometry::wrapAngle(in.odometry.theta - *fp.robotYaw) : 0.0;
+  const double pan = s_.virtualPlane ? (s_.compensateAge ? seenPan : in.pan) : 0.0;
+  const double tilt = s_.virtualPlane ? (s_.compensateAge ? seenTilt : in.tilt) : ref->tilt;
   const double refPan = s_.virtualPlane ? ref->pan : 0.0;
   const auto dphi = vision::orientationChanges(fp.features, *ref->view, fp.matches);
   pairs_.clear();
@@ -102,7 +111,8 @@ BehaviourOutput VisualHoming::step(const BehaviourInput& in) {
       continue;
     const auto& a = fp.features.features[std::size_t(m.query)];
     const auto& b = ref->view->features[std::size_t(m.train)];
-    const auto pc = plane.toVirtual(a.u, a.v, pan, tilt);
+    auto pc = plane.toVirtual(a.u, a.v, pan, tilt);
+    if (pc && turned != 0.0) pc = turnedVirtual(*pc, turned, plane.kind());
     const auto pr = plane.toVirtual(b.u, b.v, refPan, ref->tilt);
     if (!pc || !pr || !(a.sigma > 0) || !(b.sigma > 0)) continue;
     HomingPair p;

@@ -25,6 +25,12 @@ VirtualPlaneEstimate fail(VirtualPlaneEstimate e, std::string why) {
   return e;
 }
 
+bool failed(VirtualPlaneEstimate& e, std::string why) {
+  e.valid = false;
+  e.reason = std::move(why);
+  return false;
+}
+
 }  // namespace
 
 VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
@@ -93,14 +99,22 @@ VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
     }
   }
 
+  if (!virtualPlaneMoments(pairs, idx, out.rotation, camera, out)) return out;
+  out.valid = true;
+  return out;
+}
+
+bool virtualPlaneMoments(const MatchedPairs& pairs, const std::vector<int>& idx,
+                         const Eigen::Matrix3d& rotation, const geometry::CameraIntrinsics& camera,
+                         VirtualPlaneEstimate& out) {
   // Step 2: back-rotation onto the virtual camera plane, m_v = R^T m_cur (reference orientation).
-  const Eigen::Matrix3d rT = out.rotation.transpose();
+  const Eigen::Matrix3d rT = rotation.transpose();
   std::vector<Eigen::Vector2d> virt, refV;
   std::vector<double> u, v;
   for (const int i : idx) {
     const auto& p = pairs.current[std::size_t(i)];
     const Eigen::Vector3d m = rT * Eigen::Vector3d(p.x() / camera.fx, p.y() / camera.fy, 1.0);
-    if (!(m.z() > 1e-6)) return fail(out, "a feature maps behind the virtual camera");
+    if (!(m.z() > 1e-6)) return failed(out, "a feature maps behind the virtual camera");
     virt.emplace_back(camera.fx * m.x() / m.z(), camera.fy * m.y() / m.z());
     refV.push_back(pairs.reference[std::size_t(i)]);
     u.push_back(virt.back().x());
@@ -120,7 +134,7 @@ VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
   // Step 4: f_z as the mean pair distance (eq. 5.7) on the virtual plane.
   const auto fz = meanPairDistance(virt), fzRef = meanPairDistance(refV);
   if (!fz || !fzRef || !(*fz > 1e-9) || !(*fzRef > 1e-9))
-    return fail(out, "depth moment undefined (coincident features)");
+    return failed(out, "depth moment undefined (coincident features)");
   out.e[kZ] = 1.0 - *fzRef / *fz;
   // Rotation error: theta u of rRc = R^T (the axis is the same in both frames).
   const Eigen::AngleAxisd aa(rT);
@@ -129,9 +143,8 @@ VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
   out.e[kBeta] = tu.y();
   out.e[kGamma] = tu.z();
   for (double x : out.e)
-    if (!std::isfinite(x)) return fail(out, "non-finite virtual-plane error");
-  out.valid = true;
-  return out;
+    if (!std::isfinite(x)) return failed(out, "non-finite virtual-plane error");
+  return true;
 }
 
 VirtualPlaneController::VirtualPlaneController(const geometry::CameraIntrinsics& camera,

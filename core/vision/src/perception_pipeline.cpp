@@ -145,6 +145,9 @@ PerceptionPipeline::FeatureJob PerceptionPipeline::featureJob(CameraImage panTil
     requireImage(stage->who.c_str(), in.image, stage->size);
     auto out = std::make_shared<FeatureProducts>();
     out->time = in.time;
+    out->robotYaw = in.robotYaw;
+    out->pan = in.pan;
+    out->tilt = in.tilt;
     out->sequence = in.sequence;
     out->imageSize = in.image.size();
     auto t0 = std::chrono::steady_clock::now();

@@ -17,8 +17,12 @@ namespace visnav::navigation {
 /// The partial pose of the current virtual camera relative to the reference one, in the
 /// reference (goal) frame, in units of the distance of the features from the virtual camera
 /// (the plane distance on the vertical plane, the height above the camera on the horizontal).
+/// Which estimate back-rotated the points (step 1).
+enum class HomingErrorModel { Homography, Epipolar };
+
 struct PlanarHomingErrors {
   bool valid = false;
+  HomingErrorModel model = HomingErrorModel::Homography;
   std::string reason;  ///< why not valid
   int matches = 0, inliers = 0;
   double lateral = 0.0;       ///< + the current pose is to the RIGHT of the goal (Delta f_x)
@@ -35,6 +39,10 @@ struct HomingErrorSettings {
   double focal = 500.0;  ///< px: scales the normalised points for RANSAC's pixel threshold
   double ransacThresholdPx = 2.0;
   double minTranslation = 0.1;  ///< |t/d| below which the bearing comes from the centroids
+  /// The essential matrix replaces the homography when the homography's inliers are fewer than
+  /// this share of the essential matrix's (features on several planes); 0: homography only
+  /// (the thesis's step 1, and the negative control).
+  double epipolarShare = 0.8;
 };
 
 PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, VirtualPlaneKind plane,

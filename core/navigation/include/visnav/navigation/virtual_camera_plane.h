@@ -38,6 +38,13 @@ std::optional<PlanePoint> normalisedToVirtual(double xn, double yn, double pan, 
 std::optional<PlanePoint> virtualToNormalised(const PlanePoint& p, double pan, double tilt,
                                               VirtualPlaneKind kind, double parallel = 1e-6);
 
+/// A virtual point as the robot sees it after turning by `yaw` (rad, + left) about its vertical
+/// axis: on the vertical plane the ray turns about y, on the horizontal one the point turns in
+/// the plane. Used to bring features seen `yaw` ago into the current heading (image latency);
+/// nullopt when the ray ends up behind the virtual camera.
+std::optional<PlanePoint> turnedVirtual(const PlanePoint& p, double yaw, VirtualPlaneKind kind,
+                                        double parallel = 1e-6);
+
 class VirtualCameraPlane {
  public:
   VirtualCameraPlane(const geometry::CameraIntrinsics& camera, VirtualPlaneKind kind)

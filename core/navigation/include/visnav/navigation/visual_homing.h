@@ -44,6 +44,10 @@ struct VisualHomingSettings {
   /// Map points onto the virtual camera plane with the joints (false = raw image points, as if
   /// pan = tilt = 0: the negative control of sec. 4.2).
   bool virtualPlane = true;
+  /// Map the features with the joints of their own image and turn them by the odometry's yaw
+  /// since (FeatureProducts::pan/tilt/robotYaw); false = with the joints of the current cycle
+  /// (the negative control: features half a second old steer by a stale heading).
+  bool compensateAge = true;
   ReferenceSwitchSettings switching;
   double dt = 0.1;  ///< s, the step period when the input times do not give one
 };

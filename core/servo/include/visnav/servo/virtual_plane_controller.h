@@ -62,6 +62,13 @@ VirtualPlaneEstimate virtualPlaneErrors(const MatchedPairs& pairs,
                                         const geometry::CameraIntrinsics& camera,
                                         const VirtualPlaneSettings& settings);
 
+/// Steps 2-4 of table 5.2 for a rotation cRr found by other means (e.g. an essential matrix
+/// where the features lie on several planes): the pairs `use` back-rotated by it, the centroid
+/// and depth errors and theta u into `out.e`. False with `out.reason` when undefined.
+bool virtualPlaneMoments(const MatchedPairs& pairs, const std::vector<int>& use,
+                         const Eigen::Matrix3d& rotation, const geometry::CameraIntrinsics& camera,
+                         VirtualPlaneEstimate& out);
+
 class VirtualPlaneController final : public VisualServoController {
  public:
   VirtualPlaneController(const geometry::CameraIntrinsics& camera,

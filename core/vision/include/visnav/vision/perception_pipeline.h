@@ -66,7 +66,11 @@ struct PerceptionInput {
 
 /// The heavy part: features of the pan-tilt image and matches against the reference view.
 struct FeatureProducts {
-  double time = 0.0;
+  double time = 0.0;  ///< the image's acquisition time
+  /// Robot yaw and pan-tilt joints at that time (CameraImage's), when known: a consumer that runs
+  /// later (homing on features half a second old) maps the features with the joints they were
+  /// seen with and turns them by the yaw since (visual_homing.cpp).
+  std::optional<double> robotYaw, pan, tilt;
   std::uint64_t sequence = 0;
   cv::Size imageSize;
   FeatureSet features;
