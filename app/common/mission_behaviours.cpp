@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app_paths.h"
+#include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/constant_velocity.h"
 #include "visnav/navigation/corridor_centering.h"
 #include "visnav/navigation/docking_behaviour.h"
@@ -126,6 +127,22 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
       return std::make_shared<navigation::ObstacleAvoidance>(
           s, door ? nullptr : std::shared_ptr<const navigation::ReactiveMemory>(r.memory));
     });
+    add("door_passing",
+        [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
+          // sec. 3.2: the door is expected where the taught odometry poses of the edge's nodes
+          // put it, seen from the start node's taught heading (bearing + left, distance).
+          navigation::DoorPassingSettings ds;
+          if (r.leg) {
+            const auto from = views->poses.find(r.leg->from);
+            const auto to = views->poses.find(r.target.id);
+            if (from != views->poses.end() && to != views->poses.end()) {
+              const double dx = to->second.x - from->second.x, dz = to->second.z - from->second.z;
+              ds.expectedBearing = geometry::wrapAngle(std::atan2(dx, dz) - from->second.theta);
+              ds.expectedDistance = std::hypot(dx, dz);
+            }
+          }
+          return std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
+        });
     add("homing",
         [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
           if (r.finalHoming) {

@@ -317,9 +317,13 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     dHead *= kDoorClearance / 0.5;
   }
   std::vector<TeachLeg> approach;
-  if (routeFrom == 0) {  // room 0 faces -x: the lateral offset is along z
-    approach.push_back(
-        {{forward(2.0 + dLat), turn(90.0), forward(3.0), turn(180.0 + dHead)}, std::nullopt});
+  if (routeFrom == 0) {
+    // Into room 0 through the middle of door 0 (z 1.55-2.45: offset before the door, the robot
+    // would drive into a post), then the lateral offset along z inside the room (+ = +z, the
+    // left of the start heading -x), then the turn to face the door with the heading offset.
+    approach.push_back({{forward(2.0), turn(90.0), forward(3.0), turn(dLat >= 0 ? -90.0 : 90.0),
+                         forward(std::abs(dLat)), turn((dLat >= 0 ? 90.0 : -90.0) + 180.0 + dHead)},
+                        std::nullopt});
   } else {  // the taught drive up to the start waypoint, then a sidestep and the heading offset
     TeachLeg leg{driveTo(route, routeFrom), std::nullopt};
     for (const auto& seg : {turn(dLat >= 0 ? 90.0 : -90.0), forward(std::abs(dLat)),

@@ -20,6 +20,10 @@ endif()
 # perception and its engagement, the factory's layer order and per-stack reactive memory.
 visnav_qtest(test_mission_behaviours SOURCES test_mission_behaviours.cpp
   LIBS visnav::mission visnav::navigation LABELS mission navigation TIMEOUT 30)
+# The real registration (app/common/mission_behaviours.h): every layer of the stacks registered,
+# door passing towards a door node; without it the stack is refused by name.
+visnav_qtest(test_mission_registration SOURCES test_mission_registration.cpp
+  LIBS visnav_appcommon LABELS mission navigation TIMEOUT 30)
 # A rendered mission with the real behaviours (sim-osg, lock-step, seed 1): the docking demo's
 # last leg, door 4 -> docking station, with controller (a) at the station, and its negative
 # control (homing always active: holds in the doorway). Two rendered cameras and SIFT: 178-265 s
