@@ -28,7 +28,9 @@ void runHomingBench(const NavigationBenchOptions& o, nlohmann::json& out) {
        {navigation::HomingController::Jacobian, navigation::HomingController::Moments,
         navigation::HomingController::Polar}) {
     auto& entry = residual[std::string(navigation::homingControllerName(controller))];
-    for (bool ceiling : {false, true}) {
+    for (int scene : {0, 1, 2}) {  // poster (vertical plane), ceiling (horizontal), corridor
+      const bool ceiling = scene == 1, corridor = scene == 2;
+      if (corridor && controller == navigation::HomingController::Jacobian) continue;
       if (ceiling && controller == navigation::HomingController::Jacobian) {
         entry["horizontal_plane"] = {
             {"applicable", false},
@@ -41,10 +43,11 @@ void runHomingBench(const NavigationBenchOptions& o, nlohmann::json& out) {
         HomingEpisodeSpec s;
         s.controller = controller;
         s.ceiling = ceiling;
+        s.corridor = corridor;
         s.seed = o.seed + std::uint64_t(i);
         std::mt19937_64 rng(s.seed * 1000003ULL);
         std::uniform_real_distribution<double> heading(-5.0, 5.0);
-        s.lateral = i % 2 ? -0.5 : 0.5;
+        s.lateral = (i % 2 ? -0.5 : 0.5) * (corridor ? 0.6 : 1.0);  // corridor: +-0.3 m
         s.longitudinal = -3.0;
         s.heading = heading(rng) * M_PI / 180.0;
         const auto r = runHomingEpisode(s);
@@ -63,7 +66,13 @@ void runHomingBench(const NavigationBenchOptions& o, nlohmann::json& out) {
                           {"median_time_s", median(time)},
                           {"arrived", arrived},
                           {"starts", starts}};
-      if (!ceiling) {
+      if (corridor) {
+        // Reported, not checked: the 5 cm target is for the poster (fig. 4.9).
+        j["setup"] =
+            "corridor 2 m wide, features on both side walls and the end wall 8 m ahead, start "
+            "+-0.3 m lateral, 3 m behind; 0.3 px noise, 10 Hz";
+        entry["corridor"] = j;
+      } else if (!ceiling) {
         j["setup"] = "vertical plane: poster 1.3 m ahead of the goal, 0.3 px noise, 10 Hz";
         if (controller == navigation::HomingController::Jacobian)
           j["template"] =
