@@ -1,18 +1,19 @@
 #include "mission_behaviours.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app_paths.h"
 #include "visnav/geometry/robot_pose.h"
-#include "visnav/navigation/constant_velocity.h"
 #include "visnav/navigation/corridor_centering.h"
 #include "visnav/navigation/docking_behaviour.h"
 #include "visnav/navigation/door_passing.h"
 #include "visnav/navigation/homing_layer.h"
 #include "visnav/navigation/obstacle_avoidance.h"
 #include "visnav/navigation/place_loader.h"
+#include "visnav/navigation/taught_course.h"
 #include "visnav/navigation/turn_around.h"
 #include "visnav/navigation/visual_homing.h"
 #include "visnav/sim/world_loader.h"
@@ -112,8 +113,22 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
       add(name, [c](const mission::BehaviourRequest&) {
         return std::make_shared<navigation::CorridorCentering>(c->reactive.corridorCentering);
       });
-    add("constant_velocity", [c](const mission::BehaviourRequest&) {
-      return std::make_shared<navigation::ConstantVelocity>(c->reactive.corridorCentering.speed);
+    // Constant velocity along the taught edge: towards the target node's taught pose relative
+    // to the start node's, then its taught heading (taught_course.h).
+    add("constant_velocity", [c, views](const mission::BehaviourRequest& r) {
+      navigation::TaughtCourseSettings ts;
+      ts.speed = c->reactive.corridorCentering.speed;
+      std::optional<geometry::RobotPose> from, to;
+      const auto pose = [&](std::int64_t id) -> std::optional<geometry::RobotPose> {
+        const auto it = views->poses.find(id);
+        if (it == views->poses.end()) return std::nullopt;
+        return geometry::RobotPose{it->second.x, it->second.z, it->second.theta};
+      };
+      if (r.leg) {
+        from = pose(r.leg->from);
+        to = pose(r.target.id);
+      }
+      return std::make_shared<navigation::TaughtCourse>(from, to, ts);
     });
     add("turn_around", [c](const mission::BehaviourRequest& r) {
       return std::make_shared<navigation::TurnAround>(c->reactive.turnAround, r.memory);
@@ -161,6 +176,7 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           if (it == views->references.end() || !c->perception) return nullptr;
           navigation::VisualHomingSettings hs;
           hs.camera = c->panTilt;
+          hs.compensateAge = c->homingCompensateAge;
           auto homing = std::make_shared<navigation::VisualHoming>(
               navigation::makeHomingControl(c->homingController), hs);
           auto ref = it->second;
@@ -174,6 +190,15 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           // homing (b) on those drove the robot backwards / wandered (docs/missions.md).
           ls.engageMatches = r.finalHoming ? 0 : c->engageMatches;
           ls.engageFraction = c->engageFraction;
+          // Near the end of the taught edge (0.8 of its length driven) the matches alone engage.
+          if (r.leg) {
+            const auto from = views->poses.find(r.leg->from);
+            const auto to = views->poses.find(r.target.id);
+            if (from != views->poses.end() && to != views->poses.end())
+              ls.fractionUntilDistance =
+                  0.8 * std::max(0.1, std::hypot(to->second.x - from->second.x,
+                                                 to->second.z - from->second.z));
+          }
           auto perception = c->perception;
           return std::make_shared<navigation::HomingLayer>(
               std::move(homing),

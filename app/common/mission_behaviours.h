@@ -42,6 +42,7 @@ struct MissionBehaviourContext {
   /// The docking station's marker template (from the world description); none = no docking.
   std::optional<navigation::DockingTemplate> dockingTemplate;
   navigation::HomingController homingController = navigation::HomingController::Moments;
+  bool homingCompensateAge = true;  ///< VisualHomingSettings::compensateAge
   navigation::ReactiveSettings reactive;
   /// Matched features of the target's view at which homing takes over on a leg (not the final
   /// homing).

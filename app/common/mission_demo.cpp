@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -17,6 +19,7 @@
 #include "mission_task.h"
 #include "perception_task.h"
 #include "visnav/engine/drive_script.h"
+#include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/simulator_oracle.h"
 #include "visnav/store/map_repository.h"
@@ -110,27 +113,51 @@ std::vector<engine::DriveSegment> driveTo(const std::vector<TeachLeg>& route, st
   return d;
 }
 
+/// The heading the segments command `t` s into them, relative to their start.
+double commandedHeading(const std::vector<engine::DriveSegment>& drive, double t) {
+  double h = 0.0, start = 0.0;
+  for (const auto& seg : drive) {
+    h += seg.twist.omega * std::clamp(t - start, 0.0, seg.duration);
+    start += seg.duration;
+  }
+  return h;
+}
+
 /// Drives legs of teleop segments; captures after each leg when a teach session is given.
+/// The operator it plays watches the robot (`trueHeading`, the simulator's oracle: the demo's
+/// operator, never a controller): the heading follows the one the segments command, so that
+/// the diff drive's lag and slip do not add up over the turns of a long route (the full route
+/// was taught 6.6 deg off after three turns and ran into the corridor wall).
 class ScriptedDrive {
  public:
-  ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach)
-      : eng_(eng), legs_(std::move(legs)), teach_(teach) {}
+  ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach,
+                std::function<double()> trueHeading)
+      : eng_(eng), legs_(std::move(legs)), teach_(teach), trueHeading_(std::move(trueHeading)) {}
 
   /// One engine cycle; true once every leg is driven (and captured).
   bool step(const engine::CycleContext& c) {
     if (leg_ >= legs_.size()) return true;
     const double t = hardware::toSeconds(c.now);
     if (!legStart_) legStart_ = t;
+    if (!heading_) heading_ = trueHeading_();
     const auto& leg = legs_[leg_];
     if (!waiting_) {
       engine::DriveScript s{leg.drive};
+      // Heading error against the commanded course, corrected at up to 0.4 rad/s.
+      const double error = geometry::wrapAngle(
+          *heading_ + commandedHeading(leg.drive, t - *legStart_) - trueHeading_());
+      const double correction = std::clamp(1.5 * error, -0.4, 0.4);
       if (auto seg = s.at(t - *legStart_)) {
-        eng_.post(engine::TeleopTwist{seg->twist});
+        eng_.post(engine::TeleopTwist{{seg->twist.v, seg->twist.omega + correction}});
         if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
           eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
         return false;
       }
-      if (t - *legStart_ < s.duration() + 0.6) return false;  // the dead-man stops the base
+      // Settle on the course before the capture (then the dead-man stops the base).
+      if (t - *legStart_ < s.duration() + 1.5) {
+        if (std::abs(error) > 0.005) eng_.post(engine::TeleopTwist{{0.0, correction}});
+        return false;
+      }
       if (!leg.capture || !teach_) return nextLeg();
       captureId_ = teach_->requestCapture(*leg.capture);
       waiting_ = true;
@@ -150,6 +177,7 @@ class ScriptedDrive {
 
  private:
   bool nextLeg() {
+    *heading_ += commandedHeading(legs_[leg_].drive, 1e9);
     ++leg_;
     legStart_.reset();
     waiting_ = false;
@@ -158,6 +186,8 @@ class ScriptedDrive {
   engine::Engine& eng_;
   std::vector<TeachLeg> legs_;
   teach::TeachSession* teach_;
+  std::function<double()> trueHeading_;
+  std::optional<double> heading_;  ///< true heading the course started with, + the legs' turns
   std::size_t leg_ = 0;
   std::optional<double> legStart_;
   bool waiting_ = false;
@@ -224,7 +254,8 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
   legs.insert(legs.end(), route.begin() + std::ptrdiff_t(first) + 1,
               route.begin() + std::ptrdiff_t(last) + 1);
   const std::size_t expected = legs.size();
-  ScriptedDrive drive(eng, std::move(legs), s.teach.get());
+  ScriptedDrive drive(eng, std::move(legs), s.teach.get(),
+                      [&oracle] { return oracle.groundTruth().pose.theta; });
   const auto* interrupted = o.interrupted;
   bool done = false;
   eng.addTask("teach-drive", hardware::Duration(0), [&](const engine::CycleContext& c) {
@@ -361,6 +392,7 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     auto context = missionBehaviourContext(o.session.world, dbPath, taught.mapId, s.perception);
     context.leaveOut = o.leaveOut;
     context.homingController = o.homingController;
+    context.homingCompensateAge = o.homingCompensateAge;
     if (o.engageMatches) context.engageMatches = *o.engageMatches;
     if (o.engageFraction) context.engageFraction = *o.engageFraction;
     missionBehaviours(context)(*factory);
@@ -377,7 +409,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
               [missionTask](const engine::CycleContext& c) { (*missionTask)(c); });
 
   sim::SimulatorOracle oracle(*s.simulation);
-  ScriptedDrive drive(eng, approach, nullptr);
+  ScriptedDrive drive(eng, approach, nullptr,
+                      [&oracle] { return oracle.groundTruth().pose.theta; });
   enum class Phase { Approach, Running, Finished } phase = Phase::Approach;
   double launchedAt = 0.0;
   std::uint64_t collisions0 = 0;

@@ -36,6 +36,8 @@ struct MissionDemoOptions {
   bool navigationBehaviours = true;
   std::set<std::string> leaveOut;  ///< behaviour names not registered (negative controls)
   navigation::HomingController homingController = navigation::HomingController::Moments;
+  /// VisualHomingSettings::compensateAge (false: the negative control of tests/mission).
+  bool homingCompensateAge = true;
   /// Matched features at which homing takes over on a corridor edge (MissionBehaviourContext);
   /// none = its default.
   std::optional<int> engageMatches;

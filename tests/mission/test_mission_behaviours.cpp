@@ -146,6 +146,20 @@ class TestMissionBehaviours : public QObject {
                                       {15});
     in.perception = frameAgainst(view, 30);
     QVERIFY(countOnly.step(in).active);
+
+    // Near the end of the taught edge (fractionUntilDistance driven) the matches alone engage.
+    ls.fractionUntilDistance = 5.6;
+    navigation::HomingLayer nearEnd(
+        homing, [](std::shared_ptr<const vision::FeatureSet>) {}, ls);
+    in.perception = frameAgainst(view, 30);
+    for (double z : {0.0, 2.0, 5.5}) {
+      in.odometry = {0.0, z, 0.0};
+      QVERIFY2(!nearEnd.step(in).active, qPrintable(QString::number(z)));
+    }
+    in.odometry = {0.0, 5.7, 0.0};
+    QVERIFY(nearEnd.step(in).active);
+    in.perception = frameAgainst(view, 5);  // below half the count: passive again
+    QVERIFY(!nearEnd.step(in).active);
   }
 
   void factoryOrderComesFromTheLayerStacks() {

@@ -186,12 +186,19 @@ class TestMissionExecutor : public QObject {
     r.at(LocalizationState::OnEdge, 1, 2);  // still on the first edge: not done
     for (int i = 0; i < 5; ++i) r.step();
     QCOMPARE(r.ex.status().leg, 0);
-    r.at(LocalizationState::OnEdge, 2, 3);  // already on the next leg's edge
+    r.at(LocalizationState::OnEdge, 2, 3);  // already on the next leg's edge ...
     r.step();
+    // ... but 0.2 m into the 2 m edge: not taken before 0.6 of it (views along a corridor
+    // look alike), said once in the log.
+    QCOMPARE(r.ex.status().leg, 0);
+    QVERIFY(r.logged("not taken before 1.2 m"));
+    const double start = r.odom.z;
+    for (int i = 0; i < 60 && r.ex.status().leg == 0; ++i) r.step();
     QCOMPARE(r.ex.status().leg, 1);
+    QVERIFY2(r.odom.z >= 1.2 && r.odom.z < 1.3, qPrintable(QString::number(r.odom.z - start)));
     r.at(LocalizationState::AtNode, 3);
-    r.step();
-    QCOMPARE(r.state(), MissionState::FinalHoming);
+    QVERIFY(r.until(MissionState::FinalHoming, 60));
+    QVERIFY(r.odom.z >= 2 * 1.2);
     // Negative control: the same localization with arriveOnLocalization off keeps the leg.
     Rig n(lineMap(3), noLocalizationArrival());
     n.ex.launch({3});
@@ -209,8 +216,7 @@ class TestMissionExecutor : public QObject {
     r.at(LocalizationState::AtNode, 1);
     r.step();
     r.at(LocalizationState::AtNode, 2);
-    r.step();
-    QCOMPARE(r.state(), MissionState::FinalHoming);
+    QVERIFY(r.until(MissionState::FinalHoming, 60));
     r.step();
     QCOMPARE(r.state(), MissionState::Done);
     QVERIFY(r.logged("no final homing"));
@@ -223,10 +229,11 @@ class TestMissionExecutor : public QObject {
     n.at(LocalizationState::AtNode, 1);
     n.step();
     n.at(LocalizationState::AtNode, 2);
-    n.step();
+    QVERIFY(n.until(MissionState::FinalHoming, 60));
+    const double homingStart = n.time;
     n.at(LocalizationState::OnEdge, 1, 2);
     QVERIFY(n.until(MissionState::Failed, 100));
-    QVERIFY(n.time < 4.0);
+    QVERIFY(n.time - homingStart < 4.0);
   }
 
   void pauseStopsAndResumeContinuesWithoutCountingThePause() {

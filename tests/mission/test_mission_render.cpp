@@ -6,9 +6,8 @@
 // the final homing docks with controller (a) on the station's four markers. Asserts arrival, the
 // final lateral and heading errors against ground truth (SimulatorOracle, through
 // runMissionDemo: the 2 cm and 2 deg), no collision, and the run stored with its
-// numbers. Negative control: with the homing layer always active on the leg (the wiring before
-// HomingLayerSettings::engageMatches applied to every leg) homing holds the robot still in the
-// doorway on a view it cannot match and the mission does not arrive.
+// numbers. With the homing layer always active on the leg, homing drives into the room; its
+// negative control maps the late features with the current joints and holds in the doorway.
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
@@ -64,15 +63,30 @@ class TestMissionRender : public QObject {
     QVERIFY(run->numbers.distanceMetres.value_or(0.0) > 2.0);
   }
 
-  void homingAlwaysActiveHoldsInTheDoorway() {
+  // Homing always active on the leg, from the doorway on 20-60 of the view's 606 features:
+  // with the features mapped by the joints of their own image it drives the robot into the
+  // room and the final homing docks; with the joints of the current cycle (the negative control:
+  // features 0.5 s old, the gaze and the base moved since) it wanders in the doorway.
+  void homingAlwaysActiveNeedsTheFeaturesOwnJoints() {
     auto o = options_;
     o.engageMatches = 0;        // homing claims the motors from the first step
-    o.missionTimeLimit = 20.0;  // 20 s of holding still is enough to tell
+    o.missionTimeLimit = 20.0;  // 20 s tell the two apart
     const auto r = app::runMissionDemo(o, taught_);
     qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(r));
-    QVERIFY(r.at("outcome").get<std::string>() != "arrived");
-    QVERIFY2(r.at("distance_true_m").get<double>() < 0.1, r.dump().c_str());
-    QVERIFY2(r.at("layer_seconds").value("visual homing", 0.0) > 15.0,
+    QVERIFY2(r.at("distance_true_m").get<double>() > 1.5, r.dump().c_str());
+    QVERIFY2(r.at("layer_seconds").value("visual homing", 0.0) > 5.0,
+             r.at("layer_seconds").dump().c_str());
+    QCOMPARE(r.at("collisions").get<int>(), 0);
+
+    o.homingCompensateAge = false;
+    const auto stale = app::runMissionDemo(o, taught_);
+    qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(stale));
+    // It wanders in the doorway (0.78 m of odometry in 20 s, measured) and never reaches the
+    // final homing, where the compensated run docks after 9 s of homing.
+    QVERIFY(stale.at("outcome").get<std::string>() != "arrived");
+    QVERIFY2(stale.at("distance_true_m").get<double>() < 1.2, stale.dump().c_str());
+    QCOMPARE(stale.at("layer_seconds").value("docking", 0.0), 0.0);
+    QVERIFY2(r.at("layer_seconds").value("docking", 0.0) > 5.0,
              r.at("layer_seconds").dump().c_str());
   }
 };

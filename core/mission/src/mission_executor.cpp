@@ -212,6 +212,7 @@ void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& 
     status_.edgeAttempt = 1;
     waitedThisLeg_ = false;
   }
+  earlyArrivalNoted_ = false;
   status_.leg = leg;
   status_.edgeFrom = l.from;
   status_.edgeTo = l.to;
@@ -565,9 +566,17 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
     const bool onNext = next < status_.legs && loc.state == navigation::LocalizationState::OnEdge &&
                         loc.edgeFrom == l.to &&
                         loc.edgeTo == route_->legs[static_cast<std::size_t>(next)].to;
-    if (atTarget || onNext) {
+    const double travelled = status_.numbers.distanceMetres - legStartDistance_;
+    const double needed = settings_.arriveMinProgress * legLength(l);
+    if ((atTarget || onNext) && travelled >= needed) {
       arrived = true;
       how = "localization: " + loc.describe();
+    } else if ((atTarget || onNext) && !earlyArrivalNoted_) {
+      earlyArrivalNoted_ = true;
+      event(in, out, EventLevel::Info,
+            "localization says " + loc.describe() + " after " + fixed(travelled, 1) + " m of " +
+                legName(status_.leg) + ", " + fixed(legLength(l), 1) +
+                " m taught: not taken before " + fixed(needed, 1) + " m");
     }
   }
   if (arrived) {

@@ -1,5 +1,6 @@
 #include "visnav/navigation/homing_layer.h"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,8 @@ void HomingLayer::reset() {
   homing_->reset();
   handed_ = nullptr;
   engaged_ = false;
+  last_.reset();
+  driven_ = 0.0;
 }
 
 void HomingLayer::offer() {
@@ -41,7 +44,11 @@ BehaviourOutput HomingLayer::step(const BehaviourInput& in) {
     const int needed = engaged_ ? (s_.engageMatches + 1) / 2 : s_.engageMatches;
     const std::size_t total = ref && ref->view ? ref->view->size() : 0;
     const double share = total > 0 ? double(matches) / double(total) : 0.0;
-    const bool enoughShare = s_.engageFraction <= 0.0 || share >= scale * s_.engageFraction;
+    if (last_) driven_ += std::hypot(in.odometry.x - last_->x, in.odometry.z - last_->z);
+    last_ = in.odometry;
+    const bool shareWaived = s_.fractionUntilDistance > 0.0 && driven_ >= s_.fractionUntilDistance;
+    const bool enoughShare =
+        s_.engageFraction <= 0.0 || shareWaived || share >= scale * s_.engageFraction;
     engaged_ = matches >= needed && enoughShare;
     if (!engaged_) {
       BehaviourOutput out;

@@ -143,6 +143,7 @@ class MissionExecutor {
   std::optional<double> lostSince_;
   std::optional<double> waitUntil_;  ///< failure policy "wait": stopped until then
   bool waitedThisLeg_ = false;
+  bool earlyArrivalNoted_ = false;        ///< "recognised too early" logged on this leg
   std::uint64_t relocalizeSequence_ = 0;  ///< localization sequence when the request was made
   std::optional<geometry::RobotPose> lastOdometry_;
   std::optional<double> lastStamp_;           ///< odometry stamp of the previous step

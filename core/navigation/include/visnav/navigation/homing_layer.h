@@ -13,8 +13,10 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/visual_homing.h"
 
 namespace visnav::navigation {
@@ -32,6 +34,11 @@ struct HomingLayerSettings {
   /// half of it once engaged. Only with engageMatches > 0. A view down a corridor is matched
   /// by a few dozen far features long before the homing controller can use it (docs/missions.md).
   double engageFraction = 0.0;
+  /// The share applies only until the robot has driven this far (odometry, m, since the layer's
+  /// first step); after it the matches alone engage. 0 = always. Near the end of a taught edge
+  /// the view cannot be far away: after the lowest layer's taught course (taught_course.h) the
+  /// robot stands near the node, and homing is what is left to bring it there.
+  double fractionUntilDistance = 0.0;
 };
 
 class HomingLayer final : public Behaviour {
@@ -57,6 +64,8 @@ class HomingLayer final : public Behaviour {
   const vision::FeatureSet* handed_ = nullptr;
   int handovers_ = 0;
   bool engaged_ = false;
+  std::optional<geometry::RobotPose> last_;  ///< odometry of the previous step
+  double driven_ = 0.0;                      ///< m since the first step
 };
 
 }  // namespace visnav::navigation

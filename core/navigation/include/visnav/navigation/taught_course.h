@@ -1,0 +1,41 @@
+#pragma once
+// The lowest layer of a taught edge: straight on at a set speed along the course the operator
+// drove, by odometry alone. At its first step it places the edge's target where the taught
+// odometry poses put it relative to the start node (the taught start -> target transform applied
+// to the robot's pose now), steers there, then turns to the target's taught heading and holds
+// still, waiting for the layers above (homing on the target's view) or for localization to end
+// the edge. Without taught poses it is plain constant velocity (sec. 3.1). The taught poses are
+// only relative geometry: two sessions' odometry frames need not agree.
+
+#include <optional>
+
+#include "visnav/geometry/robot_pose.h"
+#include "visnav/navigation/behaviour.h"
+
+namespace visnav::navigation {
+
+struct TaughtCourseSettings {
+  double speed = 0.3;              ///< m/s
+  double turnRate = 0.5;           ///< rad/s, the largest turn rate it commands
+  double headingGain = 1.5;        ///< 1/s
+  double turnInPlace = 0.5;        ///< rad of bearing error above which it turns on the spot
+  double arriveDistance = 0.1;     ///< m from the target position: turn to its heading
+  double headingTolerance = 0.05;  ///< rad: at the target heading
+};
+
+class TaughtCourse final : public Behaviour {
+ public:
+  /// `start`, `target`: the edge's nodes' taught odometry poses; nullopt: straight on.
+  TaughtCourse(std::optional<geometry::RobotPose> start, std::optional<geometry::RobotPose> target,
+               TaughtCourseSettings settings = {});
+  std::string name() const override { return "constant velocity"; }
+  BehaviourOutput step(const BehaviourInput& input) override;
+  void reset() override { goal_.reset(); }
+
+ private:
+  std::optional<geometry::RobotPose> start_, target_;
+  TaughtCourseSettings s_;
+  std::optional<geometry::RobotPose> goal_;  ///< the target in this session's odometry frame
+};
+
+}  // namespace visnav::navigation
