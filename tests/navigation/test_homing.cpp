@@ -33,6 +33,14 @@ QString describe(const HomingEpisodeResult& r) {
       .arg(QString::fromStdString(r.reason));
 }
 
+/// Empty when the run arrived within the bar (Done, finite commands, <= 5 cm on both
+/// axes, <= 2 deg), else what happened.
+QString missedTheBar(const HomingEpisodeResult& r) {
+  const bool ok = r.done && r.finite && r.lateralError <= 0.05 && r.longitudinalError <= 0.05 &&
+                  r.headingErrorDeg <= 2.0;
+  return ok ? QString() : describe(r);
+}
+
 /// Sign changes of omega between turns faster than 0.05 rad/s in the last steps of a run
 /// (noise-level chatter of a few mrad/s near the goal does not count).
 int omegaFlips(const HomingEpisodeResult& r) {
@@ -96,12 +104,8 @@ void TestHoming::homingFromOffset() {
   const auto r = runHomingEpisode(s);
   const QString what = describe(r);
   qInfo("%s", qPrintable(what));
-  QVERIFY2(r.done, qPrintable(what));
-  QVERIFY2(r.finite, qPrintable(what));
+  QVERIFY2(missedTheBar(r).isEmpty(), qPrintable(what));
   QCOMPARE(r.holds, 0);
-  QVERIFY2(r.lateralError <= 0.05, qPrintable(what));
-  QVERIFY2(r.longitudinalError <= 0.05, qPrintable(what));
-  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
   // The gaze kept the features in the image all the way (they never left it).
   QVERIFY2(r.maxCentroidOffset < 0.25, qPrintable(QString::number(r.maxCentroidOffset)));
 }
@@ -167,17 +171,12 @@ void TestHoming::lateFeaturesWithTheirOwnJoints() {
   const auto r = runHomingEpisode(s);
   const QString what = describe(r);
   qInfo("with the image's joints: %s", qPrintable(what));
-  QVERIFY2(r.done && r.finite, qPrintable(what));
-  QVERIFY2(r.lateralError <= 0.05 && r.longitudinalError <= 0.05, qPrintable(what));
-  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
+  QVERIFY2(missedTheBar(r).isEmpty(), qPrintable(what));
 
   s.compensateAge = false;
   const auto stale = runHomingEpisode(s);
-  const QString staleWhat = describe(stale);
-  qInfo("with the current joints: %s", qPrintable(staleWhat));
-  QVERIFY2(!stale.done || stale.lateralError > 0.05 || stale.longitudinalError > 0.05 ||
-               stale.headingErrorDeg > 2.0,
-           qPrintable(staleWhat));
+  qInfo("with the current joints: %s", qPrintable(describe(stale)));
+  QVERIFY2(!missedTheBar(stale).isEmpty(), qPrintable(describe(stale)));
 }
 
 // Controller (c) homes on that corridor view from 0.3 m lateral, 3 m behind, 10 deg turned.
@@ -190,9 +189,7 @@ void TestHoming::polarHomesOnACorridorView() {
   const auto r = runHomingEpisode(s);
   const QString what = describe(r);
   qInfo("%s", qPrintable(what));
-  QVERIFY2(r.done && r.finite, qPrintable(what));
-  QVERIFY2(r.lateralError <= 0.05 && r.longitudinalError <= 0.05, qPrintable(what));
-  QVERIFY2(r.headingErrorDeg <= 2.0, qPrintable(what));
+  QVERIFY2(missedTheBar(r).isEmpty(), qPrintable(what));
 }
 
 void TestHoming::withoutVirtualPlaneMissesTheGoal_data() {
