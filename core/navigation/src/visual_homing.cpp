@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "visnav/geometry/robot_pose.h"
-
 #include "visnav/navigation/homing_jacobian_controller.h"
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/homing_polar_controller.h"
