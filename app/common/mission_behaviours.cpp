@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "app_paths.h"
 #include "visnav/geometry/robot_pose.h"
@@ -55,6 +56,22 @@ TaughtViews loadTaughtViews(const MissionBehaviourContext& c) {
 }
 
 /// The docking reference of a node: the template found in its taught pan-tilt image.
+/// The taught odometry poses of a leg's start and target nodes (both, or nothing: the final
+/// homing has no leg, a node may have no pose).
+struct TaughtLeg {
+  geometry::RobotPose from, to;
+  double length() const { return std::hypot(to.x - from.x, to.z - from.z); }
+};
+std::optional<TaughtLeg> taughtLeg(const TaughtViews& v, const mission::BehaviourRequest& r) {
+  if (!r.leg) return std::nullopt;
+  const auto from = v.poses.find(r.leg->from), to = v.poses.find(r.target.id);
+  if (from == v.poses.end() || to == v.poses.end()) return std::nullopt;
+  const auto pose = [](const store::OdometryPose& p) {
+    return geometry::RobotPose{p.x, p.z, p.theta};
+  };
+  return TaughtLeg{pose(from->second), pose(to->second)};
+}
+
 const std::optional<std::array<navigation::PlanePoint, 4>>& dockingReference(
     const MissionBehaviourContext& c, TaughtViews& views, std::int64_t node) {
   if (auto it = views.docking.find(node); it != views.docking.end()) return it->second;
@@ -118,17 +135,9 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
     add("constant_velocity", [c, views](const mission::BehaviourRequest& r) {
       navigation::TaughtCourseSettings ts;
       ts.speed = c->reactive.corridorCentering.speed;
-      std::optional<geometry::RobotPose> from, to;
-      const auto pose = [&](std::int64_t id) -> std::optional<geometry::RobotPose> {
-        const auto it = views->poses.find(id);
-        if (it == views->poses.end()) return std::nullopt;
-        return geometry::RobotPose{it->second.x, it->second.z, it->second.theta};
-      };
-      if (r.leg) {
-        from = pose(r.leg->from);
-        to = pose(r.target.id);
-      }
-      return std::make_shared<navigation::TaughtCourse>(from, to, ts);
+      if (const auto leg = taughtLeg(*views, r))
+        return std::make_shared<navigation::TaughtCourse>(leg->from, leg->to, ts);
+      return std::make_shared<navigation::TaughtCourse>(std::nullopt, std::nullopt, ts);
     });
     add("turn_around", [c](const mission::BehaviourRequest& r) {
       return std::make_shared<navigation::TurnAround>(c->reactive.turnAround, r.memory);
@@ -147,14 +156,10 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           // sec. 3.2: the door is expected where the taught odometry poses of the edge's nodes
           // put it, seen from the start node's taught heading (bearing + left, distance).
           navigation::DoorPassingSettings ds;
-          if (r.leg) {
-            const auto from = views->poses.find(r.leg->from);
-            const auto to = views->poses.find(r.target.id);
-            if (from != views->poses.end() && to != views->poses.end()) {
-              const double dx = to->second.x - from->second.x, dz = to->second.z - from->second.z;
-              ds.expectedBearing = geometry::wrapAngle(std::atan2(dx, dz) - from->second.theta);
-              ds.expectedDistance = std::hypot(dx, dz);
-            }
+          if (const auto leg = taughtLeg(*views, r)) {
+            const double dx = leg->to.x - leg->from.x, dz = leg->to.z - leg->from.z;
+            ds.expectedBearing = geometry::wrapAngle(std::atan2(dx, dz) - leg->from.theta);
+            ds.expectedDistance = leg->length();
           }
           return std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
         });
@@ -191,14 +196,8 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           ls.engageMatches = r.finalHoming ? 0 : c->engageMatches;
           ls.engageFraction = c->engageFraction;
           // Near the end of the taught edge (0.8 of its length driven) the matches alone engage.
-          if (r.leg) {
-            const auto from = views->poses.find(r.leg->from);
-            const auto to = views->poses.find(r.target.id);
-            if (from != views->poses.end() && to != views->poses.end())
-              ls.fractionUntilDistance =
-                  0.8 * std::max(0.1, std::hypot(to->second.x - from->second.x,
-                                                 to->second.z - from->second.z));
-          }
+          if (const auto leg = taughtLeg(*views, r))
+            ls.fractionUntilDistance = 0.8 * std::max(0.1, leg->length());
           auto perception = c->perception;
           return std::make_shared<navigation::HomingLayer>(
               std::move(homing),
