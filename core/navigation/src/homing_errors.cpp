@@ -37,7 +37,11 @@ PlanarHomingErrors planarHomingErrors(const std::vector<HomingPair>& pairs, Virt
   // more pairs, its yaw back-rotates them instead (docs/thesis-errata.md, table 4.2 step 1).
   bool epipolar = false;
   Eigen::Vector3d t = e.translation;
-  if (s.epipolarShare > 0.0 && int(pairs.size()) >= 8) {
+  // The essential matrix has at most every pair as inlier: a homography that explains the
+  // share of all pairs cannot be beaten, so the second fit is skipped (planar views).
+  const bool homographySuffices =
+      e.valid && double(e.inliers) >= s.epipolarShare * double(pairs.size());
+  if (s.epipolarShare > 0.0 && int(pairs.size()) >= 8 && !homographySuffices) {
     const auto em = epipolarMotion(pairs, plane, s.focal, s.ransacThresholdPx);
     if (em.valid && (!e.valid || double(e.inliers) < s.epipolarShare * double(em.inliers))) {
       servo::VirtualPlaneEstimate ee;

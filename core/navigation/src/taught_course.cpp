@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace visnav::navigation {
 
@@ -22,7 +23,7 @@ geometry::RobotPose compose(const geometry::RobotPose& a, const geometry::RobotP
 
 std::string degrees(double rad) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f deg", rad * 180.0 / 3.14159265358979);
+  std::snprintf(buf, sizeof buf, "%.0f deg", rad * 180.0 / std::numbers::pi);
   return buf;
 }
 
