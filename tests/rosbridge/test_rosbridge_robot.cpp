@@ -143,11 +143,12 @@ void TestRosbridgeRobot::stopsOnDropAndSilenceResumesOnlyOnRequest() {
   }
   std::vector<double> all = drop;
   all.insert(all.end(), silence.begin(), silence.end());
-  qInfo("stop ms: drop p99 %.1f, silence p99 %.1f, all p99 %.1f", p99(drop), p99(silence),
-        p99(all));
+  const double silenceMin = *std::min_element(silence.begin(), silence.end());
+  qInfo("stop ms: drop p99 %.1f, silence min %.1f p99 %.1f, all p99 %.1f", p99(drop), silenceMin,
+        p99(silence), p99(all));
   QVERIFY2(p99(all) <= 100, qPrintable(QString::number(p99(all))));
-  // Silence is found after silence_ms (50): the stop cannot come before it.
-  QVERIFY(*std::min_element(silence.begin(), silence.end()) >= 50);
+  // Silence is found silence_ms (50) after the last odometry: the stop cannot come before it.
+  QVERIFY2(silenceMin >= 50, qPrintable(QString::number(silenceMin)));
   QVERIFY(rig.robot().connections() >= 5);  // 1 + one reconnect per drop
 }
 

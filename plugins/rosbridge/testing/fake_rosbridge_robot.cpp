@@ -9,6 +9,7 @@
 #include <QWebSocketServer>
 #include <cmath>
 #include <future>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -34,7 +35,7 @@ struct FakeRosbridgeRobot::Server {
   Clock::time_point commandAt{};
   double pan = 0, tilt = 0, panRate = 0, tiltRate = 0;
   std::vector<std::pair<Clock::time_point, geometry::Twist2D>> commands;
-  Clock::time_point lastSent{};
+  std::map<std::string, Clock::time_point> lastSent;  ///< per topic
   int connections = 0;
   std::vector<std::string> problems, advertised;
   bool silent = false, refuse = false;
@@ -82,7 +83,7 @@ struct FakeRosbridgeRobot::Server {
         }
     if (sent) {
       std::lock_guard lock(mutex);
-      lastSent = Clock::now();
+      lastSent[topic] = Clock::now();
     }
   }
 
@@ -331,9 +332,10 @@ std::optional<FakeRosbridgeRobot::SteadyTime> FakeRosbridgeRobot::motionCommandS
   return std::nullopt;
 }
 
-FakeRosbridgeRobot::SteadyTime FakeRosbridgeRobot::lastSent() const {
+FakeRosbridgeRobot::SteadyTime FakeRosbridgeRobot::lastSent(const std::string& topic) const {
   std::lock_guard lock(server_->mutex);
-  return server_->lastSent;
+  const auto it = server_->lastSent.find(topic);
+  return it == server_->lastSent.end() ? SteadyTime{} : it->second;
 }
 
 int FakeRosbridgeRobot::connections() const {

@@ -58,8 +58,8 @@ class FakeRosbridgeRobot {
   std::optional<SteadyTime> zeroCommandSince(SteadyTime t) const;
   /// Time of the first non-zero twist received at or after t.
   std::optional<SteadyTime> motionCommandSince(SteadyTime t) const;
-  /// Time of the last message the robot sent.
-  SteadyTime lastSent() const;
+  /// Time of the last message the robot sent on `topic` (epoch if none).
+  SteadyTime lastSent(const std::string& topic) const;
   int connections() const;  ///< accepted so far
   int openConnections() const;
   std::vector<std::string> subscribed() const;  ///< topics with a subscriber now

@@ -109,7 +109,9 @@ Injection RosbridgeRig::inject(LinkFault fault) {
     quietFrom = Clock::now();
   } else {
     robot_->setSilent(true);
-    const auto t0 = robot_->lastSent();  // the robot's last message: silent from here on
+    // The watchdog listens to the odometry: its last message starts the silence. (The robot's last
+    // message of any topic can be an image or joint state sent up to one odometry period later.)
+    const auto t0 = robot_->lastSent(options_.robot.odometryTopic);
     const auto t = waitFor(stopped, "zero commands after the robot went silent");
     const auto until = Clock::now() + 3s;
     std::optional<Clock::time_point> zeroAt;
