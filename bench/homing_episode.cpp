@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "visnav/geometry/planar_transform.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/homing_moments_controller.h"
 #include "visnav/navigation/homing_polar_controller.h"
@@ -186,11 +187,10 @@ HomingEpisodeResult runHomingEpisode(const HomingEpisodeSpec& spec) {
     r.time = t + spec.dt;
   }
   // Residual in the goal frame: x left across, z along the goal heading.
-  const double dx = pose.x - goal.x, dz = pose.z - goal.z;
-  const double c = std::cos(goal.theta), s = std::sin(goal.theta);
-  r.lateralError = std::abs(c * dx - s * dz);
-  r.longitudinalError = std::abs(s * dx + c * dz);
-  r.headingErrorDeg = std::abs(geometry::wrapAngle(pose.theta - goal.theta)) * 180.0 / M_PI;
+  const auto residual = geometry::relativePose(goal, pose);
+  r.lateralError = std::abs(residual.x);
+  r.longitudinalError = std::abs(residual.z);
+  r.headingErrorDeg = std::abs(residual.theta) * 180.0 / M_PI;
   return r;
 }
 

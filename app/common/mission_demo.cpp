@@ -19,6 +19,7 @@
 #include "mission_task.h"
 #include "perception_task.h"
 #include "visnav/engine/drive_script.h"
+#include "visnav/geometry/planar_transform.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/simulator_oracle.h"
@@ -516,10 +517,10 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
 
   // Ground truth (SimulatorOracle only): the final pose against the pose the goal was taught at.
   const auto& g = taught.truths[goalIndex];
-  const double dx = final.pose.x - g.x, dz = final.pose.z - g.z;
-  // Heading theta turns +z towards +x (docs/frames.md); lateral = across the taught heading.
-  const double lateralError = std::abs(dx * std::cos(g.theta) - dz * std::sin(g.theta));
-  const double headingError = std::abs(geometry::wrapAngle(final.pose.theta - g.theta)) / kDeg;
+  // Lateral = across the taught heading (x of the final pose in the goal's frame, docs/frames.md).
+  const auto residual = geometry::relativePose(g, final.pose);
+  const double lateralError = std::abs(residual.x);
+  const double headingError = std::abs(residual.theta) / kDeg;
   const auto collisions = final.collisions - collisions0;
   const auto runId = missionTask->storedRuns().back();
   store::MissionRunNumbers measured;
