@@ -55,7 +55,10 @@ TaughtViews loadTaughtViews(const MissionBehaviourContext& c) {
   return out;
 }
 
-/// The docking reference of a node: the template found in its taught pan-tilt image.
+geometry::RobotPose taughtPose(const store::OdometryPose& p) {
+  return {p.x, p.z, p.theta};
+}
+
 /// The taught odometry poses of a leg's start and target nodes (both, or nothing: the final
 /// homing has no leg, a node may have no pose).
 struct TaughtLeg {
@@ -66,12 +69,10 @@ std::optional<TaughtLeg> taughtLeg(const TaughtViews& v, const mission::Behaviou
   if (!r.leg) return std::nullopt;
   const auto from = v.poses.find(r.leg->from), to = v.poses.find(r.target.id);
   if (from == v.poses.end() || to == v.poses.end()) return std::nullopt;
-  const auto pose = [](const store::OdometryPose& p) {
-    return geometry::RobotPose{p.x, p.z, p.theta};
-  };
-  return TaughtLeg{pose(from->second), pose(to->second)};
+  return TaughtLeg{taughtPose(from->second), taughtPose(to->second)};
 }
 
+/// The docking reference of a node: the template found in its taught pan-tilt image.
 const std::optional<std::array<navigation::PlanePoint, 4>>& dockingReference(
     const MissionBehaviourContext& c, TaughtViews& views, std::int64_t node) {
   if (auto it = views.docking.find(node); it != views.docking.end()) return it->second;
@@ -92,6 +93,53 @@ const std::optional<std::array<navigation::PlanePoint, 4>>& dockingReference(
     }
   }
   return slot;
+}
+
+/// The homing layer of a stack: controller (a) on the docking template for a final homing at a
+/// node that sees it, else visual homing on the node's taught pan-tilt view (null: no view).
+std::shared_ptr<navigation::Behaviour> homingLayer(const MissionBehaviourContext& c,
+                                                   TaughtViews& views,
+                                                   const mission::BehaviourRequest& r) {
+  if (r.finalHoming) {
+    if (const auto& dock = dockingReference(c, views, r.target.id)) {
+      navigation::DockingBehaviourSettings ds;  // controller (a) on the template
+      ds.searchPan = views.dockingPan[r.target.id];
+      ds.searchTilt = views.dockingTilt[r.target.id];
+      ds.minTilt = c.minTilt;
+      ds.maxTilt = c.maxTilt;
+      return std::make_shared<navigation::DockingBehaviour>(
+          navigation::DockingMarkerDetector(*c.dockingTemplate, c.panTilt),
+          navigation::JacobianHomingController(*c.dockingTemplate), *dock, ds);
+    }
+  }
+  const auto it = views.references.find(r.target.id);
+  if (it == views.references.end() || !c.perception) return nullptr;
+  navigation::VisualHomingSettings hs;
+  hs.camera = c.panTilt;
+  hs.compensateAge = c.homingCompensateAge;
+  auto homing = std::make_shared<navigation::VisualHoming>(
+      navigation::makeHomingControl(c.homingController), hs);
+  auto ref = it->second;
+  ref.name = r.target.name;
+  homing->setReferences({ref});
+  navigation::HomingLayerSettings ls;
+  // On every leg (not the final homing) homing waits until its view is matched: 15
+  // matches AND a quarter of the view's features, so the layers below drive until the
+  // view can be homed on. A view down the corridor is matched by a few far features
+  // from anywhere in it, and the docking station's view by a few dozen from the doorway;
+  // homing (b) on those drove the robot backwards / wandered (docs/missions.md).
+  ls.engageMatches = r.finalHoming ? 0 : c.engageMatches;
+  ls.engageFraction = c.engageFraction;
+  // Near the end of the taught edge (0.8 of its length driven) the matches alone engage.
+  if (const auto leg = taughtLeg(views, r))
+    ls.fractionUntilDistance = 0.8 * std::max(0.1, leg->length());
+  auto perception = c.perception;
+  return std::make_shared<navigation::HomingLayer>(
+      std::move(homing),
+      [perception](std::shared_ptr<const vision::FeatureSet> view) {
+        perception->setReference(std::move(view));
+      },
+      ls);
 }
 
 }  // namespace
@@ -136,7 +184,7 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
       navigation::TaughtCourseSettings ts;
       ts.speed = c->reactive.corridorCentering.speed;
       if (const auto leg = taughtLeg(*views, r))
-        return std::make_shared<navigation::TaughtCourse>(leg->from, leg->to, ts);
+        return std::make_shared<navigation::TaughtCourse>(leg->from, leg->to, ts, r.course);
       return std::make_shared<navigation::TaughtCourse>(std::nullopt, std::nullopt, ts);
     });
     add("turn_around", [c](const mission::BehaviourRequest& r) {
@@ -163,48 +211,14 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           }
           return std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
         });
+    // Homing arriving at a node places the mission's course frame there (course_frame.h).
     add("homing",
         [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
-          if (r.finalHoming) {
-            if (const auto& dock = dockingReference(*c, *views, r.target.id)) {
-              navigation::DockingBehaviourSettings ds;  // controller (a) on the template
-              ds.searchPan = views->dockingPan[r.target.id];
-              ds.searchTilt = views->dockingTilt[r.target.id];
-              ds.minTilt = c->minTilt;
-              ds.maxTilt = c->maxTilt;
-              return std::make_shared<navigation::DockingBehaviour>(
-                  navigation::DockingMarkerDetector(*c->dockingTemplate, c->panTilt),
-                  navigation::JacobianHomingController(*c->dockingTemplate), *dock, ds);
-            }
-          }
-          const auto it = views->references.find(r.target.id);
-          if (it == views->references.end() || !c->perception) return nullptr;
-          navigation::VisualHomingSettings hs;
-          hs.camera = c->panTilt;
-          hs.compensateAge = c->homingCompensateAge;
-          auto homing = std::make_shared<navigation::VisualHoming>(
-              navigation::makeHomingControl(c->homingController), hs);
-          auto ref = it->second;
-          ref.name = r.target.name;
-          homing->setReferences({ref});
-          navigation::HomingLayerSettings ls;
-          // On every leg (not the final homing) homing waits until its view is matched: 15
-          // matches AND a quarter of the view's features, so the layers below drive until the
-          // view can be homed on. A view down the corridor is matched by a few far features
-          // from anywhere in it, and the docking station's view by a few dozen from the doorway;
-          // homing (b) on those drove the robot backwards / wandered (docs/missions.md).
-          ls.engageMatches = r.finalHoming ? 0 : c->engageMatches;
-          ls.engageFraction = c->engageFraction;
-          // Near the end of the taught edge (0.8 of its length driven) the matches alone engage.
-          if (const auto leg = taughtLeg(*views, r))
-            ls.fractionUntilDistance = 0.8 * std::max(0.1, leg->length());
-          auto perception = c->perception;
-          return std::make_shared<navigation::HomingLayer>(
-              std::move(homing),
-              [perception](std::shared_ptr<const vision::FeatureSet> view) {
-                perception->setReference(std::move(view));
-              },
-              ls);
+          auto homing = homingLayer(*c, *views, r);
+          const auto pose = views->poses.find(r.target.id);
+          if (!homing || !r.course || pose == views->poses.end()) return homing;
+          return std::make_shared<navigation::PlaceFrameOnArrival>(std::move(homing), r.course,
+                                                                   taughtPose(pose->second));
         });
   };
 }

@@ -1,10 +1,14 @@
 // TaughtCourse (taught_course.h): the lowest layer of a taught edge drives, by odometry, to where
 // the taught poses put the edge's target relative to its start, and turns to the target's taught
 // heading, from a session whose odometry frame differs from the teach session's. Control:
-// without taught poses it is plain constant velocity and keeps its heading.
+// without taught poses it is plain constant velocity and keeps its heading. The edges of one run
+// share a course frame (course_frame.h): an edge ended short of its node does not shift the next
+// (control: a frame per edge does), and homing's arrival places the frame again.
 #include <QtTest>
 #include <cmath>
 
+#include "visnav/geometry/planar_transform.h"
+#include "visnav/navigation/course_frame.h"
 #include "visnav/navigation/taught_course.h"
 #include "visnav/sim/diff_drive.h"
 
@@ -18,7 +22,7 @@ struct Run {
   int steps = 0;
 };
 
-Run drive(navigation::TaughtCourse& b, geometry::RobotPose pose, int maxSteps = 600) {
+Run drive(navigation::Behaviour& b, geometry::RobotPose pose, int maxSteps = 600) {
   Run r;
   for (; r.steps < maxSteps; ++r.steps) {
     navigation::BehaviourInput in;
@@ -33,6 +37,20 @@ Run drive(navigation::TaughtCourse& b, geometry::RobotPose pose, int maxSteps = 
   return r;
 }
 
+/// Stands in for homing: Done at its first step.
+struct ArrivesAtOnce : navigation::Behaviour {
+  std::string name() const override { return "homing"; }
+  navigation::BehaviourOutput step(const navigation::BehaviourInput&) override {
+    navigation::BehaviourOutput o;
+    o.active = true;
+    o.progress = navigation::BehaviourProgress::Done;
+    return o;
+  }
+};
+
+// Three taught nodes of a route: 3 m ahead, then 2 m to the left.
+const geometry::RobotPose kA{0.0, 0.0, 0.0}, kB{0.0, 3.0, 0.0}, kC{2.0, 3.0, 1.5708};
+
 }  // namespace
 
 class TestTaughtCourse : public QObject {
@@ -46,12 +64,8 @@ class TestTaughtCourse : public QObject {
     const auto r = drive(b, start);
     QVERIFY2(r.reason.find("waiting for the view") != std::string::npos, r.reason.c_str());
     // Where the target lies from the start in the teach session, and now.
-    const auto rel = [](const geometry::RobotPose& a, const geometry::RobotPose& p) {
-      const double dx = p.x - a.x, dz = p.z - a.z, c = std::cos(a.theta), s = std::sin(a.theta);
-      return geometry::RobotPose{c * dx - s * dz, s * dx + c * dz,
-                                 geometry::wrapAngle(p.theta - a.theta)};
-    };
-    const auto taught = rel(door, corridor), driven = rel(start, r.pose);
+    const auto taught = geometry::relativePose(door, corridor);
+    const auto driven = geometry::relativePose(start, r.pose);
     qInfo("taught (%.3f, %.3f, %.1f deg), driven (%.3f, %.3f, %.1f deg) in %d steps", taught.x,
           taught.z, taught.theta * 180 / M_PI, driven.x, driven.z, driven.theta * 180 / M_PI,
           r.steps);
@@ -64,6 +78,67 @@ class TestTaughtCourse : public QObject {
     const auto p = drive(plain, start, 30);
     QCOMPARE(p.reason, std::string("straight on"));
     QVERIFY(std::abs(geometry::wrapAngle(p.pose.theta - start.theta)) < 1e-9);
+  }
+
+  void roundTripsThroughTheCourseFrame() {
+    navigation::CourseFrame f;
+    QVERIFY(!f.placed());
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, f.toSession(kB));
+    const geometry::RobotPose now{4.0, -1.0, 2.5};
+    f.place(kB, now);
+    const auto b = f.toSession(kB);
+    QVERIFY(std::hypot(b.x - now.x, b.z - now.z) < 1e-12 && std::abs(b.theta - now.theta) < 1e-12);
+    // Relative geometry is kept: C seen from B is the same in both frames.
+    const auto taught = geometry::relativePose(kB, kC);
+    const auto placed = geometry::relativePose(now, f.toSession(kC));
+    QVERIFY(std::hypot(taught.x - placed.x, taught.z - placed.z) < 1e-12);
+    QVERIFY(std::abs(geometry::wrapAngle(taught.theta - placed.theta)) < 1e-12);
+  }
+
+  void anEdgeEndedShortDoesNotShiftTheNext() {
+    const geometry::RobotPose start{5.0, -3.0, 0.7};  // this session's odometry at A
+    // Where C lies in this session: the taught A -> C transform from the start.
+    const auto cTruth = geometry::composePose(start, geometry::relativePose(kA, kC));
+    auto secondEdgeEnd = [&](bool shared) {
+      auto frame = shared ? std::make_shared<navigation::CourseFrame>() : nullptr;
+      navigation::TaughtCourse ab(kA, kB, {}, frame);
+      // Localization ends A -> B after 1.8 m of its 3 m (arriveMinProgress 0.6).
+      const auto r = drive(ab, start, 60);
+      navigation::TaughtCourse bc(kB, kC, {}, frame);
+      return drive(bc, r.pose).pose;
+    };
+    const auto withFrame = secondEdgeEnd(true), perEdge = secondEdgeEnd(false);
+    navigation::TaughtCourse ab(kA, kB);
+    QVERIFY(geometry::distance(drive(ab, start, 60).pose, start) < 1.9);  // 1.2 m short of B
+    const double eShared = geometry::distance(withFrame, cTruth),
+                 ePerEdge = geometry::distance(perEdge, cTruth);
+    qInfo("B -> C ends %.3f m from C with the run's frame, %.3f m with a frame per edge", eShared,
+          ePerEdge);
+    QVERIFY(eShared < 0.12);  // it stops within arriveDistance (0.1 m), then turns
+    QVERIFY(std::abs(geometry::wrapAngle(withFrame.theta - cTruth.theta)) < 0.06);
+    QVERIFY(ePerEdge > 1.0);  // control: the shortfall carried into the next edge
+  }
+
+  void homingsArrivalPlacesTheFrameAgain() {
+    // The frame was placed 0.4 m off (odometry drift, or a start beside A); homing then arrives
+    // at B for real, at `atB` in this session's odometry.
+    auto frame = std::make_shared<navigation::CourseFrame>();
+    frame->place(kA, {0.4, 0.0, 0.0});
+    const geometry::RobotPose atB{0.0, 3.0, 0.0};
+    navigation::PlaceFrameOnArrival homing(std::make_shared<ArrivesAtOnce>(), frame, kB);
+    navigation::BehaviourInput in;
+    in.odometry = atB;
+    QVERIFY(homing.step(in).progress == navigation::BehaviourProgress::Done);
+    QCOMPARE(homing.name(), std::string("homing"));
+    navigation::TaughtCourse bc(kB, kC, {}, frame);
+    const auto end = drive(bc, atB).pose;
+    QVERIFY2(geometry::distance(end, kC) < 0.12,
+             qPrintable(QString::number(geometry::distance(end, kC))));
+    // Control: without the arrival the course ends where the frame placed 0.4 m off puts C.
+    auto stale = std::make_shared<navigation::CourseFrame>();
+    stale->place(kA, {0.4, 0.0, 0.0});
+    navigation::TaughtCourse bcStale(kB, kC, {}, stale);
+    QVERIFY(geometry::distance(drive(bcStale, atB).pose, kC) > 0.3);
   }
 };
 

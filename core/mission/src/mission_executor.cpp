@@ -158,6 +158,7 @@ void MissionExecutor::startRun(const MissionInput& in, MissionCommand& out,
   lostSince_.reset();
   waitUntil_.reset();
   runStart_ = in.time;
+  factory_->beginRun();
   out.runStarted = true;
   event(in, out, EventLevel::Info, "mission to " + graph_.describe(status_.goal));
   if (fromGoalOfLastRun) {

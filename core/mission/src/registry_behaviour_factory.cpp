@@ -52,11 +52,11 @@ EdgeStack RegistryBehaviourFactory::build(const std::vector<std::string>& layers
 
 EdgeStack RegistryBehaviourFactory::edgeStack(const navigation::RouteLeg& leg,
                                               store::NodeType toType) {
-  return build(layersFor(leg, toType), {leg, graph_.node(leg.to), false, nullptr});
+  return build(layersFor(leg, toType), {leg, graph_.node(leg.to), false, nullptr, course_});
 }
 
 EdgeStack RegistryBehaviourFactory::finalHomingStack(const store::NodeRecord& goal) {
-  return build({"obstacle_avoidance", "homing"}, {std::nullopt, goal, true, nullptr});
+  return build({"obstacle_avoidance", "homing"}, {std::nullopt, goal, true, nullptr, course_});
 }
 
 }  // namespace visnav::mission

@@ -5,21 +5,11 @@
 #include <cstdio>
 #include <numbers>
 
+#include "visnav/geometry/planar_transform.h"
+
 namespace visnav::navigation {
 
 namespace {
-
-/// b expressed in the frame of a (x left, z forward, docs/frames.md).
-geometry::RobotPose relative(const geometry::RobotPose& a, const geometry::RobotPose& b) {
-  const double dx = b.x - a.x, dz = b.z - a.z, c = std::cos(a.theta), s = std::sin(a.theta);
-  return {c * dx - s * dz, s * dx + c * dz, geometry::wrapAngle(b.theta - a.theta)};
-}
-
-/// r (in the frame of a) back into a's frame of reference.
-geometry::RobotPose compose(const geometry::RobotPose& a, const geometry::RobotPose& r) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  return {a.x + c * r.x + s * r.z, a.z - s * r.x + c * r.z, geometry::wrapAngle(a.theta + r.theta)};
-}
 
 std::string degrees(double rad) {
   char buf[32];
@@ -30,8 +20,12 @@ std::string degrees(double rad) {
 }  // namespace
 
 TaughtCourse::TaughtCourse(std::optional<geometry::RobotPose> start,
-                           std::optional<geometry::RobotPose> target, TaughtCourseSettings settings)
-    : start_(start), target_(target), s_(settings) {}
+                           std::optional<geometry::RobotPose> target, TaughtCourseSettings settings,
+                           std::shared_ptr<CourseFrame> frame)
+    : start_(start),
+      target_(target),
+      s_(settings),
+      frame_(frame ? std::move(frame) : std::make_shared<CourseFrame>()) {}
 
 BehaviourOutput TaughtCourse::step(const BehaviourInput& in) {
   BehaviourOutput o;
@@ -41,8 +35,11 @@ BehaviourOutput TaughtCourse::step(const BehaviourInput& in) {
     o.reason = "straight on";
     return o;
   }
-  if (!goal_) goal_ = compose(in.odometry, relative(*start_, *target_));
-  const auto g = relative(in.odometry, *goal_);  // the goal seen from the robot
+  if (!goal_) {
+    if (!frame_->placed()) frame_->place(*start_, in.odometry);
+    goal_ = frame_->toSession(*target_);
+  }
+  const auto g = geometry::relativePose(in.odometry, *goal_);  // the goal seen from the robot
   const double distance = std::hypot(g.x, g.z);
   const auto turn = [&](double error) {
     return std::clamp(s_.headingGain * error, -s_.turnRate, s_.turnRate);

@@ -25,6 +25,8 @@ class EdgeBehaviourFactory {
   virtual EdgeStack edgeStack(const navigation::RouteLeg& leg, store::NodeType toType) = 0;
   /// The layers for the final homing on the goal node's reference view.
   virtual EdgeStack finalHomingStack(const store::NodeRecord& goal) = 0;
+  /// A mission run starts: forget what the previous run's stacks shared (the course frame).
+  virtual void beginRun() {}
 };
 
 }  // namespace visnav::mission

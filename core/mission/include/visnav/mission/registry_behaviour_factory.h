@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "visnav/mission/edge_behaviour_factory.h"
+#include "visnav/navigation/course_frame.h"
 #include "visnav/navigation/reactive_memory.h"
 #include "visnav/navigation/topological_graph.h"
 
@@ -31,6 +32,8 @@ struct BehaviourRequest {
   bool finalHoming = false;
   /// One per stack: turn_around writes it, obstacle_avoidance reads it (as makeLayerStack).
   std::shared_ptr<navigation::ReactiveMemory> memory;
+  /// One per mission run, shared by its stacks: the taught courses and homing keep it.
+  std::shared_ptr<navigation::CourseFrame> course;
 };
 
 using BehaviourMaker =
@@ -49,11 +52,13 @@ class RegistryBehaviourFactory : public EdgeBehaviourFactory {
 
   EdgeStack edgeStack(const navigation::RouteLeg& leg, store::NodeType toType) override;
   EdgeStack finalHomingStack(const store::NodeRecord& goal) override;
+  void beginRun() override { course_->clear(); }
 
  private:
   EdgeStack build(const std::vector<std::string>& layers, BehaviourRequest request);
   navigation::TopologicalGraph graph_;
   std::map<std::string, BehaviourMaker> makers_;
+  std::shared_ptr<navigation::CourseFrame> course_ = std::make_shared<navigation::CourseFrame>();
 };
 
 }  // namespace visnav::mission

@@ -1,16 +1,18 @@
 #pragma once
 // The lowest layer of a taught edge: straight on at a set speed along the course the operator
-// drove, by odometry alone. At its first step it places the edge's target where the taught
-// odometry poses put it relative to the start node (the taught start -> target transform applied
-// to the robot's pose now), steers there, then turns to the target's taught heading and holds
-// still, waiting for the layers above (homing on the target's view) or for localization to end
-// the edge. Without taught poses it is plain constant velocity (sec. 3.1). The taught poses are
-// only relative geometry: two sessions' odometry frames need not agree.
+// drove, by odometry alone. At its first step it places the edge's target's taught pose in this
+// session's odometry through the mission's course frame (course_frame.h; a frame not yet placed
+// is placed with the robot at the start node's taught pose), steers there, then turns to the
+// target's taught heading and holds still, waiting for the layers above (homing on the target's
+// view) or for localization to end the edge. Without taught poses it is plain constant velocity
+// (sec. 3.1).
 
+#include <memory>
 #include <optional>
 
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/behaviour.h"
+#include "visnav/navigation/course_frame.h"
 
 namespace visnav::navigation {
 
@@ -26,8 +28,9 @@ struct TaughtCourseSettings {
 class TaughtCourse final : public Behaviour {
  public:
   /// `start`, `target`: the edge's nodes' taught odometry poses; nullopt: straight on.
+  /// `frame`: the mission's course frame, shared by its edges; null: one of its own.
   TaughtCourse(std::optional<geometry::RobotPose> start, std::optional<geometry::RobotPose> target,
-               TaughtCourseSettings settings = {});
+               TaughtCourseSettings settings = {}, std::shared_ptr<CourseFrame> frame = nullptr);
   std::string name() const override { return "constant velocity"; }
   BehaviourOutput step(const BehaviourInput& input) override;
   void reset() override { goal_.reset(); }
@@ -35,6 +38,7 @@ class TaughtCourse final : public Behaviour {
  private:
   std::optional<geometry::RobotPose> start_, target_;
   TaughtCourseSettings s_;
+  std::shared_ptr<CourseFrame> frame_;
   std::optional<geometry::RobotPose> goal_;  ///< the target in this session's odometry frame
 };
 
