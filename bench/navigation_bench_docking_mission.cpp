@@ -25,7 +25,7 @@ void runDockingMission(const NavigationBenchOptions& options, nlohmann::json& ou
   o.missionTimeLimit = 400.0;
   const auto taught = app::teachMissionDemo(o, options.workDir / "docking-mission.db");
   nlohmann::json runs = nlohmann::json::array();
-  std::vector<double> lateral, cycle;
+  std::vector<double> lateral, cycle, tasks;
   int success = 0;
   std::uint64_t collisions = 0;
   for (int i = 0; i < starts; ++i) {
@@ -39,6 +39,7 @@ void runDockingMission(const NavigationBenchOptions& options, nlohmann::json& ou
     collisions += col;
     lateral.push_back(lat);
     cycle.push_back(r.at("cycle_ms_p95").get<double>());
+    tasks.push_back(r.at("task_ms_p95").get<double>());
     std::cerr << "docking_mission: start " << i + 1 << " of " << starts << ": "
               << r.at("outcome").get<std::string>() << ", " << lat << " m, " << head << " deg ("
               << r.at("reason").get<std::string>() << ")\n";
@@ -52,19 +53,23 @@ void runDockingMission(const NavigationBenchOptions& options, nlohmann::json& ou
                     {"final_heading_error_deg", head},
                     {"collisions", col},
                     {"cycle_ms_p95", r.at("cycle_ms_p95")},
+                    {"task_ms_p95", r.at("task_ms_p95")},
                     {"wall_time_s", r.at("wall_time_s")}});
   }
   out["docking_success"] = success;
   out["docking_lateral_error_m"] = quantile(lateral, 0.5);
   // p95 of the engine's work per cycle: the worst run's p95 (each run's own p95).
   out["cycle_ms"] = cycle.empty() ? 0.0 : *std::max_element(cycle.begin(), cycle.end());
-  out["docking_mission"] = {{"starts", starts},
-                            {"success", success},
-                            {"collisions", collisions},
-                            {"lateral_error_median_m", quantile(lateral, 0.5)},
-                            {"cycle_ms_p95_max", out["cycle_ms"]},
-                            {"teach_wall_time_s", taught.wallSeconds},
-                            {"runs", runs}};
+  out["docking_mission"] = {
+      {"starts", starts},
+      {"success", success},
+      {"collisions", collisions},
+      {"lateral_error_median_m", quantile(lateral, 0.5)},
+      {"cycle_ms_p95_max", out["cycle_ms"]},
+      // the same without the device reads (the simulator's rendering)
+      {"task_ms_p95_max", tasks.empty() ? 0.0 : *std::max_element(tasks.begin(), tasks.end())},
+      {"teach_wall_time_s", taught.wallSeconds},
+      {"runs", runs}};
 }
 
 std::vector<std::string> checkDockingMission(const nlohmann::json& out) {

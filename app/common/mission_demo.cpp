@@ -421,6 +421,7 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   bool limitHit = false;
   std::size_t eventsPrinted = 0;
   std::vector<double> cycleMs;  // engine work per cycle while the mission runs
+  std::vector<double> taskMs;   // of it, the scheduled tasks (no device reads, no rendering)
   // Which layer holds the motors: seconds per layer (from the 10 Hz decisions) and one row per
   // second of clock time (the winner, its reason, every layer's reason, the true pose).
   std::map<std::string, double> layerSeconds;
@@ -448,7 +449,10 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       phase = Phase::Running;
       return;
     }
-    if (const auto tm = eng.telemetry()) cycleMs.push_back(tm->cycleMs);
+    if (const auto tm = eng.telemetry()) {
+      cycleMs.push_back(tm->cycleMs);
+      taskMs.push_back(tm->taskMs);
+    }
     if (const auto nav = c.products.get<NavigationDecision>(kNavigationProduct);
         nav && nav->time != lastDecision) {
       const auto& d = nav->decision;
@@ -565,6 +569,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   out["database"] = dbPath.string();
   out["cycle_ms_p95"] = percentile(cycleMs, 0.95);
   out["cycle_ms_median"] = percentile(cycleMs, 0.5);
+  out["task_ms_p95"] = percentile(taskMs, 0.95);
+  out["task_ms_median"] = percentile(taskMs, 0.5);
   return out;
 }
 
@@ -584,6 +590,8 @@ std::string missionDemoSummary(const nlohmann::json& r) {
     << " deg heading, collisions " << r["collisions"] << "  (simulator ground truth)\n";
   s << "  engine cycle     " << r["cycle_ms_median"].get<double>() << " ms median, "
     << r["cycle_ms_p95"].get<double>() << " ms p95 (work per cycle, this machine)\n";
+  s << "  engine tasks     " << r["task_ms_median"].get<double>() << " ms median, "
+    << r["task_ms_p95"].get<double>() << " ms p95 (the cycle without device reads and rendering)\n";
   std::string avail;
   for (const auto& b : r["behaviours_available"])
     avail += (avail.empty() ? "" : ", ") + b.get<std::string>();

@@ -4,6 +4,7 @@
 #include <QtTest>
 #include <cmath>
 #include <mutex>
+#include <thread>
 
 #include "visnav/engine/engine.h"
 
@@ -305,8 +306,10 @@ class TestEngine : public QObject {
     });
     eng.addTask("consumer", 0ns, [&](const engine::CycleContext& c) {
       const auto v = c.products.get<int>("count");
-      if (!v) ++missing;
-      else seenByConsumer = *v;
+      if (!v)
+        ++missing;
+      else
+        seenByConsumer = *v;
       QVERIFY(!c.products.get<double>("count"));  // wrong type reads as absent, never throws
     });
     eng.start();
@@ -333,26 +336,60 @@ class TestEngine : public QObject {
     eng.start();
     eng.waitUntilStopped();
     const auto r = eng.report();
-    qInfo("wall clock: %llu cycles, mean period %.3f ms, p99 period error %.3f ms, mean cycle %.2f ms, "
-          "SCHED_FIFO %s", static_cast<unsigned long long>(r.cycles), r.meanPeriodMs,
-          r.p99PeriodErrorMs, r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
+    qInfo(
+        "wall clock: %llu cycles, mean period %.3f ms, p99 period error %.3f ms, mean cycle %.2f "
+        "ms, "
+        "SCHED_FIFO %s",
+        static_cast<unsigned long long>(r.cycles), r.meanPeriodMs, r.p99PeriodErrorMs,
+        r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
     QVERIFY(r.cycles >= 85 && r.cycles <= 91);
     QVERIFY(r.meanCycleMs >= 19.5);
     QVERIFY2(r.p99PeriodErrorMs <= 5.0, qPrintable(QString::number(r.p99PeriodErrorMs)));
     QVERIFY(std::abs(r.meanPeriodMs - 33.333) < 1.0);
   }
 
+  void taskTimeIsTheTasksShareOfTheCycle() {
+    // A 5 ms task: the telemetry's taskMs holds it, and the cycle's work is at least that.
+    engine::EngineConfig cfg;
+    cfg.stopAfter = 1s;
+    Rig rig(cfg);
+    auto& eng = *rig.engine;
+    std::shared_ptr<const engine::Telemetry> t;  // the previous cycle's, read while running
+    eng.addTask("load", 0ns, [&](const engine::CycleContext& c) {
+      std::this_thread::sleep_for(5ms);
+      if (c.cycle == 10) t = eng.telemetry();
+    });
+    eng.start();
+    eng.waitUntilStopped();
+    QVERIFY(t);
+    qInfo("cycle %.2f ms, tasks %.2f ms", t->cycleMs, t->taskMs);
+    QVERIFY2(t->taskMs >= 5.0 && t->taskMs < 50.0, qPrintable(QString::number(t->taskMs)));
+    QVERIFY(t->cycleMs >= t->taskMs);
+    // Control: an engine without the load spends well under 5 ms in its tasks.
+    Rig idle(cfg);
+    std::shared_ptr<const engine::Telemetry> quiet;
+    idle.engine->addTask("probe", 0ns, [&](const engine::CycleContext& c) {
+      if (c.cycle == 10) quiet = idle.engine->telemetry();
+    });
+    idle.engine->start();
+    idle.engine->waitUntilStopped();
+    QVERIFY(quiet && quiet->taskMs < 1.0);
+  }
+
   void cleanShutdown() {
     engine::EngineConfig cfg;  // no stopAfter: runs until told
     Rig rig(cfg, std::make_shared<hardware::WallClock>());
     auto& eng = *rig.engine;
-    eng.addTask("teleop", 0ns, [&](const engine::CycleContext&) { eng.post(engine::TeleopTwist{{0.2, 0.0}}); });
+    eng.addTask("teleop", 0ns, [&](const engine::CycleContext&) {
+      eng.post(engine::TeleopTwist{{0.2, 0.0}});
+    });
     eng.start();
     QTRY_VERIFY_WITH_TIMEOUT(eng.telemetry()->cycle > 5, 2000);
     QVERIFY(eng.running());
     const auto t0 = std::chrono::steady_clock::now();
     eng.stop();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     QVERIFY2(ms < 100.0, qPrintable(QString::number(ms)));
     QVERIFY(!eng.running());
     const auto log = rig.base->entries();

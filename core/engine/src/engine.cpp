@@ -67,6 +67,7 @@ struct Engine::State {
   TaskProducts products;
   hardware::SensorHistory history;
   CycleStatistics cycleMs, periodErrorMs, periodMs;
+  double lastTaskMs = 0;  ///< the scheduled tasks' share of the last cycle's work
   std::optional<Time> lastStart;
   std::deque<Time> recentStarts;
   std::optional<SensorWatchdog> watchdog;
@@ -185,6 +186,7 @@ void Engine::loop() {
   supervisorQuit_ = true;
   if (supervisor.joinable()) supervisor.join();
   zeroActuators(clock_->isSimulated() ? planned : clock_->now());
+  state_->lastTaskMs = 0.0;  // the stopped engine's last telemetry: no work
   publish(clock_->isSimulated() ? planned : clock_->now(), 0.0);
   {
     std::lock_guard lock(reportMutex_);
@@ -222,7 +224,9 @@ void Engine::cycle(Time now) {
   readDevices(now);
   s.sensors.runDue(now);
   checkSensors(now);
+  const auto tasks0 = std::chrono::steady_clock::now();
   s.tasks.runDue(now);
+  s.lastTaskMs = Ms(std::chrono::steady_clock::now() - tasks0).count();
   handleCommands(now);               // an e-stop raised by a task or another thread in this cycle
   if (s.grabNow) checkSensors(now);  // a Resume from a task: the devices must still be back
   if (!clock_->isSimulated() && config_.overrunFactor > 0) {
@@ -486,6 +490,7 @@ void Engine::publish(Time now, double cycleMs) {
   t->products = s.products;
   t->framesRendered = s.framesRendered;
   t->cycleMs = cycleMs;
+  t->taskMs = s.lastTaskMs;
   t->meanCycleMs = s.cycleMs.mean();
   t->rateHz = s.recentStarts.size() > 1
                   ? static_cast<double>(s.recentStarts.size() - 1) /

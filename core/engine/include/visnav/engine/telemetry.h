@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "visnav/hardware/devices.h"
 #include "visnav/engine/task_products.h"
+#include "visnav/hardware/devices.h"
 #include "visnav/sim/simulator_oracle.h"
 
 namespace visnav::engine {
@@ -40,14 +40,17 @@ struct Telemetry {
   bool emergencyStop = false;  ///< latched e-stop (operator)
   bool safeStop = false;       ///< latched stop after a fault
   std::string stopReason;
-  bool teleopActive = false;   ///< a teleop command is within its dead-man timeout
+  bool teleopActive = false;  ///< a teleop command is within its dead-man timeout
   /// An AutonomousMotion command is within its dead-man and drives (teleop is not overriding).
   bool autonomyActive = false;
   std::string autonomySource;  ///< its source while autonomyActive
   std::vector<DeviceStatus> devices;
   std::vector<NamedFrame> frames;  ///< newest frame of each camera
   std::uint64_t framesRendered = 0;
-  double cycleMs = 0;      ///< work time of the last cycle
+  double cycleMs = 0;  ///< work time of the last cycle
+  /// Of cycleMs, the scheduled tasks' (perception, localization, behaviours, mission): without
+  /// the device reads and camera grabs, which in the lock-step simulator include its rendering.
+  double taskMs = 0;
   double meanCycleMs = 0;  ///< since start
   double rateHz = 0;       ///< achieved cycle rate over the last second of clock time
   /// Latest output of each scheduled task (perception, teach, localization, ...).
