@@ -511,6 +511,43 @@ class TestMissionExecutor : public QObject {
     QVERIFY(r.logged("not done within 60"));
   }
 
+  void blockedRobotStallsIntoThePolicy() {
+    // The stack commands 0.3 m/s but the robot does not move (pushing a wall): after 3 s the
+    // edge fails into its policy (abort here) and the stack is dropped (zero command).
+    Rig r(lineMap(3, policy(store::FailurePolicy::Kind::Abort)), noLocalizationArrival());
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.step();
+    const auto z0 = r.odom.z;
+    double t0 = r.time;
+    for (int i = 0; i < 100 && r.state() == MissionState::Traversing; ++i) {
+      r.odom.z = z0;  // blocked: the odometry stays
+      r.step();
+    }
+    QCOMPARE(r.state(), MissionState::Aborted);
+    QVERIFY2(r.time - t0 >= 3.0 && r.time - t0 < 3.5, qPrintable(QString::number(r.time - t0)));
+    QVERIFY(r.logged("stalled: edge 11 commanded 0.30 m/s for 3.0 s"));
+    QVERIFY(!r.drive);
+
+    // Control: the same stack on a robot that moves does not stall (the edge timeout is later).
+    Rig moving(lineMap(3, policy(store::FailurePolicy::Kind::Abort)), noLocalizationArrival());
+    moving.ex.launch({3});
+    moving.at(LocalizationState::AtNode, 1);
+    for (int i = 0; i < 100; ++i) moving.step();
+    QCOMPARE(moving.state(), MissionState::Traversing);
+    // Control: with the check off the blocked robot pushes on until the edge timeout.
+    MissionSettings off = noLocalizationArrival();
+    off.stallSeconds = 0;
+    Rig pushing(lineMap(3, policy(store::FailurePolicy::Kind::Abort)), off);
+    pushing.ex.launch({3});
+    pushing.at(LocalizationState::AtNode, 1);
+    for (int i = 0; i < 100; ++i) {
+      pushing.odom.z = 0;
+      pushing.step();
+    }
+    QCOMPARE(pushing.state(), MissionState::Traversing);
+  }
+
   void missingStackIsAnEdgeFailure() {
     Rig r(lineMap(3, policy(store::FailurePolicy::Kind::Retry, 5)));
     r.factory->missing[11] = true;

@@ -122,6 +122,8 @@ class MissionExecutor {
   /// Faults of this step: odometry -> stop and relocalize (Lost); engine safe stop -> Paused.
   void checkFaults(const MissionInput& in, MissionCommand& out);
   bool lostTooLong(const MissionInput& in);
+  /// Why the edge counts as stalled (MissionSettings::stallSeconds), nullopt while it is not.
+  std::optional<std::string> stalled(const MissionInput& in);
   void updateProgress(const MissionInput& in);
   std::string legName(int leg) const;
   double legLength(const navigation::RouteLeg& leg) const;
@@ -141,6 +143,8 @@ class MissionExecutor {
   double pausedAt_ = 0.0;
   double startBeforePause_ = 0.0;
   std::optional<double> lostSince_;
+  std::optional<double> stallSince_;  ///< since when the motors push without the robot moving
+  geometry::RobotPose stallFrom_;
   std::optional<double> waitUntil_;  ///< failure policy "wait": stopped until then
   bool waitedThisLeg_ = false;
   bool earlyArrivalNoted_ = false;        ///< "recognised too early" logged on this leg

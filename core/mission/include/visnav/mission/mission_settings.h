@@ -26,6 +26,13 @@ struct MissionSettings {
   double odometryJumpMetres = 0.5;    ///< more than this between two samples is a jump
   double odometryJumpRadians = 1.0;   ///< heading change between two samples (wrapped)
   double odometryStaleSeconds = 1.0;  ///< odometry stamp not advancing for this long
+
+  // A stall: the layer holding the motors commands at least stallSpeed forward or back for
+  // stallSeconds while the odometry stays within stallDistance: the robot is blocked (pushing a
+  // wall the flow cannot see). The edge fails into its policy. stallSeconds 0 = not checked.
+  double stallSeconds = 3.0;
+  double stallSpeed = 0.05;     ///< m/s
+  double stallDistance = 0.02;  ///< m
 };
 
 }  // namespace visnav::mission
