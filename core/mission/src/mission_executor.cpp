@@ -214,7 +214,7 @@ void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& 
     waitedThisLeg_ = false;
   }
   earlyArrivalNoted_ = false;
-  stallSince_.reset();
+  stall_.reset();
   status_.leg = leg;
   status_.edgeFrom = l.from;
   status_.edgeTo = l.to;
@@ -590,32 +590,12 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
     }
     return;
   }
-  if (const auto why = stalled(in)) {
+  if (const auto why = stall_.observe(settings_, in.decision, in.time, in.odometry)) {
     legFailed(in, out, *why);
     return;
   }
   if (in.time - stateStart_ > settings_.edgeTimeout)
     legFailed(in, out, "not done within " + std::to_string(settings_.edgeTimeout) + " s");
-}
-
-std::optional<std::string> MissionExecutor::stalled(const MissionInput& in) {
-  const auto* d = in.decision;
-  const bool pushing = settings_.stallSeconds > 0 && d && d->winner >= 0 && d->fault.empty() &&
-                       std::abs(d->output.twist.v) >= settings_.stallSpeed;
-  if (!pushing) {
-    stallSince_.reset();
-    return std::nullopt;
-  }
-  if (!stallSince_ || geometry::distance(stallFrom_, in.odometry) > settings_.stallDistance) {
-    stallSince_ = in.time;
-    stallFrom_ = in.odometry;
-    return std::nullopt;
-  }
-  if (in.time - *stallSince_ < settings_.stallSeconds) return std::nullopt;
-  const auto& layer = d->layers[std::size_t(d->winner)].name;
-  return "stalled: " + layer + " commanded " + fixed(d->output.twist.v, 2) + " m/s for " +
-         fixed(in.time - *stallSince_, 1) + " s and the robot moved " +
-         fixed(geometry::distance(stallFrom_, in.odometry), 3) + " m (blocked)";
 }
 
 void MissionExecutor::stepFinalHoming(const MissionInput& in, MissionCommand& out) {

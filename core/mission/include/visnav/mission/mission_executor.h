@@ -23,6 +23,7 @@
 #include "visnav/mission/edge_behaviour_factory.h"
 #include "visnav/mission/mission_settings.h"
 #include "visnav/mission/mission_status.h"
+#include "visnav/mission/stall_watch.h"
 #include "visnav/navigation/localization_status.h"
 #include "visnav/navigation/route_planner.h"
 #include "visnav/navigation/subsumption_arbiter.h"
@@ -122,8 +123,6 @@ class MissionExecutor {
   /// Faults of this step: odometry -> stop and relocalize (Lost); engine safe stop -> Paused.
   void checkFaults(const MissionInput& in, MissionCommand& out);
   bool lostTooLong(const MissionInput& in);
-  /// Why the edge counts as stalled (MissionSettings::stallSeconds), nullopt while it is not.
-  std::optional<std::string> stalled(const MissionInput& in);
   void updateProgress(const MissionInput& in);
   std::string legName(int leg) const;
   double legLength(const navigation::RouteLeg& leg) const;
@@ -143,8 +142,7 @@ class MissionExecutor {
   double pausedAt_ = 0.0;
   double startBeforePause_ = 0.0;
   std::optional<double> lostSince_;
-  std::optional<double> stallSince_;  ///< since when the motors push without the robot moving
-  geometry::RobotPose stallFrom_;
+  StallWatch stall_;
   std::optional<double> waitUntil_;  ///< failure policy "wait": stopped until then
   bool waitedThisLeg_ = false;
   bool earlyArrivalNoted_ = false;        ///< "recognised too early" logged on this leg
