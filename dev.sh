@@ -33,7 +33,7 @@ export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 packages=(
   cmake g++ make ccache pkg-config git
   qt6-base-dev libqt6svg6 libopencv-dev libeigen3-dev libopenscenegraph-dev libsqlite3-dev nlohmann-json3-dev
-  qt6-charts-dev libqt6charts6 qt6-websockets-dev libqt6websockets6 dpkg-dev libsdl2-dev
+  qt6-charts-dev libqt6charts6 libqt6opengl6-dev qt6-websockets-dev libqt6websockets6 dpkg-dev libsdl2-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
   clang-14 libclang-rt-14-dev
