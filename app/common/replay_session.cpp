@@ -25,6 +25,9 @@ ReplaySession openReplaySession(const ReplaySessionOptions& options) {
   s.clock = std::make_shared<recording::ReplayClock>(
       options.speed ? recording::ReplayClock::Mode::Paced : recording::ReplayClock::Mode::LockStep,
       s.start, options.speed.value_or(1.0));
+  // Paused at once, before the engine is built: a paced clock runs from its construction, and
+  // the set-up below took longer than a cycle on a loaded machine (the replay panel's seek).
+  if (options.paused) s.clock->pause();
   auto config = options.engine;
   if (config.period == 0ns) config.period = rec.manifest().period;
   if (config.period <= 0ns) config.period = 33'333'333ns;

@@ -23,6 +23,8 @@ struct ReplaySessionOptions {
   /// Start here (clock time; snapped to the newest recorded odometry sample at or before it);
   /// nullopt = the recording's start.
   std::optional<hardware::Time> seek;
+  /// Start with the clock paused at the start (play / step release it).
+  bool paused = false;
   /// The engine's settings; period 0 = the manifest's; stopAfter unset = the recording's end.
   engine::EngineConfig engine;
   hardware::Duration perceptionPeriod = std::chrono::milliseconds(100);
