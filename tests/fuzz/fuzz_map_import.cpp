@@ -2,6 +2,7 @@
 // refused with a StoreError, and a refused file must leave the target database unchanged.
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 
 #include "scratch_file.h"
 #include "visnav/store/database.h"
@@ -15,23 +16,32 @@ std::int64_t count(const visnav::store::Database& db, const char* table) {
   return st.columnInt64(0);
 }
 
+/// The target starts empty again after this many imported maps: every success adds one, and a
+/// target grown to thousands of maps made each execution slower the longer a run went.
+constexpr std::int64_t kMapsBeforeReset = 32;
+
+void openEmpty(std::optional<visnav::store::Database>& db, const std::filesystem::path& path) {
+  db.reset();
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::filesystem::remove(path.string() + suffix, ec);
+  db.emplace(visnav::store::Database::open(path));
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static fuzz::ScratchFile file(".visnav-map");
   static fuzz::ScratchFile target(".db");
-  static visnav::store::Database db = [] {
-    std::error_code ec;
-    std::filesystem::remove(target.path(), ec);
-    return visnav::store::Database::open(target.path());
-  }();
-  const auto maps = count(db, "maps"), nodes = count(db, "nodes"), views = count(db, "views");
+  static std::optional<visnav::store::Database> db;
+  if (!db || count(*db, "maps") >= kMapsBeforeReset) openEmpty(db, target.path());
+  const auto maps = count(*db, "maps"), nodes = count(*db, "nodes"), views = count(*db, "views");
   try {
-    const auto imported = visnav::store::importMap(db, file.write(data, size));
-    if (count(db, "maps") != maps + 1) std::abort();  // a success adds exactly one map
-    if (count(db, "nodes") != nodes + imported.counts.nodes) std::abort();
+    const auto imported = visnav::store::importMap(*db, file.write(data, size));
+    if (count(*db, "maps") != maps + 1) std::abort();  // a success adds exactly one map
+    if (count(*db, "nodes") != nodes + imported.counts.nodes) std::abort();
   } catch (const visnav::store::StoreError&) {
-    if (count(db, "maps") != maps || count(db, "nodes") != nodes || count(db, "views") != views)
+    if (count(*db, "maps") != maps || count(*db, "nodes") != nodes || count(*db, "views") != views)
       std::abort();  // a refused file changed the target
   }
   return 0;
