@@ -21,11 +21,16 @@ target_compile_definitions(visnav-cli PRIVATE VISNAV_VERSION="${PROJECT_VERSION}
 install(TARGETS visnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TARGET visnav_ui)
-  add_executable(visnav gui/main.cpp gui/gui_options.cpp gui/corridor_replay_run.cpp)
+  # The window's sessions and their switch (File > Connect to hardware…), and the replay panel's
+  # corridor-centering runs (bench/recorded_corridor): a library for visnav and tests/ui.
+  add_library(visnav_gui_sessions STATIC gui/operator_sessions.cpp gui/corridor_replay_run.cpp)
+  target_include_directories(visnav_gui_sessions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  # the servo panel's renderer
+  target_link_libraries(visnav_gui_sessions PUBLIC visnav_ui visnav_appcommon
+    PRIVATE visnav_osg_render visnav_bench)
+  add_executable(visnav gui/main.cpp gui/gui_options.cpp)
   set_target_properties(visnav PROPERTIES AUTOMOC ON)
-  target_include_directories(visnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-  # the servo panel's renderer; the replay panel's corridor-centering runs (bench/recorded_corridor)
-  target_link_libraries(visnav PRIVATE visnav_ui visnav_osg_render visnav_bench)
+  target_link_libraries(visnav PRIVATE visnav_gui_sessions)
   target_compile_definitions(visnav PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
   # The simulator plugin is loaded at run time; build it with the GUI.
   add_dependencies(visnav visnav-plugin-sim-osg)

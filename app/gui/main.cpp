@@ -11,24 +11,16 @@
 #include <QTimer>
 #include <cstdio>
 #include <exception>
-#include <functional>
-#include <memory>
 #include <optional>
 
 #include "app_paths.h"
-#include "connection_dialog.h"
-#include "corridor_replay_run.h"
-#include "engine_bridge.h"
 #include "gui_options.h"
 #include "main_window.h"
-#include "mission_behaviours.h"
-#include "mission_host.h"
-#include "osg_render_service.h"
-#include "profile_session.h"
+#include "operator_sessions.h"
+#include "profile_catalog.h"
 #include "recording_control.h"
 #include "replay_panel.h"
 #include "servo_panel.h"
-#include "session.h"
 #include "visnav/hardware/plugin_registry.h"
 #include "visnav/store/database.h"
 
@@ -41,96 +33,6 @@ int fail(const QString& title, const QString& text) {
   QMessageBox box(QMessageBox::Critical, QObject::tr("VisNav — %1").arg(title), text);
   box.exec();
   return 1;
-}
-
-/// A session opened and not yet shown: its engine (not started) and what the window needs.
-struct OpenedSession {
-  std::unique_ptr<engine::Engine> engine;
-  std::shared_ptr<app::PerceptionControl> perception;
-  std::shared_ptr<teach::TeachSession> teach;
-  std::shared_ptr<sim::RenderBackend> renderer;
-  std::shared_ptr<recording::RecordingSwitch> recordSwitch;
-  ui::SessionInfo info;
-};
-
-OpenedSession openSimulator(const std::filesystem::path& world, std::uint64_t seed,
-                            const std::filesystem::path& db) {
-  app::SimSessionOptions so;
-  so.world = world;
-  so.seed = seed;
-  so.realtime = true;     // the operator drives against the wall clock
-  so.teachDatabase = db;  // teach mode writes the operator database (own connection)
-  auto session = app::openSimSession(so);
-  OpenedSession o{std::move(session.engine), session.perception,   session.teach,
-                  session.renderer,          session.recordSwitch, {}};
-  o.info.worldFile = QString::fromStdString(world.string());
-  o.info.pluginFile = QString::fromStdString(session.pluginFile);
-  o.info.renderPlatform = QString::fromStdString(session.renderPlatform);
-  o.info.simulated = true;
-  return o;
-}
-
-/// Real (or mixed) hardware: the devices the profile names, on the wall clock.
-OpenedSession openProfile(hardware::HardwareProfile profile, const std::string& origin,
-                          const std::filesystem::path& db) {
-  auto ps = app::openProfileSession(std::move(profile), origin, {}, db);
-  OpenedSession o{std::move(ps.engine), ps.perception, ps.teach, nullptr, ps.recordSwitch, {}};
-  o.info.worldFile = QObject::tr("hardware profile %1").arg(QString::fromStdString(origin));
-  o.info.pluginFile = QString::fromStdString(ps.profile.name);
-  o.info.simulated = false;
-  return o;
-}
-
-/// A running session: the engine behind its bridge and the window on it.
-struct RunningSession {
-  std::shared_ptr<app::MissionHost> missionHost;
-  std::unique_ptr<ui::EngineBridge> bridge;
-  std::shared_ptr<sim::RenderBackend> renderer;
-  std::unique_ptr<ui::MainWindow> window;
-  ~RunningSession() {
-    window.reset();    // its 3D view's render thread goes before the renderer
-    renderer.reset();  // before the engine, whose provider may be the renderer's plugin
-    bridge.reset();    // stops the engine: zero to every actuator
-  }
-};
-
-std::unique_ptr<RunningSession> startSession(OpenedSession o, QSettings& settings,
-                                             store::Database& database) {
-  auto r = std::make_unique<RunningSession>();
-  // Missions: one engine task, the map chosen later in the mission console (mission_host.h).
-  r->missionHost = std::make_shared<app::MissionHost>(*o.engine);
-  app::MissionHost::addTask(r->missionHost, *o.engine);
-  // The behaviours of core/navigation on this world; perception runs while a map is installed
-  // for missions (the homing layers hand it their reference views).
-  r->missionHost->setRegistrationSource(
-      [world = std::filesystem::path(o.info.worldFile.toStdString()), perception = o.perception](
-          const std::filesystem::path& db, std::int64_t mapId) {
-        perception->require("mission", true);
-        return app::missionBehaviours(app::missionBehaviourContext(world, db, mapId, perception));
-      });
-  r->bridge = std::make_unique<ui::EngineBridge>(std::move(o.engine));
-  r->bridge->setPerception(o.perception);
-  r->bridge->setTeachSession(o.teach);
-  r->bridge->setMissionHost(r->missionHost);
-  r->renderer = o.renderer;
-  r->window = std::make_unique<ui::MainWindow>(*r->bridge, o.renderer, o.info, settings);
-  // the servo panel renders its poster scenes with its own sim-osg render service
-  r->window->servoPanel()->setEnvironment(
-      [](const sim::World& w) {
-        return std::shared_ptr<sim::RenderBackend>(simosg::createOsgRenderService(w));
-      },
-      &database);
-  r->window->replayPanel()->setRunFactory(app::corridorReplayRuns());
-  // Record (Ctrl+R): sub-folders of <data dir>/recordings, e.g. ~/.local/share/VisNav/visnav
-  r->window->setRecordingSwitch(
-      o.recordSwitch,
-      std::filesystem::path(
-          QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) /
-          "recordings");
-  r->window->show();
-  r->window->warmUpRendering();  // before the engine's camera grabs share the render thread
-  r->bridge->start();
-  return r;
 }
 
 }  // namespace
@@ -163,44 +65,24 @@ int main(int argc, char** argv) {
   // What runs: a simulator session, or a hardware profile's devices (File > Connect to
   // hardware… switches to another while the window is open).
   QSettings settings;  // ~/.config/VisNav/visnav.conf
-  std::unique_ptr<RunningSession> running;
-  std::optional<OpenedSession> pending;  // opened by the connection dialog, not yet running
-  const std::vector<std::filesystem::path> profileFolders{ui::userProfileFolder(),
-                                                          app::resourceDir() / "profiles"};
-  std::vector<std::string> plugins;
+  app::OperatorSessionsOptions so;
+  so.profileFolders = {ui::userProfileFolder(), app::resourceDir() / "profiles"};
+  so.saveFolder = ui::userProfileFolder();
   for (const auto& p : hardware::PluginRegistry::withDefaultPath().discover())
-    plugins.push_back(p.name);
-
-  std::function<void()> startRunning;
-  auto openDialog = [&] {
-    ui::ConnectionDialog dialog(
-        profileFolders, ui::userProfileFolder(), plugins,
-        [&](const hardware::HardwareProfile& profile, const QString& origin) -> QString {
-          try {
-            pending = openProfile(profile, origin.toStdString(), dbPath);
-            return {};
-          } catch (const std::exception& e) {
-            return QString::fromUtf8(e.what());
-          }
-        },
-        running->window.get());
-    dialog.exec();
-    // Switch after the dialog and the action that opened it have returned (the window goes).
-    if (pending) QTimer::singleShot(0, qApp, [&] { startRunning(); });
-  };
-  startRunning = [&] {
-    running.reset();  // the old window, renderer and engine (its actuators at zero) go first
-    pending->info.databasePath = QString::fromStdString(database->path().string());
-    running = startSession(std::move(*pending), settings, *database);
-    pending.reset();
-    running->window->setConnectHandler(openDialog);
-  };
+    so.plugins.push_back(p.name);
+  // Record (Ctrl+R): sub-folders of <data dir>/recordings, e.g. ~/.local/share/VisNav/visnav
+  so.recordingsFolder =
+      std::filesystem::path(
+          QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) /
+      "recordings";
+  app::OperatorSessions sessions(settings, *database, std::move(so));
+  std::optional<app::OpenedSession> opened;
 
   try {
     if (!options->profile.isEmpty()) {
       const std::filesystem::path profile = options->profile.toStdString();
       try {
-        pending = openProfile(hardware::loadHardwareProfile(profile), profile.string(), dbPath);
+        opened = app::openProfile(hardware::loadHardwareProfile(profile), profile.string(), dbPath);
       } catch (const std::exception& e) {
         return fail(
             QObject::tr("Cannot open the hardware"),
@@ -212,19 +94,19 @@ int main(int argc, char** argv) {
                                               ? app::defaultWorldFile()
                                               : std::filesystem::path(options->world.toStdString());
       try {
-        pending = openSimulator(world, options->seed, dbPath);
+        opened = app::openSimulator(world, options->seed, dbPath);
       } catch (const std::exception& e) {
         return fail(QObject::tr("Cannot start the simulator"),
                     QObject::tr("The simulator could not be started with the world %1:\n\n%2")
                         .arg(QString::fromStdString(world.string()), QString::fromUtf8(e.what())));
       }
     }
-    startRunning();
+    sessions.start(std::move(*opened));
   } catch (const std::exception& e) {
     return fail(QObject::tr("Cannot start"), QString::fromUtf8(e.what()));
   }
 
-  auto& window = *running->window;
+  auto& window = *sessions.window();
   QDockWidget* servoDock = nullptr;
   if (!options->servoScenario.isEmpty()) {
     servoDock = window.dock("servoDock");
@@ -263,7 +145,7 @@ int main(int argc, char** argv) {
   }
   if (options->connectDialog) {
     // Shown at once (the window goes on behind it); with --screenshot the dialog is grabbed.
-    QTimer::singleShot(500, &window, [&] { openDialog(); });
+    QTimer::singleShot(500, &window, [&] { sessions.openDialog(); });
     if (!options->screenshot.isEmpty())
       QTimer::singleShot(static_cast<int>(options->screenshotDelayS * 1000), qApp,
                          [file = options->screenshot] {
@@ -288,6 +170,5 @@ int main(int argc, char** argv) {
                               static_cast<int>(options->screenshotDelayS * 1000));
   }
   const int code = QApplication::exec();
-  running.reset();  // the window (and its 3D view render thread), the renderer, then the engine
-  return code;
+  return code;  // sessions goes: the window (its render thread), the renderer, then the engine
 }

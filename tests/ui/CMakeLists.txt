@@ -30,10 +30,13 @@ visnav_qtest(test_hardware_ui SOURCES test_hardware_ui.cpp LIBS visnav_ui Qt6::W
              LABELS ui hardware recording TIMEOUT 120)
 add_dependencies(test_hardware_ui visnav-plugin-sim-osg)
 # The replay panel: two corridor-centering controllers on a recorded run (issue 9).
-if(TARGET visnav_bench AND TARGET visnav_osg_render)
+if(TARGET visnav_gui_sessions)
   visnav_qtest(test_replay_panel SOURCES test_replay_panel.cpp
-    ${CMAKE_SOURCE_DIR}/app/gui/corridor_replay_run.cpp
-    LIBS visnav_ui visnav_bench Qt6::Widgets LABELS ui recording render TIMEOUT 180)
-  target_include_directories(test_replay_panel PRIVATE ${CMAKE_SOURCE_DIR}/app/gui)
+    LIBS visnav_gui_sessions visnav_bench Qt6::Widgets LABELS ui recording render TIMEOUT 180)
   add_dependencies(test_replay_panel visnav-plugin-sim-osg)
+  # File > Connect to hardware… end to end: the window's action, the dialog, a refused profile,
+  # the switch to a fake rosbridge robot and away from it (its last command zero) (issue 9).
+  visnav_qtest(test_session_switch SOURCES test_session_switch.cpp
+    LIBS visnav_gui_sessions visnav_rosbridge_fake Qt6::Widgets LABELS ui hardware TIMEOUT 120)
+  add_dependencies(test_session_switch visnav-plugin-sim-osg visnav-plugin-rosbridge)
 endif()
