@@ -10,6 +10,7 @@
 #include "behaviour_task.h"
 #include "bench_statistics.h"
 #include "osg_render_service.h"
+#include "reactive_scenario.h"
 #include "session.h"
 #include "visnav/navigation/docking_behaviour.h"
 #include "visnav/sim/simulation.h"
@@ -89,6 +90,15 @@ DockingScene makeDockingScene(const std::filesystem::path& worldFile, double sta
   return s;
 }
 
+navigation::DockingBehaviourSettings dockingBehaviourSettings(const DockingScene& scene) {
+  navigation::DockingBehaviourSettings bs;
+  bs.searchPan = scene.refPan;
+  bs.searchTilt = scene.refTilt;
+  bs.minTilt = scene.world.robot.minTilt;
+  bs.maxTilt = scene.world.robot.maxTilt;
+  return bs;
+}
+
 DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& o) {
   // The start as the world file's robot start.
   nlohmann::json j;
@@ -111,16 +121,15 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
   so.engine.cameraPeriod = 100ms;  // the behaviour's rate
   so.engine.cameraSilence = 0ns;
   so.engine.deviceDeadline = std::chrono::seconds(10);  // lock-step on a loaded machine
+  so.recordTo = o.recordTo;
+  so.recordRun = o.recordRun;
+  so.recorder = o.recorder;
   auto session = app::openSimSession(so);
   auto& eng = *session.engine;
-  navigation::DockingBehaviourSettings bs;
-  bs.searchPan = scene.refPan;
-  bs.searchTilt = scene.refTilt;
-  bs.minTilt = scene.world.robot.minTilt;
-  bs.maxTilt = scene.world.robot.maxTilt;
   auto docking = std::make_shared<navigation::DockingBehaviour>(
       navigation::DockingMarkerDetector(scene.tmpl, scene.world.robot.perspective),
-      navigation::JacobianHomingController(scene.tmpl, o.controller), scene.reference, bs);
+      navigation::JacobianHomingController(scene.tmpl, o.controller), scene.reference,
+      dockingBehaviourSettings(scene));
   auto task = std::make_shared<app::BehaviourTask>(
       eng,
       std::make_shared<navigation::SubsumptionArbiter>(
@@ -131,6 +140,13 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
   eng.addTask("navigation", 100ms, [&](const engine::CycleContext& c) {
     (*task)(c);
     const auto dec = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
+    if (dec && session.recorder && dec->time == hardware::toSeconds(c.now))
+      session.recorder->telemetry(telemetryLine(c, *dec));
+    if (o.interrupt && o.interrupt->load()) {
+      task->setEnabled(false);
+      eng.post(engine::Shutdown{});
+      return;
+    }
     if (!dec || dec->decision.winner < 0 || run.outcome != "timeout") return;
     run.reason = dec->decision.output.reason;
     run.seconds = hardware::toSeconds(c.now);
@@ -142,6 +158,10 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
   });
   eng.start();
   eng.waitUntilStopped();
+  if (session.recorder) {
+    session.recorder->close();
+    run.recording = session.recorder->status();
+  }
   const auto gt = session.simulation->oracle().groundTruth();
   run.lateral = scene.lateral(gt.pose);
   run.longitudinal = scene.longitudinal(gt.pose);

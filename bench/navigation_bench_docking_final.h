@@ -6,6 +6,7 @@
 // until it reports Done from image errors alone; the errors are then read from the
 // SimulatorOracle. The whole mission (teach, rooms, door, corridor) is the mission part.
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
@@ -14,7 +15,9 @@
 
 #include "navigation_bench.h"
 #include "visnav/geometry/robot_pose.h"
+#include "visnav/navigation/docking_behaviour.h"
 #include "visnav/navigation/docking_jacobian_controller.h"
+#include "visnav/recording/recorder.h"
 #include "visnav/sim/world.h"
 
 namespace visnav::bench {
@@ -43,7 +46,17 @@ struct DockingLegOptions {
   double timeout = 40.0;    ///< s of simulated time
   navigation::JacobianHomingSettings controller;
   std::filesystem::path workDir;  ///< for the start's world file
+  /// Non-empty: record the leg there (docs/recording.md), `recordRun` as the manifest's "run".
+  std::filesystem::path recordTo;
+  std::string recordRun = "{}";
+  recording::RecorderOptions recorder;
+  /// When set and true (a SIGINT handler) the leg ends at the next navigation step.
+  const std::atomic<bool>* interrupt = nullptr;
 };
+
+/// The docking behaviour's own settings for a scene: the head searches at the reference view's
+/// pan and tilt, within the world's tilt limits.
+navigation::DockingBehaviourSettings dockingBehaviourSettings(const DockingScene& scene);
 
 struct DockingLegRun {
   std::string outcome;  ///< "docked" (Done), "failed" (Failed), "timeout"
@@ -51,6 +64,7 @@ struct DockingLegRun {
   double seconds = 0.0;
   double lateral = 0.0, longitudinal = 0.0, headingDeg = 0.0;  ///< true, at the end
   std::uint64_t collisions = 0;
+  recording::RecorderStatus recording;  ///< when recorded: bytes, frames, drops
 };
 
 DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& options);

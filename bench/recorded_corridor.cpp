@@ -1,6 +1,5 @@
 #include "recorded_corridor.h"
 
-#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -85,16 +84,6 @@ json recordCorridorRun(const CorridorRecordOptions& o) {
           {"interrupted", o.interrupt != nullptr && o.interrupt->load()}};
 }
 
-void ControllerOutputs::add(recording::TelemetryLine line) {
-  std::lock_guard lock(mutex_);
-  lines_.push_back(std::move(line));
-}
-
-std::vector<recording::TelemetryLine> ControllerOutputs::snapshot() const {
-  std::lock_guard lock(mutex_);
-  return lines_;
-}
-
 CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused) {
   ReactiveScenario sc;
   app::ReplaySessionOptions ro;
@@ -126,9 +115,9 @@ CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused
   ro.perception = so.perception;
   ro.perceptionPeriod = so.perceptionPeriod;
   ro.featurePeriod = so.featurePeriod;
+  ro.paused = paused;
   CorridorReplayRun r{app::openReplaySession(ro), std::make_shared<ControllerOutputs>(),
                       cc.lateralGain, cc.headingGain, ranController};
-  if (paused) r.session.clock->pause();
   auto& eng = *r.session.engine;
   app::NavigationTaskSet set;
   set.perception = r.session.perception;
@@ -137,78 +126,25 @@ CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused
       std::vector<std::shared_ptr<navigation::Behaviour>>{
           std::make_shared<navigation::CorridorCentering>(cc)});
   app::addNavigationTasks(eng, app::NavigationSchedule{}, set);
-  eng.addTask("replay outputs", 0ns,
-              [outputs = r.outputs, last = -1.0](const engine::CycleContext& c) mutable {
-                const auto d = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
-                if (!d || d->time == last) return;
-                last = d->time;
-                outputs->add(telemetryLine(c, *d));
-              });
+  collectOutputs(eng, r.outputs);
   return r;
 }
 
 CorridorReplayResult replayCorridorRun(const CorridorReplayOptions& o) {
   auto run = openCorridorReplay(o);
-  auto& session = run.session;
-  auto& eng = *session.engine;
   CorridorReplayResult result;
+  static_cast<ControllerReplayResult&>(result) = runReplayComparison(run.session);
   result.lateralGain = run.lateralGain;
   result.headingGain = run.headingGain;
-  result.startSeconds = hardware::toSeconds(session.start);
-  const auto& recorded = session.recording->telemetry();
-  double lastDecision = -1.0;
-  eng.addTask("replay comparison", 0ns, [&](const engine::CycleContext& c) {
-    const auto d = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
-    if (!d || d->time == lastDecision) return;
-    lastDecision = d->time;
-    const auto line = telemetryLine(c, *d);
-    const auto i = recording::sampleAt(recorded, line.t);
-    if (!i || recorded[*i].t != line.t) return;  // no recorded step at this time
-    const auto& rec = recorded[*i];
-    ++result.steps;
-    if (rec.source != line.source) ++result.layerMismatches;
-    result.maxAbsOutputV = std::max(result.maxAbsOutputV, std::abs(rec.twist.v - line.twist.v));
-    result.maxAbsOutputOmega =
-        std::max(result.maxAbsOutputOmega, std::abs(rec.twist.omega - line.twist.omega));
-  });
-  const auto t0 = std::chrono::steady_clock::now();
-  eng.start();
-  eng.waitUntilStopped();
-  result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  result.commands = recording::compareCommands(*session.recording, session.provider->commands());
-  result.cycles = eng.report().cycles;
-  result.framesReplayed = session.provider->framesDelivered();
-  result.framesPerSecond = result.wallSeconds > 0 ? result.framesReplayed / result.wallSeconds : 0;
-  result.stopReason = eng.report().stopReason;
   return result;
 }
 
 json toJson(const CorridorReplayResult& r) {
-  const auto& c = r.commands;
-  return {{"controller", kController},
-          {"lateral_gain", r.lateralGain},
-          {"heading_gain", r.headingGain},
-          {"start_s", r.startSeconds},
-          {"cycles", r.cycles},
-          {"twist_commands_compared", c.twists},
-          {"rates_commands_compared", c.rates},
-          {"max_abs_diff",
-           {{"v", c.maxAbsV},
-            {"omega", c.maxAbsOmega},
-            {"pan_rate", c.maxAbsPanRate},
-            {"tilt_rate", c.maxAbsTiltRate}}},
-          {"recorded_max_abs",
-           {{"v", c.recordedMaxV},
-            {"omega", c.recordedMaxOmega},
-            {"pan_rate", c.recordedMaxPanRate},
-            {"tilt_rate", c.recordedMaxTiltRate}}},
-          {"controller_steps_compared", r.steps},
-          {"layer_mismatches", r.layerMismatches},
-          {"max_abs_output_diff", {{"v", r.maxAbsOutputV}, {"omega", r.maxAbsOutputOmega}}},
-          {"frames_replayed", r.framesReplayed},
-          {"wall_s", r.wallSeconds},
-          {"replay_fps", r.framesPerSecond},
-          {"stop_reason", r.stopReason}};
+  json j{{"controller", kController},
+         {"lateral_gain", r.lateralGain},
+         {"heading_gain", r.headingGain}};
+  addComparisonJson(r, j);
+  return j;
 }
 
 }  // namespace visnav::bench

@@ -8,12 +8,12 @@
 
 #include <atomic>
 #include <filesystem>
-#include <mutex>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <vector>
 
 #include "reactive_scenes.h"
+#include "replay_comparison.h"
 #include "replay_session.h"
 #include "visnav/recording/replay_provider.h"
 
@@ -44,18 +44,6 @@ struct CorridorReplayOptions {
   std::optional<double> lateralGain, headingGain;
 };
 
-/// The controller's outputs of a replay, one per navigation step (the winner and its command,
-/// before the safety stage), appended by the engine thread; snapshot() from any thread.
-class ControllerOutputs {
- public:
-  void add(recording::TelemetryLine line);
-  std::vector<recording::TelemetryLine> snapshot() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<recording::TelemetryLine> lines_;
-};
-
 /// One corridor-centering controller recomputing on a recording, not started: the replay
 /// session with the layer added and its outputs collected (the GUI's replay panel runs two of
 /// these side by side; replayCorridorRun one). `paused` starts the clock paused.
@@ -69,15 +57,7 @@ struct CorridorReplayRun {
 };
 CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& options, bool paused = false);
 
-struct CorridorReplayResult {
-  recording::CommandComparison commands;
-  /// Controller outputs (the telemetry lines: the winning layer's command before the safety
-  /// stage) compared step by step with the recorded ones.
-  std::size_t steps = 0, layerMismatches = 0;
-  double maxAbsOutputV = 0, maxAbsOutputOmega = 0;
-  std::uint64_t cycles = 0, framesReplayed = 0;
-  double startSeconds = 0, wallSeconds = 0, framesPerSecond = 0;
-  std::string stopReason;
+struct CorridorReplayResult : ControllerReplayResult {
   double lateralGain = 0, headingGain = 0;  ///< what the replay ran with
 };
 

@@ -51,14 +51,18 @@ commands:
   bench faults [--json OUT] [--check] [--injections N] [--only WORDS]
                             fault injection on the wall clock: stop time per fault (docs/safety.md);
                             --check exits 4 if a p99 stop exceeds 100 ms or an outcome is wrong
-  record FOLDER [--seconds S] [--seed N] [--offset M] [--json OUT]
-                            record a corridor-centering run of the rendered simulator (start M m
-                            off the centre line, default 0.4; 10 s) to FOLDER (docs/recording.md)
-  replay FOLDER [--speed X] [--seek S] [--lateral-gain K] [--heading-gain K] [--json OUT] [--check]
-                            replay a recording as hardware: the controller recomputes on the
+  record FOLDER [--run corridor|docking] [--seconds S] [--seed N] [--offset M] [--json OUT]
+         [--lateral M] [--heading DEG]
+                            record a run of the rendered simulator to FOLDER (docs/recording.md):
+                            corridor centering (start M m off the centre line, default 0.4; 10 s)
+                            or the docking leg (1 m behind the dock, --lateral 0.1 m, --heading
+                            5 deg; until docked, at most S = 40 s)
+  replay FOLDER [--speed X] [--seek S] [--lateral-gain K] [--heading-gain K]
+         [--set NAME=V[,NAME=V]] [--json OUT] [--check]
+                            replay a recording as hardware: its controller recomputes on the
                             recorded inputs (lock-step, or X = 0.25-8 x the recorded pace), its
                             commands compared with the recorded ones; --check exits 3 if they
-                            differ by more than 1e-9
+                            differ by more than 1e-9; --set replaces docking controller settings
   plugins                   list the hardware plugins found
   hardware check PROFILE [--seconds S] [--json OUT]
                             open the devices of a hardware profile (docs/hardware.md), run the

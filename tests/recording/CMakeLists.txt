@@ -6,6 +6,12 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_recording SOURCES test_recording.cpp
     LIBS visnav_bench visnav::recording opencv_imgcodecs nlohmann_json::nlohmann_json LABELS recording render TIMEOUT 180)
   add_dependencies(test_recording visnav-plugin-sim-osg visnav-plugin-opencv-camera)
+  # The docking leg (homing controller (a) with gaze control) recorded and replayed from its
+  # manifest alone: reproduced exactly, a changed k1 changes it, bad runs refused by field.
+  visnav_qtest(test_docking_replay SOURCES test_docking_replay.cpp
+    LIBS visnav_bench visnav::recording nlohmann_json::nlohmann_json LABELS recording render
+    TIMEOUT 240)
+  add_dependencies(test_docking_replay visnav-plugin-sim-osg)
 endif()
 # `visnav-cli record` / `replay` end to end: exit codes, JSON, messages (about 10 s).
 if(TARGET visnav-cli AND TARGET visnav_osg_render)
