@@ -3,6 +3,7 @@
 // with a negative control.
 
 #include <QtTest>
+#include <cmath>
 
 #include "mission_doubles.h"
 #include "visnav/mission/mission_executor.h"
@@ -55,7 +56,12 @@ struct Rig {
     if (drive && stack) {
       decision = stack->step({});
       haveDecision = true;
-      odom.z += 0.3 * dt;
+      if (sway > 0) {  // across the corridor and back, slowly on
+        odom.x += (std::fmod(time, 2 * sway) < sway ? 0.3 : -0.3) * dt;
+        odom.z += 0.05 * dt;
+      } else {
+        odom.z += 0.3 * dt;
+      }
     }
     return cmd;
   }
@@ -79,6 +85,7 @@ struct Rig {
   MissionExecutor ex;
   double time = 0.0;
   geometry::RobotPose odom;
+  double sway = 0.0;  ///< > 0: the robot sways across for this many s each way
   std::shared_ptr<const navigation::LocalizationStatus> loc;
   std::uint64_t sequence = 0;
   navigation::ArbiterDecision decision;
@@ -207,6 +214,29 @@ class TestMissionExecutor : public QObject {
     n.at(LocalizationState::AtNode, 2);
     for (int i = 0; i < 5; ++i) n.step();
     QCOMPARE(n.ex.status().leg, 0);
+  }
+  void swayIsNotProgressAlongTheEdge() {
+    // A robot swaying across the corridor drives 0.3 m/s on its odometer but moves on only
+    // 0.05 m/s: after 6 s its odometer says 1.8 m of the 2 m edge, its position 0.3 m. An early
+    // recognition of the next node is not taken (the gate is 1.2 m in a straight line).
+    Rig r(lineMap(3));
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.step();
+    r.sway = 0.5;
+    r.at(LocalizationState::AtNode, 2);
+    for (int i = 0; i < 60; ++i) r.step();
+    qInfo("odometer %.2f m, displacement %.2f m", r.ex.status().numbers.distanceMetres,
+          std::hypot(r.odom.x, r.odom.z));
+    QVERIFY(r.ex.status().numbers.distanceMetres > 1.2);  // the old, odometer gate would pass
+    QCOMPARE(r.ex.status().leg, 0);
+    QVERIFY(r.logged("not taken before 1.2 m"));
+    // Moving on straight, the same recognition is taken at 1.2 m.
+    r.sway = 0.0;
+    for (int i = 0; i < 60 && r.ex.status().leg == 0; ++i) r.step();
+    QCOMPARE(r.ex.status().leg, 1);
+    QVERIFY2(std::hypot(r.odom.x, r.odom.z) >= 1.2 && std::hypot(r.odom.x, r.odom.z) < 1.3,
+             qPrintable(QString::number(std::hypot(r.odom.x, r.odom.z))));
   }
 
   void finalHomingWithoutStackNeedsLocalization() {

@@ -221,6 +221,7 @@ void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& 
   status_.behaviours = l.behaviours;
   status_.edgeProgress = 0.0;
   legStartDistance_ = status_.numbers.distanceMetres;
+  legStartPose_ = in.odometry;
   waitUntil_.reset();
   lostSince_.reset();
   std::string set;
@@ -568,7 +569,10 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
     const bool onNext = next < status_.legs && loc.state == navigation::LocalizationState::OnEdge &&
                         loc.edgeFrom == l.to &&
                         loc.edgeTo == route_->legs[static_cast<std::size_t>(next)].to;
-    const double travelled = status_.numbers.distanceMetres - legStartDistance_;
+    // Straight-line displacement since the leg began, like the taught length it is compared
+    // with: the odometer also counts centering sway and turn-arounds.
+    const double travelled =
+        std::hypot(in.odometry.x - legStartPose_.x, in.odometry.z - legStartPose_.z);
     const double needed = settings_.arriveMinProgress * legLength(l);
     if ((atTarget || onNext) && travelled >= needed) {
       arrived = true;

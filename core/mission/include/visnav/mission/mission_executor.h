@@ -155,6 +155,7 @@ class MissionExecutor {
   bool staleNow_ = false;                     ///< this step found the odometry stale
   std::optional<std::string> odometryFault_;  ///< this step's odometry fault
   double legStartDistance_ = 0.0;
+  geometry::RobotPose legStartPose_;  ///< odometry when the leg began (arrival gate)
   std::int64_t lastGoalReached_ = 0;
 };
 

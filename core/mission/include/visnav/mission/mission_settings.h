@@ -14,10 +14,10 @@ struct MissionSettings {
   /// An edge is complete when its stack reports Done, or (when true) when localization
   /// recognises the edge's target node, or the robot on the next leg's edge.
   bool arriveOnLocalization = true;
-  /// ... but only once the odometry has driven this share of the edge's taught length (the
-  /// distance between its nodes' taught poses). Omni views along a corridor look alike, and
-  /// without the gate a corridor node 9 m ahead was recognised 0.5 m into its edge
-  /// (docs/missions.md); 0 = no gate.
+  /// ... but only once the odometry has moved this share of the edge's taught length (the
+  /// distance between its nodes' taught poses) in a straight line from where the leg began. Omni
+  /// views along a corridor look alike, and without the gate a corridor node 9 m ahead was
+  /// recognised 0.5 m into its edge (docs/missions.md); 0 = no gate.
   double arriveMinProgress = 0.6;
   double nominalSpeed = 0.3;  ///< m/s for the ETA
 
