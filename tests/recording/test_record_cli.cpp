@@ -76,6 +76,34 @@ class TestRecordCli : public QObject {
     QVERIFY(QFile::exists(folder + "/manifest.json"));
   }
 
+  void dockingRecordThenReplay() {
+    // The docking leg, 4 s of it (not docked yet): the homing controller and gaze recompute.
+    const QString folder = dir_.filePath("dock");
+    auto r = runCli({"record", folder, "--run", "docking", "--seconds", "4"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("docking") && r.out.contains("0 dropped"), qPrintable(r.out));
+    const QString out = dir_.filePath("dock-replay.json");
+    r = runCli({"replay", folder, "--json", out, "--check"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    auto j = readJson(out);
+    QVERIFY(j["reproduced"].toBool());
+    QCOMPARE(j["controller"].toString(), QString("docking homing (a)"));
+    QVERIFY(j["controller_steps_compared"].toInt() >= 35);
+    // Negative control: another k1 (eq. 4.14) drives another v.
+    r = runCli({"replay", folder, "--set", "k1=0.45", "--json", out, "--check"});
+    QCOMPARE(r.exitCode, 3);
+    j = readJson(out);
+    QCOMPARE(j["controller_settings"].toObject()["k1"].toDouble(), 0.45);
+    QVERIFY(j["max_abs_diff"].toObject()["v"].toDouble() > 0.01);
+    // A setting the controller does not have, and the corridor's gains: refused, named.
+    r = runCli({"replay", folder, "--set", "k2=1"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("no number \"k2\""), qPrintable(r.err));
+    r = runCli({"replay", folder, "--lateral-gain", "2"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("is a docking run"), qPrintable(r.err));
+  }
+
   /// Starts a long recording, waits for some index lines, sends `signal`; returns the last
   /// index line and the exit code.
   std::pair<QJsonObject, int> interruptedRecording(const QString& name, int signal) {
