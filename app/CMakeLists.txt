@@ -23,7 +23,7 @@ install(TARGETS visnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET visnav_ui)
   # The window's sessions and their switch (File > Connect to hardware…), and the replay panel's
   # corridor-centering runs (bench/recorded_corridor): a library for visnav and tests/ui.
-  add_library(visnav_gui_sessions STATIC gui/operator_sessions.cpp gui/corridor_replay_run.cpp)
+  add_library(visnav_gui_sessions STATIC gui/operator_sessions.cpp gui/replay_runs.cpp)
   target_include_directories(visnav_gui_sessions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   # the servo panel's renderer
   target_link_libraries(visnav_gui_sessions PUBLIC visnav_ui visnav_appcommon

@@ -123,11 +123,13 @@ bool isDockingRecording(const std::filesystem::path& folder) {
   return run.contains("controller") && run["controller"] == kDockingController;
 }
 
-DockingReplayResult replayDockingRun(const DockingReplayOptions& o) {
+DockingReplayRun openDockingReplay(const DockingReplayOptions& o, bool paused) {
   app::ReplaySessionOptions ro;
   ro.folder = o.folder;
   ro.speed = o.speed;
   if (o.seekSeconds) ro.seek = hardware::fromSeconds(*o.seekSeconds);
+  if (o.seekTime) ro.seek = o.seekTime;
+  ro.paused = paused;
   ro.engine = legEngine();
   ro.engine.period = 0ns;                     // the recording's
   auto session = app::openReplaySession(ro);  // checks the whole recording
@@ -138,7 +140,7 @@ DockingReplayResult replayDockingRun(const DockingReplayOptions& o) {
         origin + ": run.controller is " +
         (run.is_object() ? run.value("controller", json()).dump() : std::string("missing")) +
         ", not \"" + kDockingController + "\"");
-  DockingReplayResult result;
+  DockingReplayRun result{{}, std::make_shared<ControllerOutputs>(), {}};
   std::shared_ptr<navigation::DockingBehaviour> docking;
   try {
     auto settings = run.at("controller_settings");
@@ -180,7 +182,16 @@ DockingReplayResult replayDockingRun(const DockingReplayOptions& o) {
           std::vector<std::shared_ptr<navigation::Behaviour>>{docking}),
       "docking");
   eng.addTask("navigation", 100ms, [task](const engine::CycleContext& c) { (*task)(c); });
-  static_cast<ControllerReplayResult&>(result) = runReplayComparison(session);
+  collectOutputs(eng, result.outputs);
+  result.session = std::move(session);
+  return result;
+}
+
+DockingReplayResult replayDockingRun(const DockingReplayOptions& o) {
+  auto run = openDockingReplay(o);
+  DockingReplayResult result;
+  static_cast<ControllerReplayResult&>(result) = runReplayComparison(run.session);
+  result.controller = run.controller;
   return result;
 }
 

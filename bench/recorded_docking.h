@@ -42,12 +42,23 @@ nlohmann::json recordDockingRun(const DockingRecordOptions& options);
 
 struct DockingReplayOptions {
   std::filesystem::path folder;
-  std::optional<double> speed;        ///< nullopt = lock-step at full speed
-  std::optional<double> seekSeconds;  ///< start here (recorded clock time)
+  std::optional<double> speed;             ///< nullopt = lock-step at full speed
+  std::optional<double> seekSeconds;       ///< start here (recorded clock time)
+  std::optional<hardware::Time> seekTime;  ///< the same, exact (overrides seekSeconds)
   /// Replace recorded controller settings by name (the manifest's run.controller_settings,
   /// e.g. "k1", "k_bearing"); an unknown name is refused, naming the known ones.
   std::map<std::string, double> set;
 };
+
+/// The docking controller recomputing on a recording, not started: the replay session with the
+/// behaviour added and its outputs collected (the GUI's replay panel runs two side by side;
+/// replayDockingRun one). `paused` starts the clock paused. Throws as replayDockingRun.
+struct DockingReplayRun {
+  app::ReplaySession session;
+  std::shared_ptr<ControllerOutputs> outputs;
+  navigation::JacobianHomingSettings controller;  ///< what it runs with
+};
+DockingReplayRun openDockingReplay(const DockingReplayOptions& options, bool paused = false);
 
 struct DockingReplayResult : ControllerReplayResult {
   navigation::JacobianHomingSettings controller;  ///< what the replay ran with

@@ -85,21 +85,21 @@ void ReplayPanel::buildUi() {
   gainsA_ = new QLabel(tr("recorded gains"));
   auto* boxA = new QGroupBox(tr("A — as recorded"));
   (new QVBoxLayout(boxA))->addWidget(gainsA_);
-  lateralB_ = new QDoubleSpinBox;
-  lateralB_->setObjectName("replayLateralGainB");
-  headingB_ = new QDoubleSpinBox;
-  headingB_->setObjectName("replayHeadingGainB");
-  for (auto* s : {lateralB_, headingB_}) {
+  for (int i = 0; i < 2; ++i) {
+    auto* s = gainB_[std::size_t(i)] = new QDoubleSpinBox;
+    s->setObjectName(i == 0 ? "replayGain0B" : "replayGain1B");
     s->setRange(0.0, 20.0);
     s->setDecimals(3);
     s->setSingleStep(0.1);
   }
+  gainBLabel_ = {new QLabel(tr("k_y (lateral, eq. 3.1)")),
+                 new QLabel(tr("k_ψ (heading, eq. 3.1)"))};
   applyB_ = new QPushButton(tr("Apply"));
   applyB_->setObjectName("replayApplyB");
   auto* boxB = new QGroupBox(tr("B — changed gains"));
   auto* fb = new QFormLayout(boxB);
-  fb->addRow(tr("k_y (lateral, eq. 3.1)"), lateralB_);
-  fb->addRow(tr("k_ψ (heading, eq. 3.1)"), headingB_);
+  fb->addRow(gainBLabel_[0], gainB_[0]);
+  fb->addRow(gainBLabel_[1], gainB_[1]);
   fb->addRow(applyB_);
   auto* controllers = new QHBoxLayout;
   controllers->addWidget(boxA, 1);
@@ -167,7 +167,7 @@ void ReplayPanel::buildUi() {
       QTimer::singleShot(0, this, [this] { seekTo(slider_->value() / 1000.0); });
   });
   connect(applyB_, &QPushButton::clicked, this,
-          [this] { setGainsB(lateralB_->value(), headingB_->value()); });
+          [this] { setGainsB(gainB_[0]->value(), gainB_[1]->value()); });
 }
 
 void ReplayPanel::setRunFactory(ReplayRunFactory factory) {
@@ -213,8 +213,10 @@ bool ReplayPanel::openRecording(const std::filesystem::path& folder) {
                      .arg(recording_->complete() ? QString() : tr(", not closed (cut short)")));
   restartRuns(std::move(first));
   if (a_) {
-    lateralB_->setValue(a_->lateralGain());
-    headingB_->setValue(a_->headingGain());
+    for (int i = 0; i < 2; ++i) {
+      gainB_[std::size_t(i)]->setValue(a_->gain(i));
+      gainBLabel_[std::size_t(i)]->setText(QString::fromStdString(a_->gainLabel(i)));
+    }
   }
   return a_ != nullptr;
 }
@@ -240,10 +242,7 @@ void ReplayPanel::restartRuns(std::unique_ptr<ReplayRun> preparedA) {
   ReplayRequest r = request(recording_->folder(), seekTime_, paused_);
   try {
     a_ = preparedA ? std::move(preparedA) : factory_(r);
-    if (gainsBSet_) {
-      r.lateralGain = gainBLateral_;
-      r.headingGain = gainBHeading_;
-    }
+    if (gainsBSet_) r.gains = {gainsB_[0], gainsB_[1]};
     b_ = factory_(r);
     error_.clear();
     message_->clear();
@@ -254,11 +253,16 @@ void ReplayPanel::restartRuns(std::unique_ptr<ReplayRun> preparedA) {
     message_->setText(error_);
   }
   if (a_) {
+    const auto name = [&](int i) {  // the label up to its first space: "k_y", "k1"
+      return QString::fromStdString(a_->gainLabel(i)).section(' ', 0, 0);
+    };
     gainsA_->setText((a_->recordedController()
-                          ? tr("k_y %1, k_ψ %2 (the recording's run)")
-                          : tr("k_y %1, k_ψ %2 (defaults: the recording ran no controller)"))
-                         .arg(a_->lateralGain(), 0, 'g', 4)
-                         .arg(a_->headingGain(), 0, 'g', 4));
+                          ? tr("%1: %2 %3, %4 %5 (the recording's run)")
+                          : tr("%1: %2 %3, %4 %5 (defaults: the recording ran no controller)"))
+                         .arg(QString::fromStdString(a_->controller()), name(0))
+                         .arg(a_->gain(0), 0, 'g', 4)
+                         .arg(name(1))
+                         .arg(a_->gain(1), 0, 'g', 4));
     timer_->start();
   }
   refresh();
@@ -325,12 +329,11 @@ void ReplayPanel::seekTo(double seconds) {
   restartRuns();
 }
 
-void ReplayPanel::setGainsB(double lateralGain, double headingGain) {
-  gainBLateral_ = lateralGain;
-  gainBHeading_ = headingGain;
+void ReplayPanel::setGainsB(double gain0, double gain1) {
+  gainsB_ = {gain0, gain1};
   gainsBSet_ = true;
-  lateralB_->setValue(lateralGain);
-  headingB_->setValue(headingGain);
+  gainB_[0]->setValue(gain0);
+  gainB_[1]->setValue(gain1);
   restartRuns();
 }
 
@@ -351,11 +354,12 @@ void ReplayPanel::refresh() {
   xAxis_->setRange(hardware::toSeconds(recording_->start()),
                    std::max(hardware::toSeconds(recording_->end()),
                             hardware::toSeconds(recording_->start()) + 0.1));
-  // B against A at the same recorded step (the newest A output at or before B's time).
+  // B against A at the same recorded step; steps only one of them has reached yet (the two
+  // engines run side by side, each at its own pace) are not compared.
   double dOmega = 0, dV = 0;
   std::size_t compared = 0;
   for (const auto& x : lb)
-    if (const auto i = recording::sampleAt(la, x.t)) {
+    if (const auto i = recording::sampleAt(la, x.t); i && la[*i].t == x.t) {
       dOmega = std::max(dOmega, std::abs(x.twist.omega - la[*i].twist.omega));
       dV = std::max(dV, std::abs(x.twist.v - la[*i].twist.v));
       ++compared;

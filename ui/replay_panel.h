@@ -43,8 +43,9 @@ class ReplayPanel : public QWidget {
   /// Restart both controllers at the first recorded frame at or after `seconds` (recorded
   /// clock time from the recording's start); keeps the paused / playing state.
   void seekTo(double seconds);
-  /// Restart B with these gains (and A as recorded) from the current seek point.
-  void setGainsB(double lateralGain, double headingGain);
+  /// Restart B with these two gains (ReplayRun::gain; A as recorded) from the current seek
+  /// point.
+  void setGainsB(double gain0, double gain1);
 
   /// Where the runs started (recorded clock time) after the last seek.
   hardware::Time seekTime() const { return seekTime_; }
@@ -79,7 +80,7 @@ class ReplayPanel : public QWidget {
   hardware::Time seekTime_{0};
   double speed_ = 1.0;  ///< 0 = lock-step
   bool paused_ = true;
-  double gainBLateral_ = 0, gainBHeading_ = 0;
+  std::array<double, 2> gainsB_{};
   bool gainsBSet_ = false;
   QString error_;
 
@@ -87,7 +88,8 @@ class ReplayPanel : public QWidget {
   QComboBox* speedBox_;
   QSlider* slider_;
   QLabel *file_, *time_, *gainsA_, *difference_, *message_;
-  QDoubleSpinBox *lateralB_, *headingB_;
+  std::array<QDoubleSpinBox*, 2> gainB_{};
+  std::array<QLabel*, 2> gainBLabel_{};
   QChart* chart_;
   QLineSeries *seriesA_, *seriesB_;
   QValueAxis *xAxis_, *yAxis_;

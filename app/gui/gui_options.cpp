@@ -44,7 +44,10 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
       "--replay-lateral-gain); with --screenshot the panel is floated and grabbed alone.",
       "FOLDER");
   const QCommandLineOption replayGain(
-      "replay-lateral-gain", "k_y of controller B in the --replay (default: recorded).", "K");
+      "replay-lateral-gain",
+      "Controller B's first gain in the --replay: k_y (corridor centering) or k1 (docking); "
+      "default: recorded.",
+      "K");
   const QCommandLineOption connectDialog(
       "connect-dialog",
       "Open the connection dialog at start; with --screenshot it is grabbed alone.");

@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     replay->setSpeed(0);  // lock-step
     if (replay->openRecording(options->replay.toStdString())) {
       if (options->replayLateralGain > 0)
-        replay->setGainsB(options->replayLateralGain, replay->runA()->headingGain());
+        replay->setGainsB(options->replayLateralGain, replay->runA()->gain(1));
       replay->play();
     }
   }

@@ -6,7 +6,7 @@
 #include <exception>
 
 #include "connection_dialog.h"
-#include "corridor_replay_run.h"
+#include "replay_runs.h"
 #include "engine_bridge.h"
 #include "main_window.h"
 #include "mission_behaviours.h"
@@ -115,7 +115,7 @@ void OperatorSessions::start(OpenedSession o) {
         return std::shared_ptr<sim::RenderBackend>(simosg::createOsgRenderService(w));
       },
       &database_);
-  r->window->replayPanel()->setRunFactory(corridorReplayRuns());
+  r->window->replayPanel()->setRunFactory(replayRuns());
   r->window->setRecordingSwitch(o.recordSwitch, options_.recordingsFolder);
   r->window->setConnectHandler([this] { openDialog(); });
   r->window->show();

@@ -1,6 +1,7 @@
 // The replay panel (issue 9, docs/recording.md "Replay in the window"): a recorded
 // corridor-centering run replayed with two controllers side by side through the application's
-// runs (app/gui/corridor_replay_run, bench::openCorridorReplay). Equal gains: the overlaid
+// runs (app/gui/replay_runs, bench::openCorridorReplay; a docking run through
+// bench::openDockingReplay). Equal gains: the overlaid
 // series are identical and equal the recorded controller outputs; changed gains: they differ.
 // 2x covers 2 s of recording per wall-clock second (0.5x: half a second); a seek lands on the
 // first recorded frame at or after the time; a step lets exactly one engine cycle through.
@@ -13,11 +14,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "corridor_replay_run.h"
 #include "reactive_scenario.h"
 #include "reactive_scenes.h"
 #include "recorded_corridor.h"
+#include "recorded_docking.h"
 #include "replay_panel.h"
+#include "replay_runs.h"
 #include "session.h"
 #include "visnav/recording/recording.h"
 
@@ -61,7 +63,7 @@ class TestReplayPanel : public QObject {
     o.seconds = 3.0;
     bench::recordCorridorRun(o);
     panel_ = std::make_unique<ui::ReplayPanel>();
-    panel_->setRunFactory(app::corridorReplayRuns());
+    panel_->setRunFactory(app::replayRuns());
     panel_->resize(900, 600);
     panel_->show();
   }
@@ -70,7 +72,7 @@ class TestReplayPanel : public QObject {
     panel_->setSpeed(0);  // lock-step: the recorded cycles exactly
     QVERIFY2(panel_->openRecording(folder_), qPrintable(panel_->lastError()));
     QVERIFY(panel_->isPaused());
-    const double ky = panel_->runA()->lateralGain(), kpsi = panel_->runA()->headingGain();
+    const double ky = panel_->runA()->gain(0), kpsi = panel_->runA()->gain(1);
     panel_->setGainsB(ky, kpsi);
     runToEnd();
     const int n = panel_->seriesA()->count();
@@ -90,7 +92,7 @@ class TestReplayPanel : public QObject {
   }
 
   void changedGainsDiffer() {
-    const double ky = panel_->runA()->lateralGain(), kpsi = panel_->runA()->headingGain();
+    const double ky = panel_->runA()->gain(0), kpsi = panel_->runA()->gain(1);
     panel_->setGainsB(ky * 2.5, kpsi);
     QVERIFY(panel_->isPaused());
     runToEnd();
@@ -186,7 +188,7 @@ class TestReplayPanel : public QObject {
     QVERIFY(!panel_->runA()->recordedController());
     QVERIFY2(panel_->gainsText().contains("defaults"), qPrintable(panel_->gainsText()));
     const navigation::CorridorCenteringSettings defaults;
-    QCOMPARE(panel_->runA()->lateralGain(), defaults.lateralGain);
+    QCOMPARE(panel_->runA()->gain(0), defaults.lateralGain);
     panel_->setGainsB(defaults.lateralGain * 2.5, defaults.headingGain);
     runToEnd();
     const int n = panel_->seriesA()->count();
@@ -211,6 +213,37 @@ class TestReplayPanel : public QObject {
              qPrintable(panel_->lastError()));
     QVERIFY(panel_->runA());  // the open replay stays
     QCOMPARE(panel_->recording()->folder(), byHand);
+  }
+
+  void aDockingRunReplaysWithItsOwnGains() {
+    // The docking leg (homing controller (a) with gaze control), 4 s of it: A reproduces the
+    // recorded outputs; B with k_bearing doubled turns otherwise.
+    const fs::path work = fs::path(tmp_.path().toStdString());
+    bench::DockingRecordOptions o;
+    o.folder = work / "dock";
+    o.worldFile = VISNAV_SOURCE_DIR "/resources/worlds/default.json";
+    o.workDir = work / "dock-work";
+    o.seconds = 4.0;
+    bench::recordDockingRun(o);
+    panel_->setSpeed(0);
+    QVERIFY2(panel_->openRecording(o.folder), qPrintable(panel_->lastError()));
+    QVERIFY2(panel_->gainsText().startsWith("docking (a): k1 0.3, k_bearing 1.5"),
+             qPrintable(panel_->gainsText()));
+    const double kBearing = panel_->runA()->gain(1);
+    panel_->setGainsB(panel_->runA()->gain(0), 2 * kBearing);
+    QCOMPARE(panel_->runB()->gain(1), 2 * kBearing);
+    runToEnd();
+    const auto rec = recording::Recording::open(o.folder);
+    const auto a = panel_->runA()->outputs();
+    QCOMPARE(a.size(), rec->telemetry().size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      QCOMPARE(a[i].t, rec->telemetry()[i].t);
+      QCOMPARE(a[i].twist.omega, rec->telemetry()[i].twist.omega);
+    }
+    const double d = maxAbsDifference(panel_->seriesA(), panel_->seriesB());
+    qInfo("docking, k_bearing %.2f vs %.2f: %zu steps, max |omega_B - omega_A| %.3f rad/s",
+          kBearing, 2 * kBearing, a.size(), d);
+    QVERIFY(d > 0.005 && d < 1e9);
   }
 
   void badRecordingIsNamed() {
