@@ -193,7 +193,12 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   layers_->setToolTip(
       tr("Subsumption view: layers of the running stack, highest first; green "
          "holds the motors, amber claims them too"));
-  layers_->setMaximumHeight(fontMetrics().height() * 6);
+  // Room for a whole stack (up to seven layers and a fault line) without scrolling; long
+  // reasons wrap instead of hiding behind a horizontal scroll bar.
+  layers_->setWordWrap(true);
+  layers_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  layers_->setMinimumHeight(fontMetrics().height() * 8);
+  layers_->setMaximumHeight(fontMetrics().height() * 11);
   middle->addWidget(layers_, 1);
   ttc_ = new TtcMiniView(this);
   middle->addWidget(ttc_, 1);
@@ -336,6 +341,7 @@ void MissionPanel::showTelemetry(const TelemetryPtr& t) {
               (l.reason.empty() ? QString()
                                 : QStringLiteral(": ") + QString::fromStdString(l.reason)),
           layers_);
+      item->setToolTip(item->text());
       const QColor c = l.winner ? status::ok() : l.active ? status::warning() : QColor();
       if (c.isValid()) {
         item->setBackground(c);
