@@ -549,9 +549,9 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
                                                    : nlohmann::json(nullptr);
   out["start_offset"] = {{"lateral_m", dLat}, {"heading_deg", dHead}};
   out["edges"] = status->legs;
-  // status->leg is the index of the current leg; an arrived mission has traversed all of them.
+  // A mission that failed in its final homing has traversed every edge (its leg is -1 then).
   out["edges_done"] =
-      status->state == mission::MissionState::Done ? status->legs : std::max(0, status->leg);
+      status->state == mission::MissionState::Done ? status->legs : status->legsDone;
   out["taught_nodes"] = taught.nodes.size();
   out["from"] = taught.names[fromIndex];
   out["to"] = taught.names[goalIndex];

@@ -203,8 +203,11 @@ class TestMissionExecutor : public QObject {
     for (int i = 0; i < 60 && r.ex.status().leg == 0; ++i) r.step();
     QCOMPARE(r.ex.status().leg, 1);
     QVERIFY2(r.odom.z >= 1.2 && r.odom.z < 1.3, qPrintable(QString::number(r.odom.z - start)));
+    QCOMPARE(r.ex.status().legsDone, 1);
     r.at(LocalizationState::AtNode, 3);
     QVERIFY(r.until(MissionState::FinalHoming, 60));
+    QCOMPARE(r.ex.status().leg, -1);
+    QCOMPARE(r.ex.status().legsDone, 2);  // in final homing every edge is behind
     QVERIFY(r.odom.z >= 2 * 1.2);
     // Negative control: the same localization with arriveOnLocalization off keeps the leg.
     Rig n(lineMap(3), noLocalizationArrival());

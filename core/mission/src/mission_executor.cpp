@@ -150,6 +150,7 @@ void MissionExecutor::startRun(const MissionInput& in, MissionCommand& out,
   status_.route.clear();
   status_.leg = -1;
   status_.legs = 0;
+  status_.legsDone = 0;
   status_.replans = 0;
   status_.edgeProgress = status_.routeProgress = 0.0;
   status_.etaSeconds.reset();
@@ -197,6 +198,7 @@ void MissionExecutor::plan(std::int64_t from, const MissionInput& in, MissionCom
   route_ = std::move(result.route);
   status_.route = route_->nodes();
   status_.legs = static_cast<int>(route_->legs.size());
+  status_.legsDone = 0;
   event(in, out, EventLevel::Info,
         "route from " + graph_.describe(from) + ": " + std::to_string(status_.legs) + " edge(s)");
   if (route_->legs.empty()) {
@@ -587,6 +589,7 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
   }
   if (arrived) {
     event(in, out, EventLevel::Info, legName(status_.leg) + " done (" + how + ")");
+    status_.legsDone = status_.leg + 1;
     if (status_.leg + 1 < status_.legs) {
       startLeg(status_.leg + 1, in, out);
     } else {

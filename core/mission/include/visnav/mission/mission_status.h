@@ -29,6 +29,7 @@ struct MissionStatus {
   std::vector<std::int64_t> route;        ///< planned nodes, start first
   int leg = -1;                           ///< index of the current edge, -1 when none
   int legs = 0;                           ///< edges of the route
+  int legsDone = 0;                       ///< edges of the route traversed (all in final homing)
   std::int64_t edgeFrom = 0, edgeTo = 0;  ///< current edge
   std::vector<std::string> behaviours;    ///< the current edge's behaviour set
   double edgeProgress = 0.0;              ///< [0, 1] along the current edge
