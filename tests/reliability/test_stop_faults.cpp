@@ -324,7 +324,10 @@ class TestStopFaults : public QObject {
         QVERIFY(zero);
         const double ms = MsD(zero->wall - stuckAt).count();
         qInfo("task stuck 1 s, limit 60 ms: zero command %.1f ms after it got stuck", ms);
-        QVERIFY2(ms >= 60.0 && ms <= 80.0, qPrintable(QString::number(ms)));
+        // The limit runs from the cycle's start; the task got stuck a little later (after the
+        // device reads and its post): the zero may come up to that much before 60 ms after it
+        // (59.87 ms seen in a CI rehearsal).
+        QVERIFY2(ms >= 59.0 && ms <= 80.0, qPrintable(QString::number(ms)));
         QVERIFY(zero->wall < stuckUntil);  // while the engine thread was still stuck
         QVERIFY2(why.contains("cycle overrun"), qPrintable(why));  // latched once it returned
       } else {
