@@ -90,6 +90,14 @@ DockingScene makeDockingScene(const std::filesystem::path& worldFile, double sta
   return s;
 }
 
+engine::EngineConfig dockingLegEngine() {
+  engine::EngineConfig e;
+  e.cameraPeriod = kDockingStepPeriod;  // the behaviour's rate
+  e.cameraSilence = 0ns;
+  e.deviceDeadline = std::chrono::seconds(10);  // lock-step on a loaded machine
+  return e;
+}
+
 navigation::DockingBehaviourSettings dockingBehaviourSettings(const DockingScene& scene) {
   navigation::DockingBehaviourSettings bs;
   bs.searchPan = scene.refPan;
@@ -117,10 +125,8 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
   app::SimSessionOptions so;
   so.world = file;
   so.seed = o.seed;
+  so.engine = dockingLegEngine();
   so.engine.stopAfter = hardware::fromSeconds(o.timeout);
-  so.engine.cameraPeriod = 100ms;  // the behaviour's rate
-  so.engine.cameraSilence = 0ns;
-  so.engine.deviceDeadline = std::chrono::seconds(10);  // lock-step on a loaded machine
   so.recordTo = o.recordTo;
   so.recordRun = o.recordRun;
   so.recorder = o.recorder;
@@ -137,7 +143,7 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
       "docking");
   DockingLegRun run;
   run.outcome = "timeout";
-  eng.addTask("navigation", 100ms, [&](const engine::CycleContext& c) {
+  eng.addTask("navigation", kDockingStepPeriod, [&](const engine::CycleContext& c) {
     (*task)(c);
     const auto dec = c.products.get<app::NavigationDecision>(app::kNavigationProduct);
     if (dec && session.recorder && dec->time == hardware::toSeconds(c.now))

@@ -7,6 +7,7 @@
 // SimulatorOracle. The whole mission (teach, rooms, door, corridor) is the mission part.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "navigation_bench.h"
+#include "visnav/engine/engine.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/docking_behaviour.h"
 #include "visnav/navigation/docking_jacobian_controller.h"
@@ -53,6 +55,11 @@ struct DockingLegOptions {
   /// When set and true (a SIGINT handler) the leg ends at the next navigation step.
   const std::atomic<bool>* interrupt = nullptr;
 };
+
+/// The leg's engine settings (cameras at the behaviour's rate, lock-step deadlines) and the
+/// behaviour's period; the replay of a recorded leg (bench/recorded_docking) runs with the same.
+engine::EngineConfig dockingLegEngine();
+inline constexpr std::chrono::milliseconds kDockingStepPeriod{100};
 
 /// The docking behaviour's own settings for a scene: the head searches at the reference view's
 /// pan and tilt, within the world's tilt limits.

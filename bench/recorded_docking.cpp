@@ -59,15 +59,6 @@ navigation::DockingBehaviourSettings behaviourFromJson(const json& j) {
   return s;
 }
 
-/// The engine settings of the recorded leg (runDockingLeg), for the replay.
-engine::EngineConfig legEngine() {
-  engine::EngineConfig e;
-  e.cameraPeriod = 100ms;  // the behaviour's rate
-  e.cameraSilence = 0ns;
-  e.deviceDeadline = std::chrono::seconds(10);
-  return e;
-}
-
 }  // namespace
 
 json recordDockingRun(const DockingRecordOptions& o) {
@@ -130,7 +121,7 @@ DockingReplayRun openDockingReplay(const DockingReplayOptions& o, bool paused) {
   if (o.seekSeconds) ro.seek = hardware::fromSeconds(*o.seekSeconds);
   if (o.seekTime) ro.seek = o.seekTime;
   ro.paused = paused;
-  ro.engine = legEngine();
+  ro.engine = dockingLegEngine();
   ro.engine.period = 0ns;                     // the recording's
   auto session = app::openReplaySession(ro);  // checks the whole recording
   const std::string origin = (o.folder / recording::kManifestFile).string();
@@ -181,7 +172,8 @@ DockingReplayRun openDockingReplay(const DockingReplayOptions& o, bool paused) {
       std::make_shared<navigation::SubsumptionArbiter>(
           std::vector<std::shared_ptr<navigation::Behaviour>>{docking}),
       "docking");
-  eng.addTask("navigation", 100ms, [task](const engine::CycleContext& c) { (*task)(c); });
+  eng.addTask("navigation", kDockingStepPeriod,
+              [task](const engine::CycleContext& c) { (*task)(c); });
   collectOutputs(eng, result.outputs);
   result.session = std::move(session);
   return result;
