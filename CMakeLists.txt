@@ -12,10 +12,26 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Line tables (-g1) rather than full DWARF in RelWithDebInfo: backtraces, sanitizer reports and
+# profiles keep function, file and line; heavy files compile 25-35 % faster and the binaries are
+# a fraction of the size (docs/benchmarks.md, "Test command stages"). -DVISNAV_FULL_DEBUG_INFO=ON
+# for a gdb session that needs local variables.
+option(VISNAV_FULL_DEBUG_INFO "RelWithDebInfo with full debug info (-g), not line tables (-g1)" OFF)
+if(NOT VISNAV_FULL_DEBUG_INFO)
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  endforeach()
+endif()
+
 find_program(VISNAV_CCACHE ccache)
 if(VISNAV_CCACHE)
-  set(CMAKE_C_COMPILER_LAUNCHER ${VISNAV_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${VISNAV_CCACHE})
+  # The tests share precompiled headers (cmake/VisNavTestPch.cmake); ccache caches what is
+  # compiled with one only under this sloppiness (ccache manual, "Precompiled headers").
+  set(_visnav_launcher env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${VISNAV_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_visnav_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_visnav_launcher})
 endif()
 
 # The build tree mirrors the install tree: bin/, lib/visnav/plugins/, share/visnav/.
@@ -34,7 +50,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video flann)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+# Every Qt module here, at the top, so cmake/VisNavTestPch.cmake sees each test's Qt usage (the
+# servo panel's Charts, the rosbridge plugin's WebSockets).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test Charts WebSockets)
+# Qt defines QT_TESTCASE_BUILDDIR / _SOURCEDIR as each test's own directory, for QFINDTESTDATA,
+# which no test here uses (they name files from VISNAV_SOURCE_DIR). Without them, tests of equal
+# flags can share one precompiled header (cmake/VisNavTestPch.cmake).
+get_target_property(_visnav_qttest_defs Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER _visnav_qttest_defs EXCLUDE REGEX "^QT_TESTCASE_")
+set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${_visnav_qttest_defs}")
 
 include(cmake/VisNavModule.cmake)
 include(cmake/VisNavSanitize.cmake)
@@ -52,3 +76,4 @@ add_subdirectory(packaging)
 
 include(cmake/VisNavLayering.cmake)
 include(cmake/VisNavCoreTests.cmake)
+include(cmake/VisNavTestPch.cmake)

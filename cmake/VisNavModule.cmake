@@ -32,8 +32,12 @@ function(visnav_qtest name)
     # the instrumentation alone makes code several times slower (docs/safety.md).
     target_compile_definitions(${name} PRIVATE VISNAV_SANITIZER_TREE=1)
   endif()
-  if(TARGET visnav_test_pch AND NOT name STREQUAL "visnav_test_pch")
-    target_precompile_headers(${name} REUSE_FROM visnav_test_pch)
+  # Shares a precompiled header with the tests of the same build flags (cmake/VisNavTestPch.cmake).
+  # -Winvalid-pch: a test whose flags stop matching its group's says so instead of silently
+  # parsing everything again.
+  set_target_properties(${name} PROPERTIES VISNAV_QTEST TRUE)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -Winvalid-pch)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)

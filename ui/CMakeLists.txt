@@ -51,7 +51,6 @@ set_target_properties(visnav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(visnav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
 # The servo panel: Qt Charts plots, the servo scenario files, Perception's features and selection.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 target_link_libraries(visnav_ui PUBLIC Qt6::Charts visnav_servo_scenario visnav::vision)
 # Gamepad teleoperation: SDL2's game-controller API (Qt 6 has no gamepad module).
 find_package(SDL2 REQUIRED)

@@ -4,7 +4,6 @@
 # visnav_rosbridge_protocol, which the tests and the fuzz target use directly; the Qt WebSockets
 # transport and the devices are the plugin. testing/ holds the fake rosbridge robot of the tests
 # and the hardware bench.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core WebSockets)
 add_library(visnav_rosbridge_protocol STATIC protocol/rosbridge_protocol.cpp protocol/base64.cpp
             protocol/ros_messages.cpp protocol/rosbridge_settings.cpp protocol/robot_inbox.cpp)
 set_target_properties(visnav_rosbridge_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
