@@ -164,11 +164,15 @@ class ScriptedDrive {
       waiting_ = true;
       return false;
     }
-    const auto st = teach_->status();
-    if (st.lastCapture && st.lastCapture->requestId == captureId_) {
-      if (!st.lastCapture->ok)
-        error = "capture '" + leg.capture->name + "' failed: " + st.lastCapture->error;
-      captured.push_back(*st.lastCapture);
+    // Lock-step: the clock waits for the capture (extraction and commit on the teach worker),
+    // so the next leg starts at the same simulated time on every run and machine; polling
+    // status() let the wait, and with it the odometry's noise, depend on the machine's load.
+    // On the wall clock the engine must not block: poll.
+    const auto wait = eng_.clock().isSimulated() ? std::chrono::milliseconds(60'000)
+                                                 : std::chrono::milliseconds(0);
+    if (const auto outcome = teach_->awaitCapture(captureId_, wait)) {
+      if (!outcome->ok) error = "capture '" + leg.capture->name + "' failed: " + outcome->error;
+      captured.push_back(*outcome);
       return nextLeg();
     }
     return false;

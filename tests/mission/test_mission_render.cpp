@@ -13,6 +13,7 @@
 
 #include "mission_demo.h"
 #include "visnav/store/database.h"
+#include "visnav/store/map_repository.h"
 #include "visnav/store/mission_repository.h"
 
 using namespace visnav;
@@ -88,6 +89,34 @@ class TestMissionRender : public QObject {
     QCOMPARE(stale.at("layer_seconds").value("docking", 0.0), 0.0);
     QVERIFY2(r.at("layer_seconds").value("docking", 0.0) > 5.0,
              r.at("layer_seconds").dump().c_str());
+  }
+
+  // Lock-step with one seed gives one map: teaching the leg again stores every waypoint at the
+  // same odometry pose, to the last bit. The scripted drive waits for each capture with the
+  // clock held (TeachSession::awaitCapture); when it polled instead, the wait took as many
+  // cycles as the machine needed for extraction and commit, each cycle drew the odometry's
+  // noise, and two runs of one build stored "docking station" 1.3 cm apart (measured).
+  void teachingIsRepeatable() {
+    const auto again = app::teachMissionDemo(options_, dir_.filePath("again.db").toStdString());
+    QCOMPARE(again.names, taught_.names);
+    QCOMPARE(again.truths.size(), taught_.truths.size());
+    auto first = store::Database::open(taught_.database, store::OpenMode::MustExist);
+    auto second = store::Database::open(again.database, store::OpenMode::MustExist);
+    const auto a = store::MapRepository(first).graph(taught_.mapId);
+    const auto b = store::MapRepository(second).graph(again.mapId);
+    QCOMPARE(a.nodes.size(), b.nodes.size());
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+      qInfo("%s: odometry (%.9f, %.9f, %.9f) and (%.9f, %.9f, %.9f)", a.nodes[i].name.c_str(),
+            a.nodes[i].pose.x, a.nodes[i].pose.z, a.nodes[i].pose.theta, b.nodes[i].pose.x,
+            b.nodes[i].pose.z, b.nodes[i].pose.theta);
+      QCOMPARE(b.nodes[i].name, a.nodes[i].name);
+      QVERIFY(b.nodes[i].pose == a.nodes[i].pose);
+    }
+    for (std::size_t i = 0; i < again.truths.size(); ++i) {
+      QCOMPARE(again.truths[i].x, taught_.truths[i].x);
+      QCOMPARE(again.truths[i].z, taught_.truths[i].z);
+      QCOMPARE(again.truths[i].theta, taught_.truths[i].theta);
+    }
   }
 };
 

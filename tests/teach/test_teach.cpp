@@ -427,6 +427,66 @@ class TestTeach : public QObject {
     const auto* omni = viewOf(*facingWall.live, "omni");
     QVERIFY(omni && omni->criteria.count >= 80 && *omni->sharedWithPrevious >= 5);
   }
+
+  // A lock-step driver waits for its capture with awaitCapture: not at all while the request
+  // still waits for a cycle (the wait would hold that very cycle), and in the next cycle until
+  // the worker has extracted and committed, so no simulated time passes meanwhile and the
+  // waypoint carries the odometry of the cycle that took it.
+  void awaitCaptureHoldsTheClockForTheWorker() {
+    Run run;
+    auto& teach = *run.session.teach;
+    std::uint64_t id = 0;
+    double immediateMs = -1.0, heldMs = -1.0;
+    std::optional<teach::CaptureOutcome> outcome;
+    hardware::Time requested{0}, finished{0}, after{0};
+    store::OdometryPose takenAt;
+    teach.startTeaching({run.mapId, "corridor", std::nullopt});
+    int phase = 0;
+    run.runScript([&](const engine::CycleContext& c) {
+      if (phase == 0 && c.cycle >= 3) {
+        id = teach.requestCapture({NodeType::Corridor, "here", {}});
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto none = teach.awaitCapture(id, 5s);  // still queued: returns at once
+        immediateMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        QVERIFY(!none);
+        requested = c.now;
+        phase = 1;
+      } else if (phase == 1) {
+        takenAt = {c.odometry.pose.x, c.odometry.pose.z, c.odometry.pose.theta};
+        const auto t0 = std::chrono::steady_clock::now();
+        outcome = teach.awaitCapture(id, 30s);
+        heldMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                     .count();
+        finished = c.now;
+        phase = 2;
+      } else if (phase == 2) {
+        after = c.now;
+        run.session.engine->post(engine::Shutdown{});
+        phase = 3;
+      }
+    });
+    qInfo("awaitCapture: %.2f ms while queued, %.1f ms held for the worker", immediateMs, heldMs);
+    QCOMPARE(phase, 3);
+    QVERIFY2(immediateMs >= 0.0 && immediateMs < 50.0, qPrintable(QString::number(immediateMs)));
+    QVERIFY(outcome.has_value());
+    QVERIFY2(outcome->ok, outcome->error.c_str());
+    QCOMPARE(outcome->requestId, id);
+    QVERIFY(outcome->extractMs > 0.0);  // the worker really ran while the cycle waited
+    QVERIFY(heldMs >= outcome->extractMs);
+    // One cycle from request to outcome, one more to the next cycle: the clock did not run on.
+    const auto period = run.session.engine->config().period;
+    QCOMPARE((finished - requested).count(), period.count());
+    QCOMPARE((after - finished).count(), period.count());
+    // The node is stored with the odometry of the cycle that took the request.
+    auto db = store::Database::open(run.db);
+    const auto graph = store::MapRepository(db).graph(run.mapId);
+    QCOMPARE(graph.nodes.size(), std::size_t(1));
+    QCOMPARE(graph.nodes[0].pose.x, takenAt.x);
+    QCOMPARE(graph.nodes[0].pose.z, takenAt.z);
+    QCOMPARE(graph.nodes[0].pose.theta, takenAt.theta);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestTeach)

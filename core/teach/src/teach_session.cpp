@@ -4,6 +4,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -291,6 +292,25 @@ void TeachSession::processQuality(const Snapshot& snapshot) {
 void TeachSession::finish(CaptureOutcome outcome) {
   status_.lastCapture = std::move(outcome);
   touch();
+  finished_.notify_all();
+}
+
+std::optional<CaptureOutcome> TeachSession::awaitCapture(std::uint64_t requestId,
+                                                         std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  const auto waitsForCycle = [&] {
+    return std::any_of(requests_.begin(), requests_.end(),
+                       [&](const auto& r) { return r.first == requestId; });
+  };
+  if (waitsForCycle()) return std::nullopt;
+  // Captures finish in request order (one worker): a later id done means this one is too.
+  const auto done = [&] {
+    return stopping_ || (status_.lastCapture && status_.lastCapture->requestId >= requestId);
+  };
+  if (!finished_.wait_for(lock, timeout, done)) return std::nullopt;
+  if (status_.lastCapture && status_.lastCapture->requestId == requestId)
+    return status_.lastCapture;
+  return std::nullopt;
 }
 
 void TeachSession::processCapture(CaptureJob job) {

@@ -16,6 +16,7 @@
 //   teach->requestCapture({.nodeType = NodeType::Door, .name = "lab door"});
 //   ... telemetry->products.get<TeachStatus>("teach")->lastCapture ...
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -97,6 +98,13 @@ class TeachSession {
   /// Queue a capture; its outcome appears in TeachStatus::lastCapture with the returned id.
   std::uint64_t requestCapture(CaptureRequest request);
   void setThresholds(const QualityThresholds& thresholds);
+  /// Blocks until capture `requestId` is done, once a cycle has taken it (its snapshot exists),
+  /// at most `timeout`; nullopt at once while the request still waits for a cycle, and on
+  /// timeout. For lock-step drivers: the simulated clock then waits for the worker, so what is
+  /// driven after the capture does not depend on how fast the machine extracts and commits.
+  /// Not from the engine thread before the cycle that takes the request (it would wait for it).
+  std::optional<CaptureOutcome> awaitCapture(std::uint64_t requestId,
+                                             std::chrono::milliseconds timeout) const;
   /// The current status (what the engine task publishes next).
   TeachStatus status() const;
   const std::filesystem::path& databasePath() const { return databasePath_; }
@@ -141,6 +149,7 @@ class TeachSession {
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
+  mutable std::condition_variable finished_;  ///< a capture's outcome is in status_.lastCapture
   std::deque<std::pair<std::uint64_t, CaptureRequest>> requests_;  ///< waiting for a cycle
   std::deque<CaptureJob> jobs_;                                    ///< waiting for the worker
   std::optional<Snapshot> qualityJob_;
