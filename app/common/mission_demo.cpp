@@ -575,6 +575,12 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   out["cycle_ms_median"] = percentile(cycleMs, 0.5);
   out["task_ms_p95"] = percentile(taskMs, 0.95);
   out["task_ms_median"] = percentile(taskMs, 0.5);
+  // Each scheduled task's share (the whole session, approach included): which one misses the
+  // cycle-time target.
+  nlohmann::json byTask = nlohmann::json::object();
+  for (const auto& t : eng.report().tasks)
+    byTask[t.name] = {{"runs", t.runs}, {"median", t.medianMs}, {"p95", t.p95Ms}, {"max", t.maxMs}};
+  out["task_ms_by_task"] = byTask;
   return out;
 }
 
@@ -596,6 +602,15 @@ std::string missionDemoSummary(const nlohmann::json& r) {
     << r["cycle_ms_p95"].get<double>() << " ms p95 (work per cycle, this machine)\n";
   s << "  engine tasks     " << r["task_ms_median"].get<double>() << " ms median, "
     << r["task_ms_p95"].get<double>() << " ms p95 (the cycle without device reads and rendering)\n";
+  if (r.contains("task_ms_by_task")) {
+    s << "  by task (p95)   ";
+    s.precision(1);
+    for (const auto& [name, t] : r["task_ms_by_task"].items())
+      if (t["p95"].get<double>() >= 1.0)
+        s << " " << name << " " << t["p95"].get<double>() << " ms;";
+    s << "  (tasks under 1 ms left out)\n";
+    s.precision(3);
+  }
   std::string avail;
   for (const auto& b : r["behaviours_available"])
     avail += (avail.empty() ? "" : ", ") + b.get<std::string>();

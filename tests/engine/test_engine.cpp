@@ -3,6 +3,7 @@
 
 #include <QtTest>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -374,6 +375,37 @@ class TestEngine : public QObject {
     idle.engine->start();
     idle.engine->waitUntilStopped();
     QVERIFY(quiet && quiet->taskMs < 1.0);
+  }
+
+  void reportSplitsTheTaskTimeByTask() {
+    // Which task costs the cycle: a 5 ms task every cycle, a 2 ms one at a third of the rate and
+    // an idle one, each with its own runs and percentiles in the engine's report.
+    engine::EngineConfig cfg;
+    cfg.stopAfter = 1s;
+    Rig rig(cfg);
+    auto& eng = *rig.engine;
+    eng.addTask("slow", 0ns, [](const engine::CycleContext&) { std::this_thread::sleep_for(5ms); });
+    eng.addTask("sometimes", 100ms,
+                [](const engine::CycleContext&) { std::this_thread::sleep_for(2ms); });
+    eng.addTask("idle", 0ns, [](const engine::CycleContext&) {});
+    eng.start();
+    eng.waitUntilStopped();
+    const auto report = eng.report();
+    std::map<std::string, engine::TaskTiming> by;
+    for (const auto& t : report.tasks) by[t.name] = t;
+    QVERIFY(by.count("slow") && by.count("sometimes") && by.count("idle"));
+    qInfo(
+        "%llu cycles: slow %llu runs p95 %.2f ms, sometimes %llu runs p95 %.2f ms, idle p95 %.3f "
+        "ms",
+        (unsigned long long)report.cycles, (unsigned long long)by["slow"].runs, by["slow"].p95Ms,
+        (unsigned long long)by["sometimes"].runs, by["sometimes"].p95Ms, by["idle"].p95Ms);
+    QCOMPARE(by["slow"].runs, report.cycles);
+    QCOMPARE(by["sometimes"].runs, std::uint64_t(10));  // 1 s at 10 Hz
+    QVERIFY2(by["slow"].medianMs >= 5.0 && by["slow"].p95Ms < 50.0,
+             qPrintable(QString::number(by["slow"].p95Ms)));
+    QVERIFY(by["sometimes"].medianMs >= 2.0 && by["sometimes"].medianMs < by["slow"].medianMs);
+    QVERIFY(by["slow"].maxMs >= by["slow"].p95Ms && by["slow"].p95Ms >= by["slow"].medianMs);
+    QVERIFY2(by["idle"].p95Ms < 1.0, qPrintable(QString::number(by["idle"].p95Ms)));
   }
 
   void cleanShutdown() {

@@ -200,6 +200,7 @@ void Engine::loop() {
     report_.framesRendered = state_->framesRendered;
     report_.stopReason = state_->stopReason;
     report_.realtimeScheduling = realtimeScheduling_;
+    report_.tasks = state_->tasks.timings();
   }
   running_ = false;
 }

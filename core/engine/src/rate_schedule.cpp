@@ -1,16 +1,22 @@
 #include "visnav/engine/rate_schedule.h"
 
+#include <chrono>
+
 namespace visnav::engine {
 
 void RateSchedule::add(std::string name, hardware::Duration period,
                        std::function<void(hardware::Time)> task, hardware::Duration phase) {
-  entries_.push_back({std::move(name), period, std::move(task), hardware::Time(phase)});
+  entries_.push_back(
+      {std::move(name), period, std::move(task), hardware::Time(phase), 0, CycleStatistics(4096)});
 }
 
 void RateSchedule::runDue(hardware::Time now) {
   for (auto& e : entries_) {
     if (now < e.next) continue;
+    const auto t0 = std::chrono::steady_clock::now();
     e.task(now);
+    e.ms.add(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ++e.runs;
     if (e.period.count() <= 0) continue;
     // Keep the grid of due times; skip missed slots instead of running them in a burst.
@@ -23,6 +29,14 @@ std::uint64_t RateSchedule::runs(const std::string& name) const {
   for (const auto& e : entries_)
     if (e.name == name) return e.runs;
   return 0;
+}
+
+std::vector<TaskTiming> RateSchedule::timings() const {
+  std::vector<TaskTiming> out;
+  out.reserve(entries_.size());
+  for (const auto& e : entries_)
+    out.push_back({e.name, e.runs, e.ms.percentile(50), e.ms.percentile(95), e.ms.max()});
+  return out;
 }
 
 }  // namespace visnav::engine

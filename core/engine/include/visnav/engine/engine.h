@@ -15,6 +15,7 @@
 
 #include "visnav/engine/command_queue.h"
 #include "visnav/engine/device_set.h"
+#include "visnav/engine/rate_schedule.h"
 #include "visnav/engine/telemetry.h"
 #include "visnav/hardware/sensor_history.h"
 
@@ -77,6 +78,7 @@ struct EngineReport {
   std::uint64_t framesRendered = 0;
   std::string stopReason;           ///< empty when no stop was latched
   bool realtimeScheduling = false;  ///< the wall-clock loop ran with SCHED_FIFO
+  std::vector<TaskTiming> tasks;    ///< each scheduled task's run times (addTask's names)
 };
 
 class Engine {

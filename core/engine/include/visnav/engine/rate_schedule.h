@@ -3,13 +3,23 @@
 // 2-5 Hz, homing at 10 Hz, ...) runs when its period has elapsed on the engine clock. In
 // lock-step the clock is simulated, so the schedule is deterministic.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "visnav/engine/cycle_statistics.h"
 #include "visnav/hardware/clock.h"
 
 namespace visnav::engine {
+
+/// Wall time one scheduled task took per run (what the cycle spends on it): which of the tasks
+/// a cycle-time target is missed on.
+struct TaskTiming {
+  std::string name;
+  std::uint64_t runs = 0;
+  double medianMs = 0.0, p95Ms = 0.0, maxMs = 0.0;
+};
 
 class RateSchedule {
  public:
@@ -20,6 +30,8 @@ class RateSchedule {
   void runDue(hardware::Time now);
   /// How many times a task has run.
   std::uint64_t runs(const std::string& name) const;
+  /// Each task's run times so far (percentiles over its newest 4096 runs), in schedule order.
+  std::vector<TaskTiming> timings() const;
 
  private:
   struct Entry {
@@ -28,6 +40,7 @@ class RateSchedule {
     std::function<void(hardware::Time)> task;
     hardware::Time next;
     std::uint64_t runs = 0;
+    CycleStatistics ms{4096};
   };
   std::vector<Entry> entries_;
 };
