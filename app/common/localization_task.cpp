@@ -1,5 +1,7 @@
 #include "localization_task.h"
 
+#include "background_job.h"
+
 namespace visnav::app {
 
 LocalizationTask::LocalizationTask(navigation::Localizer localizer,
@@ -21,7 +23,18 @@ std::string LocalizationTask::lastError() const {
   return lastError_;
 }
 
+bool LocalizationTask::collect(const engine::CycleContext& c) {
+  if (!job_.valid() || (!lockStep_ && !finished(job_))) return false;
+  auto status = job_.get();  // lock-step: waits; rethrows what the job threw
+  ++steps_;
+  c.products.put<navigation::LocalizationStatus>(
+      kProductKey, std::make_shared<const navigation::LocalizationStatus>(std::move(status)));
+  return true;
+}
+
 void LocalizationTask::operator()(const engine::CycleContext& c) {
+  collect(c);
+  if (job_.valid()) return;  // still running (wall clock): the localizer is the job's
   std::optional<Request> request;
   {
     std::lock_guard lock(mutex_);
@@ -45,10 +58,9 @@ void LocalizationTask::operator()(const engine::CycleContext& c) {
     if (haveFrame_ && f.frame.sequence == lastSequence_ && !request) return;  // nothing new
     haveFrame_ = true;
     lastSequence_ = f.frame.sequence;
-    auto status = localizer_.localize(extractor_.extract(f.frame.image));
-    ++steps_;
-    c.products.put<navigation::LocalizationStatus>(
-        kProductKey, std::make_shared<const navigation::LocalizationStatus>(std::move(status)));
+    // The image is shared, never written again (frames are immutable once grabbed).
+    job_ = startBackground(
+        [this, image = f.frame.image] { return localizer_.localize(extractor_.extract(image)); });
     return;
   }
 }

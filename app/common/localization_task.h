@@ -4,12 +4,21 @@
 // "localization" (telemetry readers: the map view, the status bar). core/navigation cannot
 // link the engine, so this adapter lives here.
 //
+// The omni extraction (SIFT, ~90 ms here) and the matching run on a background thread, not in
+// the engine's cycle: a step starts the job on the newest frame, collect() publishes its status
+// once it is done. On the wall clock collect() never waits; in lock-step (setLockStep) it waits
+// at the first cycle after the start, so a run gives the same statuses at the same simulated
+// times on any machine.
+//
 //   auto task = std::make_shared<LocalizationTask>(std::move(localizer));
+//   task->setLockStep(engine.clock().isSimulated());
 //   engine.addTask("localization", 200ms, [task](const engine::CycleContext& c) { (*task)(c); });
+//   engine.addTask("localization.collect", 0ns, [task](auto& c) { task->collect(c); });
 //   task->requestRelocalizeAt(node);  // any thread (operator action)
 
 #include <atomic>
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -31,8 +40,15 @@ class LocalizationTask {
       vision::FeatureExtractorSettings extractor = navigation::placeFeatureSettings(),
       std::string camera = "omni");
 
-  /// One step on the engine thread: localize the camera's newest frame if it is new.
+  /// One step on the engine thread: takes a finished job's status (collect), then starts a job
+  /// on the camera's newest frame if it is new (or an operator request is pending). While a job
+  /// still runs on the wall clock, the step does nothing.
   void operator()(const engine::CycleContext& c);
+  /// Publishes the running job's status once it is done (engine thread, every cycle); in
+  /// lock-step waits for it. True when a status was published.
+  bool collect(const engine::CycleContext& c);
+  /// Lock-step (the simulated clock): collect() waits for the job instead of polling it.
+  void setLockStep(bool lockStep) { lockStep_ = lockStep; }
 
   /// Operator actions, from any thread; applied before the next step.
   void requestRelocalizeHere();
@@ -57,6 +73,10 @@ class LocalizationTask {
   mutable std::mutex mutex_;
   std::optional<Request> request_;
   std::string lastError_;
+  bool lockStep_ = false;
+  /// Uses localizer_ and extractor_ while valid (nothing else touches them meanwhile); last, so
+  /// it is destroyed (waiting for the thread) before what the job uses.
+  std::future<navigation::LocalizationStatus> job_;
 };
 
 }  // namespace visnav::app

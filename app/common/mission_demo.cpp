@@ -380,13 +380,16 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   auto& eng = *s.engine;
   auto localization = std::make_shared<LocalizationTask>(
       navigation::Localizer(navigation::TopologicalGraph(graph), std::move(places.places)));
-  // Localization (omni features, inside the cycle) at 2 Hz (NavigationSchedule), and only once
+  // Localization (omni features, on its own thread) at 2 Hz (NavigationSchedule), and only once
   // the mission is launched: during the scripted approach nobody needs it.
   auto launched = std::make_shared<std::atomic<bool>>(false);
+  localization->setLockStep(eng.clock().isSimulated());
   eng.addTask("localization", std::chrono::milliseconds(500),
               [localization, launched](const engine::CycleContext& c) {
                 if (launched->load()) (*localization)(c);
               });
+  eng.addTask("localization.collect", hardware::Duration(0),
+              [localization](const engine::CycleContext& c) { localization->collect(c); });
   auto behaviour = std::make_shared<BehaviourTask>(
       eng, std::make_shared<navigation::SubsumptionArbiter>(), "mission");
   eng.addTask("navigation", std::chrono::milliseconds(100),

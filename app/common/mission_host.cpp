@@ -43,9 +43,11 @@ std::function<void(mission::RegistryBehaviourFactory&)> MissionHost::registratio
 void MissionHost::install(MissionSetup setup) {
   auto in = std::make_shared<Installed>();
   const auto mapId = setup.map.map.id;
-  if (!setup.places.empty())
+  if (!setup.places.empty()) {
     in->localization = std::make_shared<LocalizationTask>(
         navigation::Localizer(navigation::TopologicalGraph(setup.map), std::move(setup.places)));
+    in->localization->setLockStep(engine_.clock().isSimulated());
+  }
   in->behaviour = std::make_shared<BehaviourTask>(
       engine_, std::make_shared<navigation::SubsumptionArbiter>(), "mission");
   std::unique_ptr<mission::MissionRunRecorder> recorder;
@@ -81,9 +83,12 @@ void MissionHost::operator()(const engine::CycleContext& c) {
   if (old) (*old->mission)(c);  // one last step: ends (and stores) its run as aborted
   if (!in) return;
   const double t = hardware::toSeconds(c.now);
-  if (in->localization && t - in->lastLocalization >= 0.2 - 1e-9) {
-    in->lastLocalization = t;
-    (*in->localization)(c);
+  if (in->localization) {
+    if (t - in->lastLocalization >= 0.2 - 1e-9) {
+      in->lastLocalization = t;
+      (*in->localization)(c);
+    }
+    in->localization->collect(c);  // lock-step: this cycle's status; wall clock: once done
   }
   (*in->behaviour)(c);
   (*in->mission)(c);

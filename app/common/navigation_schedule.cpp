@@ -46,9 +46,13 @@ std::shared_ptr<BehaviourTask> addNavigationTasks(engine::Engine& engine,
     addPerceptionTasks(engine, config, set.perception);
   }
   set.perception->require("navigation", true);
-  if (set.localization)
+  if (set.localization) {
+    set.localization->setLockStep(engine.clock().isSimulated());
     engine.addTask("localization", schedule.localization,
                    [task = set.localization](const engine::CycleContext& c) { (*task)(c); });
+    engine.addTask("localization.collect", hardware::Duration(0),
+                   [task = set.localization](const engine::CycleContext& c) { task->collect(c); });
+  }
   auto behaviour =
       std::make_shared<BehaviourTask>(engine, std::move(set.arbiter), std::move(set.sourcePrefix));
   engine.addTask("navigation", schedule.behaviours,

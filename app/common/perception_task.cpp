@@ -1,26 +1,13 @@
 #include "perception_task.h"
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <future>
 
+#include "background_job.h"
 #include "visnav/vision/vision_error.h"
 
 namespace visnav::app {
 
 namespace {
-
-/// Runs `job` on a new thread at a lower scheduling priority (nice +10) than the engine and the
-/// render service, so a slow extraction yields the CPU to camera grabs on a loaded machine.
-std::future<std::shared_ptr<const vision::FeatureProducts>> startBackground(
-    vision::PerceptionPipeline::FeatureJob job) {
-  return std::async(std::launch::async, [job = std::move(job)] {
-    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);  // best effort
-    return job();
-  });
-}
 
 /// State shared by the two tasks; lives as long as the engine holds them (engine thread only).
 struct PerceptionTaskState {

@@ -4,14 +4,16 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+#include <chrono>
+#include <thread>
 
 #include <opencv2/imgproc.hpp>
 
 #include "localization_task.h"
 #include "synthetic_places.h"
-#include "visnav/navigation/place_features.h"
 #include "visnav/navigation/localizer.h"
 #include "visnav/navigation/navigation_error.h"
+#include "visnav/navigation/place_features.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/navigation/route_planner.h"
 #include "visnav/store/capture_writer.h"
@@ -36,6 +38,7 @@ class TestNavigation : public QObject {
   void planCheapestRoute();
   void unreachableGoalNamesBothNodes();
   void taskPublishesStatus();
+  void taskLocalizesOffTheEngineThread();
 };
 
 void TestNavigation::recognitionRule() {
@@ -158,7 +161,8 @@ void TestNavigation::indexIsNotBruteForce() {
   int agree = 0;
   double globalMs = 0, exhaustiveMs = 0;
   for (int q = 0; q < 6; ++q) {
-    const auto cur = synthetic::seenAgain(places[(q * 137) % 1000].views[0].features, 0.3, 100, rng);
+    const auto cur =
+        synthetic::seenAgain(places[(q * 137) % 1000].views[0].features, 0.3, 100, rng);
     auto t0 = std::chrono::steady_clock::now();
     const auto g = loc.global(cur);
     globalMs +=
@@ -264,27 +268,86 @@ void TestNavigation::taskPublishesStatus() {
       {1, {{store::CameraKind::Omni, 0, 0, ex.extract(image)}}},
       {2, {{store::CameraKind::Omni, 0, 0, synthetic::randomFeatures(200, rng)}}}};
   app::LocalizationTask task(Localizer(TopologicalGraph(synthetic::chain(2)), places));
+  task.setLockStep(true);  // collect() waits for the job
   hardware::Odometry odo;
   hardware::PanTiltState pt;
   std::vector<engine::NamedFrame> frames{{"pantilt", {image, {}, 1}}};
   engine::TaskProducts products;
   engine::CycleContext c{{}, 1, odo, pt, frames, products};
   task(c);
+  QVERIFY(!task.collect(c));
   QVERIFY(!products.contains("localization"));  // no omni frame yet
   frames.push_back({"omni", {image, {}, 5}});
-  task(c);
+  task(c);                   // starts the job on the omni frame
+  QVERIFY(task.collect(c));  // lock-step: waits for it
   auto s = products.get<LocalizationStatus>("localization");
   QVERIFY(s);
   QVERIFY(s->state == LocalizationState::AtNode);
   QCOMPARE(s->node, std::int64_t(1));
   task(c);  // the same frame again: no new step
+  QVERIFY(!task.collect(c));
   QCOMPARE(task.steps(), std::uint64_t(1));
   task.requestRelocalizeAt(99);
   task(c);
+  task.collect(c);
   QVERIFY(task.lastError().find("node 99") != std::string::npos);
   task.requestRelocalizeHere();
   task(c);
+  QVERIFY(task.collect(c));
   QVERIFY(products.get<LocalizationStatus>("localization")->mode == LocalizationMode::Global);
+}
+
+// On the wall clock the step only starts the extraction and collect() never waits: the engine's
+// cycle does not carry the omni SIFT (87.7 ms p95 inside the cycle on the docking leg, measured
+// before this split). The status arrives a few cycles later. Lock-step, the control, waits.
+void TestNavigation::taskLocalizesOffTheEngineThread() {
+  cv::RNG rng(11);
+  cv::Mat image(640, 640, CV_8UC3);  // the omni camera's size
+  rng.fill(image, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(image, image, {5, 5}, 1.5);
+  vision::FeatureExtractor ex(placeFeatureSettings());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Place> places{{1, {{store::CameraKind::Omni, 0, 0, ex.extract(image)}}}};
+  const double extractMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto run = [&](bool lockStep, double& stepMs, double& collectMs, int& polls) {
+    app::LocalizationTask task(Localizer(TopologicalGraph(synthetic::chain(1)), places));
+    task.setLockStep(lockStep);
+    hardware::Odometry odo;
+    hardware::PanTiltState pt;
+    std::vector<engine::NamedFrame> frames{{"omni", {image, {}, 1}}};
+    engine::TaskProducts products;
+    engine::CycleContext c{{}, 1, odo, pt, frames, products};
+    auto t = std::chrono::steady_clock::now();
+    task(c);
+    stepMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    polls = 0;
+    t = std::chrono::steady_clock::now();
+    bool done = task.collect(c);
+    collectMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    for (; !done && polls < 5000; ++polls) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // the engine's next cycles
+      done = task.collect(c);
+    }
+    QVERIFY(done);
+    const auto s = products.get<LocalizationStatus>("localization");
+    QVERIFY(s && s->state == LocalizationState::AtNode && s->node == 1);
+  };
+  double stepMs = 0, collectMs = 0, lockStepMs = 0, lockCollectMs = 0;
+  int polls = 0, lockPolls = 0;
+  run(false, stepMs, collectMs, polls);
+  run(true, lockStepMs, lockCollectMs, lockPolls);
+  qInfo(
+      "extraction %.1f ms; wall clock: step %.2f ms, first collect %.2f ms, %d polls; "
+      "lock-step: first collect %.1f ms",
+      extractMs, stepMs, collectMs, polls, lockCollectMs);
+  QVERIFY2(stepMs < extractMs / 4, qPrintable(QString::number(stepMs)));
+  QVERIFY2(collectMs < extractMs / 4, qPrintable(QString::number(collectMs)));
+  QVERIFY(polls > 0);  // the status came later, not in the step's cycle
+  QCOMPARE(lockPolls, 0);
+  QVERIFY2(lockCollectMs > extractMs / 4, qPrintable(QString::number(lockCollectMs)));
 }
 
 QTEST_GUILESS_MAIN(TestNavigation)
