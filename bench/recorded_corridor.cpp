@@ -86,11 +86,7 @@ json recordCorridorRun(const CorridorRecordOptions& o) {
 
 CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused) {
   ReactiveScenario sc;
-  app::ReplaySessionOptions ro;
-  ro.folder = o.folder;
-  ro.speed = o.speed;
-  if (o.seekSeconds) ro.seek = hardware::fromSeconds(*o.seekSeconds);
-  if (o.seekTime) ro.seek = o.seekTime;
+  auto ro = replaySessionOptions(o, paused);
   // Open once to read the run; openReplaySession checks the whole recording.
   const auto probe = recording::Recording::open(o.folder);
   const std::string origin = (o.folder / recording::kManifestFile).string();
@@ -115,7 +111,6 @@ CorridorReplayRun openCorridorReplay(const CorridorReplayOptions& o, bool paused
   ro.perception = so.perception;
   ro.perceptionPeriod = so.perceptionPeriod;
   ro.featurePeriod = so.featurePeriod;
-  ro.paused = paused;
   CorridorReplayRun r{app::openReplaySession(ro), std::make_shared<ControllerOutputs>(),
                       cc.lateralGain, cc.headingGain, ranController};
   auto& eng = *r.session.engine;

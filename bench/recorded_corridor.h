@@ -35,11 +35,7 @@ struct CorridorRecordOptions {
 /// lateral offset). Throws on a world, plugin or recording-folder error.
 nlohmann::json recordCorridorRun(const CorridorRecordOptions& options);
 
-struct CorridorReplayOptions {
-  std::filesystem::path folder;
-  std::optional<double> speed;             ///< nullopt = lock-step at full speed
-  std::optional<double> seekSeconds;       ///< start here (recorded clock time)
-  std::optional<hardware::Time> seekTime;  ///< the same, exact (overrides seekSeconds)
+struct CorridorReplayOptions : ReplayPlayback {
   /// Replace the recorded gains of eq. 3.1 (k_y, k_psi) for the replay.
   std::optional<double> lateralGain, headingGain;
 };

@@ -115,12 +115,7 @@ bool isDockingRecording(const std::filesystem::path& folder) {
 }
 
 DockingReplayRun openDockingReplay(const DockingReplayOptions& o, bool paused) {
-  app::ReplaySessionOptions ro;
-  ro.folder = o.folder;
-  ro.speed = o.speed;
-  if (o.seekSeconds) ro.seek = hardware::fromSeconds(*o.seekSeconds);
-  if (o.seekTime) ro.seek = o.seekTime;
-  ro.paused = paused;
+  auto ro = replaySessionOptions(o, paused);
   ro.engine = dockingLegEngine();
   ro.engine.period = 0ns;                     // the recording's
   auto session = app::openReplaySession(ro);  // checks the whole recording

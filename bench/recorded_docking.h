@@ -40,11 +40,7 @@ struct DockingRecordOptions {
 /// Throws on a world, plugin or recording-folder error.
 nlohmann::json recordDockingRun(const DockingRecordOptions& options);
 
-struct DockingReplayOptions {
-  std::filesystem::path folder;
-  std::optional<double> speed;             ///< nullopt = lock-step at full speed
-  std::optional<double> seekSeconds;       ///< start here (recorded clock time)
-  std::optional<hardware::Time> seekTime;  ///< the same, exact (overrides seekSeconds)
+struct DockingReplayOptions : ReplayPlayback {
   /// Replace recorded controller settings by name (the manifest's run.controller_settings,
   /// e.g. "k1", "k_bearing"); an unknown name is refused, naming the known ones.
   std::map<std::string, double> set;

@@ -11,6 +11,16 @@ namespace visnav::bench {
 
 using namespace std::chrono_literals;
 
+app::ReplaySessionOptions replaySessionOptions(const ReplayPlayback& p, bool paused) {
+  app::ReplaySessionOptions ro;
+  ro.folder = p.folder;
+  ro.speed = p.speed;
+  if (p.seekSeconds) ro.seek = hardware::fromSeconds(*p.seekSeconds);
+  if (p.seekTime) ro.seek = p.seekTime;
+  ro.paused = paused;
+  return ro;
+}
+
 bool ControllerReplayResult::reproduced(double tolerance) const {
   return commands.maxAbs() <= tolerance && layerMismatches == 0 && maxAbsOutputV <= tolerance &&
          maxAbsOutputOmega <= tolerance && maxAbsOutputPan <= tolerance &&

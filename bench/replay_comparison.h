@@ -6,9 +6,11 @@
 // Shared by the corridor-centering and the docking replays.
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,17 @@
 #include "visnav/recording/replay_provider.h"
 
 namespace visnav::bench {
+
+/// Which recording plays back and how (both controllers' replays).
+struct ReplayPlayback {
+  std::filesystem::path folder;
+  std::optional<double> speed;             ///< nullopt = lock-step at full speed
+  std::optional<double> seekSeconds;       ///< start here (recorded clock time)
+  std::optional<hardware::Time> seekTime;  ///< the same, exact (overrides seekSeconds)
+};
+
+/// The replay session's folder, speed and seek for `playback`; `paused` starts its clock paused.
+app::ReplaySessionOptions replaySessionOptions(const ReplayPlayback& playback, bool paused);
 
 struct ControllerReplayResult {
   recording::CommandComparison commands;
