@@ -12,6 +12,9 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_localization_render SOURCES test_localization_render.cpp
     LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 600)
 endif()
+# The heading against a taught omni view from shared features' azimuths (projected features).
+visnav_qtest(test_omni_heading SOURCES test_omni_heading.cpp synthetic_places.h
+  LIBS visnav::navigation LABELS navigation TIMEOUT 60)
 # The lowest layer of a taught edge: the taught course by odometry, in another odometry frame.
 visnav_qtest(test_taught_course SOURCES test_taught_course.cpp LIBS visnav::navigation visnav::sim
   LABELS navigation TIMEOUT 30)

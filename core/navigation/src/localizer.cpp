@@ -53,6 +53,19 @@ std::vector<Activation> Localizer::compare(const vision::FeatureSet& current,
   return out;
 }
 
+std::optional<double> Localizer::headingTo(const vision::FeatureSet& current,
+                                           std::int64_t node) const {
+  const auto it = placeOf_.find(node);
+  if (!settings_.omni || settings_.camera != store::CameraKind::Omni || it == placeOf_.end())
+    return std::nullopt;
+  for (const auto& v : places_[it->second].views) {
+    if (v.camera != store::CameraKind::Omni || v.features.kind != current.kind) continue;
+    if (const auto h = omniHeading(current, v.features, *settings_.omni, settings_.heading))
+      return h->delta;
+  }
+  return std::nullopt;
+}
+
 std::vector<Activation> Localizer::exhaustive(const vision::FeatureSet& current) const {
   std::vector<std::int64_t> nodes;
   nodes.reserve(places_.size());
@@ -119,6 +132,7 @@ LocalizationStatus Localizer::localize(const vision::FeatureSet& current) {
   if (node) {
     s.state = LocalizationState::AtNode;
     s.node = *node;
+    s.headingToNode = headingTo(current, *node);
     lastNode_ = *node;
     weakSteps_ = 0;
   } else if (lastNode_) {

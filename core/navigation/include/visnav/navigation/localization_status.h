@@ -29,6 +29,9 @@ struct LocalizationStatus {
   double similarity = 0.0;             ///< of the best candidate
   std::vector<Activation> candidates;  ///< every compared node, most similar first
   int currentFeatures = 0;
+  /// AtNode, when the localizer knows the omni camera: the robot's heading relative to the
+  /// node's taught omni view (rad, + left; omni_heading.h), nullopt when too few matches agree.
+  std::optional<double> headingToNode;
   double elapsedMs = 0.0;      ///< time of this localization step
   std::uint64_t sequence = 0;  ///< counts localization steps
 

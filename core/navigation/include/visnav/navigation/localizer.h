@@ -14,7 +14,9 @@
 #include <optional>
 #include <vector>
 
+#include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/navigation/localization_status.h"
+#include "visnav/navigation/omni_heading.h"
 #include "visnav/navigation/place.h"
 #include "visnav/navigation/place_index.h"
 #include "visnav/navigation/recognition_rule.h"
@@ -42,6 +44,10 @@ struct LocalizerSettings {
   /// LOST after this many steps in a row whose best candidate stays below `lostBelow`.
   int lostAfter = 5;
   double lostBelow = 0.03;
+  /// The omni camera of the views: when set, a step at a node also measures the robot's heading
+  /// relative to the node's taught omni view (LocalizationStatus::headingToNode, omni_heading.h).
+  std::optional<geometry::ParabolicOmniModel> omni;
+  OmniHeadingSettings heading;
 };
 
 class Localizer {
@@ -74,6 +80,7 @@ class Localizer {
  private:
   std::vector<Activation> compare(const vision::FeatureSet& current,
                                   const std::vector<std::int64_t>& nodes) const;
+  std::optional<double> headingTo(const vision::FeatureSet& current, std::int64_t node) const;
 
   TopologicalGraph graph_;
   std::vector<Place> places_;
