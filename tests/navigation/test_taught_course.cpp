@@ -3,12 +3,15 @@
 // heading, from a session whose odometry frame differs from the teach session's. Control:
 // without taught poses it is plain constant velocity and keeps its heading. The edges of one run
 // share a course frame (course_frame.h): an edge ended short of its node does not shift the next
-// (control: a frame per edge does), and homing's arrival places the frame again.
+// (control: a frame per edge does), and homing's arrival places the frame again. A standoff ends
+// the course short with Done; a frame oriented by the start heading keeps the route (control:
+// one placed as if the robot stood on the taught pose); the zone around a node gates layers.
 #include <QtTest>
 #include <cmath>
 
 #include "visnav/geometry/planar_transform.h"
 #include "visnav/navigation/course_frame.h"
+#include "visnav/navigation/node_zone_gate.h"
 #include "visnav/navigation/taught_course.h"
 #include "visnav/sim/diff_drive.h"
 
@@ -139,6 +142,88 @@ class TestTaughtCourse : public QObject {
     stale->place(kA, {0.4, 0.0, 0.0});
     navigation::TaughtCourse bcStale(kB, kC, {}, stale);
     QVERIFY(geometry::distance(drive(bcStale, atB).pose, kC) > 0.3);
+  }
+
+  void aStandoffEndsTheCourseShortWithDone() {
+    // Into a docking node: the course ends 1 m before B along B's heading and reports Done there
+    // (the final docking starts from it).
+    navigation::TaughtCourseSettings s;
+    s.standoff = 1.0;
+    s.doneAtEnd = true;
+    navigation::TaughtCourse ab(kA, kB, s);
+    geometry::RobotPose pose{0.1, 0.0, 0.05};
+    navigation::BehaviourOutput out;
+    int steps = 0;
+    for (; steps < 600; ++steps) {
+      navigation::BehaviourInput in;
+      in.time = 0.1 * steps;
+      in.odometry = pose;
+      out = ab.step(in);
+      if (out.progress != navigation::BehaviourProgress::Running) break;
+      pose = sim::DiffDriveModel::integrate(pose, out.twist, 0.1);
+    }
+    qInfo("ends at (%.3f, %.3f, %.1f deg) after %d steps: %s", pose.x, pose.z,
+          pose.theta * 180 / M_PI, steps, out.reason.c_str());
+    QVERIFY(out.progress == navigation::BehaviourProgress::Done);
+    // 1 m before B: 2 m along the start's heading (the frame places A on the start pose).
+    const auto before = geometry::composePose({0.1, 0.0, 0.05}, {0.0, 2.0, 0.0});
+    QVERIFY(geometry::distance(pose, before) < 0.11);
+    QVERIFY(std::abs(geometry::wrapAngle(pose.theta - 0.05)) < 0.06);
+    QVERIFY(out.twist.v == 0.0 && out.twist.omega == 0.0);
+    // Control: without the standoff it drives on to B and, without doneAtEnd, only waits.
+    navigation::TaughtCourse plain(kA, kB);
+    const auto r = drive(plain, {0.1, 0.0, 0.05});
+    QVERIFY(geometry::distance(r.pose, geometry::composePose({0.1, 0.0, 0.05}, kB)) < 0.11);
+    QVERIFY2(r.reason.find("waiting for the view") != std::string::npos, r.reason.c_str());
+  }
+
+  void aFrameOrientedByTheStartHeadingKeepsTheNextEdge() {
+    // The robot starts at A turned 12 deg right of A's taught heading (the seeded starts are
+    // up to 15 deg off). Oriented by that heading (what localization measures in the omni view,
+    // omni_heading.h), the course A -> B -> C ends at C; the frame placed as if the robot stood
+    // on A's taught pose (control) turns the whole route by 12 deg.
+    const double off = -12.0 * M_PI / 180.0;
+    const geometry::RobotPose start{0.0, 0.0, off};  // this session's odometry = the truth here
+    auto end = [&](bool oriented) {
+      auto frame = std::make_shared<navigation::CourseFrame>();
+      if (oriented) frame->place({kA.x, kA.z, kA.theta + off}, start);
+      navigation::TaughtCourse ab(kA, kB, {}, frame);
+      const auto r = drive(ab, start);
+      navigation::TaughtCourse bc(kB, kC, {}, frame);
+      return drive(bc, r.pose).pose;
+    };
+    const auto oriented = end(true), assumed = end(false);
+    qInfo("C reached %.3f m off oriented, %.3f m off assumed", geometry::distance(oriented, kC),
+          geometry::distance(assumed, kC));
+    QVERIFY(geometry::distance(oriented, kC) < 0.12);
+    QVERIFY(std::abs(geometry::wrapAngle(oriented.theta - kC.theta)) < 0.06);
+    QVERIFY(geometry::distance(assumed, kC) > 0.6);
+  }
+
+  void theNodeZoneGatesALayer() {
+    // Around B (taught 3 m ahead of A), 1 m: homing acts only inside, centering only outside,
+    // a turn begun goes on inside; before the frame is placed both act.
+    auto frame = std::make_shared<navigation::CourseFrame>();
+    auto layer = std::make_shared<ArrivesAtOnce>();
+    bool busy = false;
+    navigation::NodeZoneGate homing(layer, frame, kB, 1.0, navigation::NodeZone::ActiveInside);
+    navigation::NodeZoneGate centering(layer, frame, kB, 1.0, navigation::NodeZone::PassiveInside,
+                                       [&] { return busy; });
+    auto at = [](double z) {
+      navigation::BehaviourInput in;
+      in.odometry = {0.0, z, 0.0};
+      return in;
+    };
+    QVERIFY(homing.step(at(0.0)).active && centering.step(at(0.0)).active);  // no frame yet
+    frame->place(kA, {0.0, 0.0, 0.0});
+    QVERIFY(!homing.step(at(1.5)).active);  // 1.5 m from B
+    QVERIFY(centering.step(at(1.5)).active);
+    QVERIFY(homing.step(at(2.2)).active);  // 0.8 m from B
+    const auto passive = centering.step(at(2.2));
+    QVERIFY(!passive.active);
+    QVERIFY2(passive.reason.find("within 1.0 m") != std::string::npos, passive.reason.c_str());
+    busy = true;  // e.g. a turn-around already turning
+    QVERIFY(centering.step(at(2.2)).active);
   }
 };
 

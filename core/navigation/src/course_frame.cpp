@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "visnav/geometry/planar_transform.h"
+#include "visnav/navigation/door_passing.h"
 
 namespace visnav::navigation {
 
@@ -31,6 +32,35 @@ BehaviourOutput PlaceFrameOnArrival::step(const BehaviourInput& input) {
 }
 
 void PlaceFrameOnArrival::reset() {
+  inner_->reset();
+  placedHere_ = false;
+}
+
+PlaceFrameThroughDoor::PlaceFrameThroughDoor(std::shared_ptr<DoorPassing> inner,
+                                             std::shared_ptr<CourseFrame> frame,
+                                             geometry::RobotPose taughtDoor)
+    : inner_(std::move(inner)), frame_(std::move(frame)), door_(taughtDoor) {}
+
+std::string PlaceFrameThroughDoor::name() const {
+  return inner_->name();
+}
+
+BehaviourOutput PlaceFrameThroughDoor::step(const BehaviourInput& input) {
+  auto out = inner_->step(input);
+  if (out.progress != BehaviourProgress::Done || placedHere_) return out;
+  placedHere_ = true;
+  const auto seen = inner_->door();
+  if (!seen) return out;
+  // The door's centre is measured; its normal only as well as the line of sight it was passed
+  // along. So the door node's taught position moves to the centre, and the frame keeps its
+  // rotation (oriented at the start by omni_heading.h), unless it has none yet.
+  geometry::RobotPose now = *seen;
+  if (frame_->placed()) now.theta = frame_->toSession(door_).theta;
+  frame_->place(door_, now);
+  return out;
+}
+
+void PlaceFrameThroughDoor::reset() {
   inner_->reset();
   placedHere_ = false;
 }

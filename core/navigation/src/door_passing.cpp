@@ -140,15 +140,26 @@ struct DoorPassing::Impl {
   }
 
   /// Expected azimuth of the door now (robot frame), from the settings and the odometry.
+  /// The expected door centre in the odometry frame: given (the course frame), or from the
+  /// bearing and distance at the start; nullopt when only a bearing (or nothing) is known.
+  std::optional<Eigen::Vector2d> expectedDoor() const {
+    if (settings.expectedDoorAt)
+      return Eigen::Vector2d(settings.expectedDoorAt->x, settings.expectedDoorAt->z);
+    if (!settings.expectedBearing || !settings.expectedDistance) return std::nullopt;
+    return Eigen::Vector2d(startPose.x, startPose.z) +
+           *settings.expectedDistance *
+               door::forwardOf(startPose.theta + *settings.expectedBearing);
+  }
+
   std::optional<double> expectedAzimuth(const RobotPose& r) const {
+    if (const auto p = expectedDoor()) return door::azimuthOf(*p, r);
     if (!settings.expectedBearing) return std::nullopt;
-    const double phi = startPose.theta + *settings.expectedBearing;
-    if (settings.expectedDistance) {
-      const Eigen::Vector2d p = Eigen::Vector2d(startPose.x, startPose.z) +
-                                *settings.expectedDistance * door::forwardOf(phi);
-      return door::azimuthOf(p, r);
-    }
-    return wrapAngle(phi - r.theta);
+    return wrapAngle(startPose.theta + *settings.expectedBearing - r.theta);
+  }
+
+  std::optional<double> expectedRange(const RobotPose& r) const {
+    if (const auto p = expectedDoor()) return (*p - Eigen::Vector2d(r.x, r.z)).norm();
+    return std::nullopt;
   }
 
   /// The detection belonging to the door passed: near the tracked door's predicted posts, or
@@ -231,9 +242,11 @@ struct DoorPassing::Impl {
 
   /// With the door's expected place known (the taught poses), the case is decided at the start.
   void decideCaseFromExpectation() {
-    if (settings.expectedBearing && settings.expectedDistance)
+    if (const auto p = expectedDoor())
       doorAtSide =
-          std::abs(*settings.expectedDistance * std::sin(*settings.expectedBearing)) > kSideOffset;
+          std::abs(
+              (*p - Eigen::Vector2d(startPose.x, startPose.z)).dot(door::leftOf(startPose.theta))) >
+          kSideOffset;
   }
 
   BehaviourOutput step(const BehaviourInput& in);
@@ -339,6 +352,7 @@ BehaviourOutput DoorPassing::Impl::step(const BehaviourInput& in) {
   o.active = true;
   o.twist = tw;
   o.reason = why;
+  o.holdsEdge = phase >= DoorPassingPhase::Approach && phase <= DoorPassingPhase::Pass;
   return o;
 }
 
@@ -351,8 +365,8 @@ geometry::Twist2D DoorPassing::Impl::control(const BehaviourInput& in, std::stri
   if (!t) {  // Search
     phase = DoorPassingPhase::Search;
     const auto expected = expectedAzimuth(r);
-    if (expected && std::abs(*expected) < kSideBearing &&
-        (!s.expectedDistance || *s.expectedDistance < 2.0)) {
+    const auto range = expectedRange(startPose);  // where it started: too close to see it?
+    if (expected && std::abs(*expected) < kSideBearing && (!range || *range < 2.0)) {
       // Expected ahead but not seen: too close for the lintel to be in view; back off.
       if (backedOff < kMaxBackOff) {
         why = "door expected ahead, not seen: backing off to bring the lintel into view";
@@ -492,6 +506,13 @@ void DoorPassing::reset() {
 
 DoorPassingPhase DoorPassing::phase() const {
   return impl_->phase;
+}
+
+std::optional<geometry::RobotPose> DoorPassing::door() const {
+  const auto t = impl_->tracked();
+  if (!t) return std::nullopt;
+  return geometry::RobotPose{t->centre.x(), t->centre.y(),
+                             std::atan2(t->normal.x(), t->normal.y())};
 }
 
 const std::string& DoorPassing::lastReason() const {

@@ -35,11 +35,10 @@ BehaviourOutput TaughtCourse::step(const BehaviourInput& in) {
     o.reason = "straight on";
     return o;
   }
-  if (!goal_) {
-    if (!frame_->placed()) frame_->place(*start_, in.odometry);
-    goal_ = frame_->toSession(*target_);
-  }
-  const auto g = geometry::relativePose(in.odometry, *goal_);  // the goal seen from the robot
+  // The target through the frame every step: the frame may be turned or moved meanwhile.
+  if (!frame_->placed()) frame_->place(*start_, in.odometry);
+  const auto goal = frame_->toSession(geometry::composePose(*target_, {0.0, -s_.standoff, 0.0}));
+  const auto g = geometry::relativePose(in.odometry, goal);  // the goal seen from the robot
   const double distance = std::hypot(g.x, g.z);
   const auto turn = [&](double error) {
     return std::clamp(s_.headingGain * error, -s_.turnRate, s_.turnRate);
@@ -58,6 +57,15 @@ BehaviourOutput TaughtCourse::step(const BehaviourInput& in) {
   if (std::abs(g.theta) > s_.headingTolerance) {
     o.twist = {0.0, turn(g.theta)};
     o.reason = "turning to the taught heading, " + degrees(g.theta) + " to go";
+    return o;
+  }
+  if (s_.doneAtEnd) {
+    o.twist = {};
+    o.progress = BehaviourProgress::Done;
+    o.reason = s_.standoff > 0.0
+                   ? "at the end of the taught course, " + std::to_string(int(s_.standoff * 100)) +
+                         " cm before the node"
+                   : "at the end of the taught course";
     return o;
   }
   o.reason = "at the end of the taught course: waiting for the view";

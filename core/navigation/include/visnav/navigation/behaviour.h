@@ -56,6 +56,10 @@ struct BehaviourOutput {
   std::optional<GazeRates> gaze;  ///< pan-tilt command, when the layer drives the gaze
   std::string reason;             ///< why it acts or why not ("pillar ahead-left, ttc 2.1 s")
   BehaviourProgress progress = BehaviourProgress::Running;
+  /// The layer is inside a manoeuvre that ends its edge itself (door passing between the door
+  /// found and the robot through it): the mission ends the edge on this layer's Done, not when
+  /// localization recognises the target node half-way through the doorway.
+  bool holdsEdge = false;
 };
 
 class Behaviour {

@@ -4,8 +4,9 @@
 // taught pose placed through it, so an edge that ended short of its node (localization ended it
 // early, or homing was not engaged) does not shift the next edge: the next course still ends at
 // its taught target. It is placed at the first taught edge's start, and placed again where homing
-// arrives at a node, which removes the odometry drift gathered so far. The taught poses are only
-// relative geometry: two sessions' odometry frames need not agree.
+// arrives at a node or door passing goes through a door node's doorway, which removes the error
+// of the first placement (the robot's start offset) and the odometry drift gathered so far. The
+// taught poses are only relative geometry: two sessions' odometry frames need not agree.
 
 #include <memory>
 #include <optional>
@@ -42,6 +43,27 @@ class PlaceFrameOnArrival final : public Behaviour {
   std::shared_ptr<Behaviour> inner_;
   std::shared_ptr<CourseFrame> frame_;
   geometry::RobotPose node_;
+  bool placedHere_ = false;
+};
+
+class DoorPassing;
+
+/// Wraps door passing on an edge to a door node: when it first reports Done, the door node's
+/// taught position is placed on the door centre door passing measured (door_passing.h door()),
+/// the frame's rotation kept (a door seen ahead gives its normal only as well as the line of
+/// sight). A door node is taught in its doorway, centred (docs/missions.md "The course frame").
+class PlaceFrameThroughDoor final : public Behaviour {
+ public:
+  PlaceFrameThroughDoor(std::shared_ptr<DoorPassing> inner, std::shared_ptr<CourseFrame> frame,
+                        geometry::RobotPose taughtDoor);
+  std::string name() const override;
+  BehaviourOutput step(const BehaviourInput& input) override;
+  void reset() override;
+
+ private:
+  std::shared_ptr<DoorPassing> inner_;
+  std::shared_ptr<CourseFrame> frame_;
+  geometry::RobotPose door_;
   bool placedHere_ = false;
 };
 

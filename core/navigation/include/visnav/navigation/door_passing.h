@@ -15,6 +15,7 @@
 #include <string>
 
 #include "visnav/geometry/camera_intrinsics.h"
+#include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/behaviour.h"
 
 namespace visnav::navigation {
@@ -26,6 +27,10 @@ struct DoorPassingSettings {
   std::optional<double> expectedBearing;
   /// Distance to the door (m) expected at the start, when known (same source).
   std::optional<double> expectedDistance;
+  /// The door centre in this session's odometry (x, z; theta unused) when known, e.g. the door
+  /// node's taught pose through the mission's course frame; preferred over the two above, which
+  /// assume the robot starts on the start node's taught pose.
+  std::optional<geometry::RobotPose> expectedDoorAt;
   double failAfter = 60.0;      ///< s of clock time without passing -> Failed
   double passedDistance = 0.6;  ///< m beyond the door plane -> Done
   double speed = 0.25;          ///< m/s, forward speed while approaching and passing
@@ -70,6 +75,10 @@ class DoorPassing final : public Behaviour {
   void reset() override;
 
   DoorPassingPhase phase() const;
+  /// The door tracked, in the odometry frame: its centre on the floor (x, z) and the heading of
+  /// its normal through it (theta); nullopt while no door is tracked. Seen ahead, the normal is
+  /// the line of sight the robot passes along, not the door plane's (door_frame_geometry.h).
+  std::optional<geometry::RobotPose> door() const;
   /// The reason of the last step (also in its output).
   const std::string& lastReason() const;
 

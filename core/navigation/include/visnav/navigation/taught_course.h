@@ -1,11 +1,12 @@
 #pragma once
 // The lowest layer of a taught edge: straight on at a set speed along the course the operator
-// drove, by odometry alone. At its first step it places the edge's target's taught pose in this
+// drove, by odometry alone. Each step it places the edge's target's taught pose in this
 // session's odometry through the mission's course frame (course_frame.h; a frame not yet placed
-// is placed with the robot at the start node's taught pose), steers there, then turns to the
+// is placed with the robot at the start node's taught pose; a frame turned or moved meanwhile
+// moves the target with it), steers there, then turns to the
 // target's taught heading and holds still, waiting for the layers above (homing on the target's
-// view) or for localization to end the edge. Without taught poses it is plain constant velocity
-// (sec. 3.1).
+// view) or for localization to end the edge; with a standoff it ends that far short of the
+// target and reports Done there. Without taught poses it is plain constant velocity (sec. 3.1).
 
 #include <memory>
 #include <optional>
@@ -23,6 +24,12 @@ struct TaughtCourseSettings {
   double turnInPlace = 0.5;        ///< rad of bearing error above which it turns on the spot
   double arriveDistance = 0.1;     ///< m from the target position: turn to its heading
   double headingTolerance = 0.05;  ///< rad: at the target heading
+  /// m before the target along its taught heading where the course ends (a docking node: the
+  /// final docking starts from there, inside its basin); 0 = at the target.
+  double standoff = 0.0;
+  /// At the end of the course (position and heading) report Done, ending the edge by odometry
+  /// (with a standoff: the final homing takes over; nothing else would end the edge there).
+  bool doneAtEnd = false;
 };
 
 class TaughtCourse final : public Behaviour {
@@ -33,13 +40,11 @@ class TaughtCourse final : public Behaviour {
                TaughtCourseSettings settings = {}, std::shared_ptr<CourseFrame> frame = nullptr);
   std::string name() const override { return "constant velocity"; }
   BehaviourOutput step(const BehaviourInput& input) override;
-  void reset() override { goal_.reset(); }
 
  private:
   std::optional<geometry::RobotPose> start_, target_;
   TaughtCourseSettings s_;
   std::shared_ptr<CourseFrame> frame_;
-  std::optional<geometry::RobotPose> goal_;  ///< the target in this session's odometry frame
 };
 
 }  // namespace visnav::navigation
