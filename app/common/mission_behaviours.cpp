@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "visnav/navigation/docking_behaviour.h"
 #include "visnav/navigation/door_passing.h"
 #include "visnav/navigation/homing_layer.h"
+#include "visnav/navigation/node_zone_gate.h"
 #include "visnav/navigation/obstacle_avoidance.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/navigation/taught_course.h"
@@ -142,6 +144,26 @@ std::shared_ptr<navigation::Behaviour> homingLayer(const MissionBehaviourContext
       ls);
 }
 
+/// A leg's layer gated by the zone around its target node (node_zone_gate.h): homing acts only
+/// in the zone where localization may end the leg; centering and turn-around yield in a wider
+/// one, where the taught course brings the robot onto the node. The final homing is not gated.
+std::shared_ptr<navigation::Behaviour> nearNode(const MissionBehaviourContext& c,
+                                                const TaughtViews& views,
+                                                const mission::BehaviourRequest& r,
+                                                std::shared_ptr<navigation::Behaviour> layer,
+                                                navigation::NodeZone mode,
+                                                std::function<bool()> busy = {}) {
+  const auto leg = taughtLeg(views, r);
+  const auto node = views.poses.find(r.target.id);
+  if (!layer || !leg || !r.course || node == views.poses.end()) return layer;
+  const double share = c.nodeZoneShare * leg->length();
+  const double radius = mode == navigation::NodeZone::ActiveInside
+                            ? std::max(c.homingZoneMetres, share)
+                            : std::max(c.yieldZoneMetres, share);
+  return std::make_shared<navigation::NodeZoneGate>(
+      std::move(layer), r.course, taughtPose(node->second), radius, mode, std::move(busy));
+}
+
 }  // namespace
 
 MissionBehaviourContext missionBehaviourContext(const std::filesystem::path& world,
@@ -175,21 +197,32 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
     };
     // The route planner's and the teach mode's name of the same layer (layer_stacks.h).
     for (const char* name : {"corridor_following", "corridor_centering"})
-      add(name, [c](const mission::BehaviourRequest&) {
-        return std::make_shared<navigation::CorridorCentering>(c->reactive.corridorCentering);
+      add(name, [c, views](const mission::BehaviourRequest& r) {
+        return nearNode(
+            *c, *views, r,
+            std::make_shared<navigation::CorridorCentering>(c->reactive.corridorCentering),
+            navigation::NodeZone::PassiveInside);
       });
     // Constant velocity along the taught edge: towards the target node's taught pose relative
     // to the start node's, then its taught heading (taught_course.h).
     add("constant_velocity", [c, views](const mission::BehaviourRequest& r) {
       navigation::TaughtCourseSettings ts;
       ts.speed = c->reactive.corridorCentering.speed;
+      // Into a docking node the course ends short, where the final docking starts.
+      if (dockingReference(*c, *views, r.target.id)) {
+        ts.standoff = c->dockingStandoff;
+        ts.doneAtEnd = true;
+      }
       if (const auto leg = taughtLeg(*views, r))
         return std::make_shared<navigation::TaughtCourse>(leg->from, leg->to, ts, r.course);
       return std::make_shared<navigation::TaughtCourse>(std::nullopt, std::nullopt, ts);
     });
-    add("turn_around", [c](const mission::BehaviourRequest& r) {
-      return std::make_shared<navigation::TurnAround>(c->reactive.turnAround, r.memory);
-    });
+    add("turn_around",
+        [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
+          auto turn = std::make_shared<navigation::TurnAround>(c->reactive.turnAround, r.memory);
+          return nearNode(*c, *views, r, turn, navigation::NodeZone::PassiveInside,
+                          [turn] { return turn->turning(); });
+        });
     add("obstacle_avoidance", [c](const mission::BehaviourRequest& r) {
       auto s = c->reactive.obstacleAvoidance;
       // sec. 4.5: towards a door "the door posts represent no obstacles"; that avoidance looks
@@ -209,7 +242,17 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
             ds.expectedBearing = geometry::wrapAngle(std::atan2(dx, dz) - leg->from.theta);
             ds.expectedDistance = leg->length();
           }
-          return std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
+          // With the mission's course frame placed, the door node's taught pose through it.
+          const auto door = views->poses.find(r.target.id);
+          if (r.course && r.course->placed() && r.target.type == store::NodeType::Door &&
+              door != views->poses.end())
+            ds.expectedDoorAt = r.course->toSession(taughtPose(door->second));
+          auto passing = std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
+          // Through a door node's doorway, the door places the mission's course frame.
+          if (!r.course || r.target.type != store::NodeType::Door || door == views->poses.end())
+            return passing;
+          return std::make_shared<navigation::PlaceFrameThroughDoor>(std::move(passing), r.course,
+                                                                     taughtPose(door->second));
         });
     // Homing arriving at a node places the mission's course frame there (course_frame.h).
     add("homing",
@@ -217,6 +260,9 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           auto homing = homingLayer(*c, *views, r);
           const auto pose = views->poses.find(r.target.id);
           if (!homing || !r.course || pose == views->poses.end()) return homing;
+          // On a leg (engaging on the view, not always active), only near its node.
+          if (c->engageMatches > 0)
+            homing = nearNode(*c, *views, r, std::move(homing), navigation::NodeZone::ActiveInside);
           return std::make_shared<navigation::PlaceFrameOnArrival>(std::move(homing), r.course,
                                                                    taughtPose(pose->second));
         });

@@ -47,6 +47,13 @@ struct MissionBehaviourContext {
   /// Matched features of the target's view at which homing takes over on a leg (not the final
   /// homing).
   int engageMatches = 15;
+  /// m before a node that sees the docking template where the taught course into it ends and
+  /// the final docking starts (the docking controller's basin: bench docking_final).
+  double dockingStandoff = 1.0;
+  /// The zones around a leg's target node (node_zone_gate.h), max(metres, nodeZoneShare x the
+  /// leg's taught length): homing acts only inside homingZone (MissionSettings::arriveNear*, where
+  /// localization may end the leg); corridor centering and turn-around yield inside yieldZone.
+  double homingZoneMetres = 0.5, yieldZoneMetres = 1.0, nodeZoneShare = 0.15;
   /// ... and the share of the view's features that must be matched (HomingLayerSettings). Measured
   /// on the demo's corridor leg (seed 1): 2-4 % of the 857 features of "corridor z 9" match from
   /// 7-5 m, 14 % from 2 m; homing that took over at 2 % drove the robot backwards.

@@ -14,8 +14,10 @@
 #include <random>
 #include <sstream>
 
+#include "app_paths.h"
 #include "behaviour_task.h"
 #include "mission_behaviours.h"
+#include "mission_host.h"
 #include "mission_task.h"
 #include "perception_task.h"
 #include "visnav/engine/drive_script.h"
@@ -23,6 +25,7 @@
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/place_loader.h"
 #include "visnav/sim/simulator_oracle.h"
+#include "visnav/sim/world_loader.h"
 #include "visnav/store/map_repository.h"
 
 namespace visnav::app {
@@ -378,8 +381,9 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   so.engine.stopAfter = hardware::fromSeconds(o.missionTimeLimit + 200.0);
   auto s = openSimSession(so);
   auto& eng = *s.engine;
-  auto localization = std::make_shared<LocalizationTask>(
-      navigation::Localizer(navigation::TopologicalGraph(graph), std::move(places.places)));
+  auto localization = std::make_shared<LocalizationTask>(missionLocalizer(
+      graph, std::move(places.places),
+      sim::loadWorld(o.session.world.empty() ? defaultWorldFile() : o.session.world).robot.omni));
   // Localization (omni features, on its own thread) at 2 Hz (NavigationSchedule), and only once
   // the mission is launched: during the scripted approach nobody needs it.
   auto launched = std::make_shared<std::atomic<bool>>(false);

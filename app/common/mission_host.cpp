@@ -30,6 +30,19 @@ void MissionHost::setRegistrationSource(RegistrationSource source) {
   source_ = std::move(source);
 }
 
+void MissionHost::setOmniCamera(std::optional<geometry::ParabolicOmniModel> omni) {
+  std::lock_guard lock(mutex_);
+  omni_ = omni;
+}
+
+navigation::Localizer missionLocalizer(const store::MapGraph& map,
+                                       std::vector<navigation::Place> places,
+                                       std::optional<geometry::ParabolicOmniModel> omni) {
+  navigation::LocalizerSettings s;
+  s.omni = omni;
+  return navigation::Localizer(navigation::TopologicalGraph(map), std::move(places), s);
+}
+
 std::function<void(mission::RegistryBehaviourFactory&)> MissionHost::registrationFor(
     const std::filesystem::path& database, std::int64_t mapId) const {
   RegistrationSource source;
@@ -44,8 +57,13 @@ void MissionHost::install(MissionSetup setup) {
   auto in = std::make_shared<Installed>();
   const auto mapId = setup.map.map.id;
   if (!setup.places.empty()) {
+    std::optional<geometry::ParabolicOmniModel> omni = setup.omni;
+    if (!omni) {
+      std::lock_guard lock(mutex_);
+      omni = omni_;
+    }
     in->localization = std::make_shared<LocalizationTask>(
-        navigation::Localizer(navigation::TopologicalGraph(setup.map), std::move(setup.places)));
+        missionLocalizer(setup.map, std::move(setup.places), omni));
     in->localization->setLockStep(engine_.clock().isSimulated());
   }
   in->behaviour = std::make_shared<BehaviourTask>(

@@ -16,7 +16,9 @@
 #include <mutex>
 
 #include "mission_task.h"
+#include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/mission/registry_behaviour_factory.h"
+#include "visnav/navigation/localizer.h"
 #include "visnav/navigation/place.h"
 
 namespace visnav::app {
@@ -27,6 +29,9 @@ struct MissionSetup {
   /// "localization" product).
   std::vector<navigation::Place> places;
   std::shared_ptr<mission::EdgeBehaviourFactory> factory;
+  /// The omni camera: localization then measures the heading at a recognised node, which
+  /// orients the mission's course frame at the start (omni_heading.h). Nullopt: the host's.
+  std::optional<geometry::ParabolicOmniModel> omni;
   std::filesystem::path database;  ///< runs are stored here; empty = not stored
   mission::MissionSettings settings;
 };
@@ -37,6 +42,12 @@ struct MissionSetup {
 MissionSetup missionSetupFor(
     const std::filesystem::path& database, std::int64_t mapId,
     const std::function<void(mission::RegistryBehaviourFactory&)>& registration);
+
+/// Localization for a mission on `map`: measures the heading at a recognised node when `omni`
+/// is known (LocalizerSettings::omni).
+navigation::Localizer missionLocalizer(const store::MapGraph& map,
+                                       std::vector<navigation::Place> places,
+                                       std::optional<geometry::ParabolicOmniModel> omni);
 
 /// Where a long-running session gets the behaviour registration for a map (the GUI:
 /// missionBehaviours on its world, mission_behaviours.h).
@@ -50,6 +61,8 @@ class MissionHost {
 
   /// Set before the first install (any thread). Empty = no behaviours (every edge fails).
   void setRegistrationSource(RegistrationSource source);
+  /// The omni camera of the session, for setups that do not name one (any thread).
+  void setOmniCamera(std::optional<geometry::ParabolicOmniModel> omni);
   /// The registration for a map from the source (empty without one). Throws what it throws.
   std::function<void(mission::RegistryBehaviourFactory&)> registrationFor(
       const std::filesystem::path& database, std::int64_t mapId) const;
@@ -72,6 +85,7 @@ class MissionHost {
   engine::Engine& engine_;
   mutable std::mutex mutex_;
   RegistrationSource source_;
+  std::optional<geometry::ParabolicOmniModel> omni_;
   std::shared_ptr<Installed> installed_, retiring_;
 };
 

@@ -3,6 +3,9 @@
 # AwaitingOperator, failure policies), and stored runs (rows in the database). No rendering.
 visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp mission_doubles.h
   LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
+# The course frame of the registry factory: oriented at the start, turned by headings measured.
+visnav_qtest(test_registry_course_frame SOURCES test_registry_course_frame.cpp mission_doubles.h
+  LIBS visnav::mission LABELS mission TIMEOUT 30)
 # Fault handling of the executor: safe stop -> paused until cleared and confirmed, odometry
 # jump / stale -> stop and relocalize, faults reported from outside (scripted inputs).
 visnav_qtest(test_mission_faults SOURCES test_mission_faults.cpp mission_doubles.h

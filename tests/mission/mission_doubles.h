@@ -2,6 +2,7 @@
 // Test-only stand-ins for the real behaviours (homing, door passing, ...): a layer whose output
 // the test scripts, and a factory that builds one such layer per edge and counts its calls.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,7 +14,8 @@
 
 namespace visnav::mission::testing {
 
-/// Claims the motors with a forward twist and reports whatever progress the test sets.
+/// Claims the motors with a forward twist (or the one the test sets) and reports whatever progress
+/// the test sets.
 class ScriptedBehaviour : public navigation::Behaviour {
  public:
   explicit ScriptedBehaviour(std::string name) : name_(std::move(name)) {}
@@ -22,13 +24,16 @@ class ScriptedBehaviour : public navigation::Behaviour {
     ++steps;
     navigation::BehaviourOutput o;
     o.active = true;
-    o.twist = {0.3, 0.0};
+    o.twist = twist;
     o.progress = progress;
     o.reason = reason;
+    o.holdsEdge = holdsEdge;
     return o;
   }
   void reset() override { ++resets; }
   navigation::BehaviourProgress progress = navigation::BehaviourProgress::Running;
+  bool holdsEdge = false;  ///< inside a manoeuvre that ends the edge itself (door passing)
+  geometry::Twist2D twist{0.3, 0.0};
   std::string reason = "scripted";
   int steps = 0, resets = 0;
 
@@ -54,7 +59,19 @@ class ScriptedFactory : public EdgeBehaviourFactory {
                 std::vector<std::shared_ptr<navigation::Behaviour>>{last}),
             {}};
   }
+  void localizedAt(std::int64_t node, const geometry::RobotPose&,
+                   std::optional<double> heading) override {
+    localized.push_back({node, heading});
+  }
+  std::optional<geometry::RobotPose> nodeSeenFrom(
+      std::int64_t node, const geometry::RobotPose& odometry) const override {
+    return seenFrom ? seenFrom(node, odometry) : std::nullopt;
+  }
+  /// What nodeSeenFrom answers (unset: nothing, the executor's own gate).
+  std::function<std::optional<geometry::RobotPose>(std::int64_t, const geometry::RobotPose&)>
+      seenFrom;
   std::map<std::int64_t, int> edgeCalls;
+  std::vector<std::pair<std::int64_t, std::optional<double>>> localized;
   std::map<std::int64_t, bool> missing;
   int homingCalls = 0;
   bool noHoming = false;

@@ -60,7 +60,7 @@ struct Rig {
         odom.x += (std::fmod(time, 2 * sway) < sway ? 0.3 : -0.3) * dt;
         odom.z += 0.05 * dt;
       } else {
-        odom.z += 0.3 * dt;
+        odom.z += decision.output.twist.v * dt;
       }
     }
     return cmd;
@@ -240,6 +240,91 @@ class TestMissionExecutor : public QObject {
     QCOMPARE(r.ex.status().leg, 1);
     QVERIFY2(std::hypot(r.odom.x, r.odom.z) >= 1.2 && std::hypot(r.odom.x, r.odom.z) < 1.3,
              qPrintable(QString::number(std::hypot(r.odom.x, r.odom.z))));
+  }
+
+  void aLayerHoldingTheEdgeEndsItItself() {
+    // Door passing inside the doorway holds its edge: localization recognising the door node
+    // there does not end the edge half-way through; the layer's Done does.
+    Rig r(lineMap(3));
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.step();
+    r.step();
+    r.factory->last->holdsEdge = true;
+    r.at(LocalizationState::AtNode, 2);
+    for (int i = 0; i < 80; ++i) r.step();  // 2.4 m: far past the 1.2 m gate
+    QCOMPARE(r.ex.status().leg, 0);
+    r.progress(BehaviourProgress::Done);
+    r.step();
+    r.step();
+    QCOMPARE(r.ex.status().leg, 1);
+    QVERIFY(r.logged("done (edge 11: scripted)"));
+    // Negative control: the same recognition without the hold ends the edge at the gate.
+    Rig n(lineMap(3));
+    n.ex.launch({3});
+    n.at(LocalizationState::AtNode, 1);
+    n.step();
+    n.step();
+    n.at(LocalizationState::AtNode, 2);
+    for (int i = 0; i < 80 && n.ex.status().leg == 0; ++i) n.step();
+    QCOMPARE(n.ex.status().leg, 1);
+    QVERIFY(n.logged("done (localization: at node 2)"));
+  }
+
+  void aRobotWaitingAtTheEndOfItsCourseTakesTheRecognition() {
+    // Door passing left the robot 0.6 m into a 1 m edge... here: the course ends after 0.3 m of
+    // the 2 m edge and the robot waits there. Recognising the target then ends the edge after
+    // 2 s of standing still, though the 1.2 m gate was not reached.
+    Rig r(lineMap(3));
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.step();
+    for (int i = 0; i < 10; ++i) r.step();  // 0.3 m
+    r.factory->last->twist = {};
+    r.at(LocalizationState::AtNode, 2);
+    int steps = 0;
+    for (; steps < 100 && r.ex.status().leg == 0; ++steps) r.step();
+    qInfo("taken after %.1f s still, %.2f m into the edge", 0.1 * steps, r.odom.z);
+    QCOMPARE(r.ex.status().leg, 1);
+    QVERIFY(steps >= 20 && steps <= 22);
+    QVERIFY(r.odom.z < 0.5);
+    QVERIFY(r.logged("(localization: at node 2, the robot waiting)"));
+    // Negative control: with the wait switched off the edge stays (until its timeout).
+    MissionSettings s;
+    s.arriveStillSeconds = 0.0;
+    Rig n(lineMap(3), s);
+    n.ex.launch({3});
+    n.at(LocalizationState::AtNode, 1);
+    n.step();
+    for (int i = 0; i < 10; ++i) n.step();
+    n.factory->last->twist = {};
+    n.at(LocalizationState::AtNode, 2);
+    for (int i = 0; i < 100; ++i) n.step();
+    QCOMPARE(n.ex.status().leg, 0);
+  }
+
+  void theStartHeadingReachesTheFactory() {
+    // The heading measured at the recognised start node orients the course frame.
+    Rig r(lineMap(3));
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.loc = [&] {
+      auto l = std::make_shared<navigation::LocalizationStatus>(*r.loc);
+      l->headingToNode = -0.2;
+      return l;
+    }();
+    r.step();
+    QCOMPARE(int(r.factory->localized.size()), 1);
+    QCOMPARE(r.factory->localized[0].first, std::int64_t(1));
+    QCOMPARE(r.factory->localized[0].second.value_or(0.0), -0.2);
+    QVERIFY(r.logged("turned -11.5 deg from its taught view"));
+    // On an edge (no node view compared) no heading is passed on.
+    Rig e(lineMap(3));
+    e.ex.launch({3});
+    e.at(LocalizationState::OnEdge, 1, 2);
+    e.step();
+    QCOMPARE(int(e.factory->localized.size()), 1);
+    QVERIFY(!e.factory->localized[0].second);
   }
 
   void finalHomingWithoutStackNeedsLocalization() {
@@ -666,6 +751,31 @@ class TestMissionExecutor : public QObject {
     QVERIFY(homing.arbiter);
     QVERIFY(requests.back().finalHoming);
     QCOMPARE(homing.arbiter->layers()[1]->name(), std::string("homing"));
+  }
+
+  void theCourseFrameGatesTheRecognition() {
+    // Where the factory sees the target's taught pose, a recognition is taken only near it
+    // (max(0.5 m, 0.15 x 2 m)) and with the robot on its heading (0.5 rad).
+    Rig r(lineMap(3));
+    geometry::RobotPose seen{0.0, 2.6, 0.0};
+    r.factory->seenFrom = [&](std::int64_t, const geometry::RobotPose&) { return seen; };
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    r.step();
+    r.factory->last->twist = {0.0, 0.0};  // the robot stands; the rig moves nothing
+    r.factory->last->twist.omega = 0.1;   // (turning: not held still)
+    r.at(LocalizationState::AtNode, 2);
+    for (int i = 0; i < 30; ++i) r.step();
+    QCOMPARE(r.ex.status().leg, 0);  // 2.6 m away
+    QVERIFY(r.logged("its taught pose 2.6 m and 0 deg away: not taken before 0.5 m and 29 deg"));
+    seen = {0.1, 0.4, 1.57};  // near, but it would start the next edge facing the wall
+    for (int i = 0; i < 30; ++i) r.step();
+    QCOMPARE(r.ex.status().leg, 0);
+    seen = {0.05, 0.4, 0.1};
+    r.step();
+    r.step();
+    QCOMPARE(r.ex.status().leg, 1);
+    QVERIFY(r.logged("done (localization: at node 2)"));
   }
 
   void unreachableGoalFails() {

@@ -40,6 +40,10 @@ std::string fixed(double value, int decimals) {
   return buf;
 }
 
+std::string degrees(double rad) {
+  return fixed(rad * 180.0 / 3.14159265358979, 1);
+}
+
 }  // namespace
 
 MissionExecutor::MissionExecutor(navigation::TopologicalGraph graph,
@@ -215,7 +219,6 @@ void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& 
     status_.edgeAttempt = 1;
     waitedThisLeg_ = false;
   }
-  earlyArrivalNoted_ = false;
   stall_.reset();
   status_.leg = leg;
   status_.edgeFrom = l.from;
@@ -223,7 +226,7 @@ void MissionExecutor::startLeg(int leg, const MissionInput& in, MissionCommand& 
   status_.behaviours = l.behaviours;
   status_.edgeProgress = 0.0;
   legStartDistance_ = status_.numbers.distanceMetres;
-  legStartPose_ = in.odometry;
+  arrival_.reset(in.odometry, legLength(l));
   waitUntil_.reset();
   lostSince_.reset();
   std::string set;
@@ -505,7 +508,11 @@ void MissionExecutor::stepLocalizing(const MissionInput& in, MissionCommand& out
   if (loc && loc->sequence > relocalizeSequence_) {
     if (auto n = recognisedNode(*loc)) {
       relocalizeSequence_ = 0;
-      enter(MissionState::Planning, in, out, "localized: " + loc->describe());
+      const auto& h = loc->headingToNode;  // measured at a node only
+      enter(MissionState::Planning, in, out,
+            "localized: " + loc->describe() +
+                (h ? ", turned " + degrees(*h) + " deg from its taught view" : ""));
+      factory_->localizedAt(*n, in.odometry, h);
       plan(*n, in, out);
       return;
     }
@@ -564,6 +571,13 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
       how = d.describe();
     }
   }
+  arrival_.observe(settings_, in.decision, in.time);
+  if (const auto turn = in.localization
+                            ? factory_->localizationSeen(*in.localization, in.odometry, in.time)
+                            : std::nullopt)
+    event(in, out, EventLevel::Info,
+          "course frame turned by " + degrees(*turn) + " deg at " +
+              graph_.describe(in.localization->node));
   if (!arrived && settings_.arriveOnLocalization && in.localization) {
     const auto& loc = *in.localization;
     const bool atTarget = loc.state == navigation::LocalizationState::AtNode && loc.node == l.to;
@@ -571,20 +585,16 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
     const bool onNext = next < status_.legs && loc.state == navigation::LocalizationState::OnEdge &&
                         loc.edgeFrom == l.to &&
                         loc.edgeTo == route_->legs[static_cast<std::size_t>(next)].to;
-    // Straight-line displacement since the leg began, like the taught length it is compared
-    // with: the odometer also counts centering sway and turn-arounds.
-    const double travelled =
-        std::hypot(in.odometry.x - legStartPose_.x, in.odometry.z - legStartPose_.z);
-    const double needed = settings_.arriveMinProgress * legLength(l);
-    if ((atTarget || onNext) && travelled >= needed) {
-      arrived = true;
-      how = "localization: " + loc.describe();
-    } else if ((atTarget || onNext) && !earlyArrivalNoted_) {
-      earlyArrivalNoted_ = true;
-      event(in, out, EventLevel::Info,
-            "localization says " + loc.describe() + " after " + fixed(travelled, 1) + " m of " +
-                legName(status_.leg) + ", " + fixed(legLength(l), 1) +
-                " m taught: not taken before " + fixed(needed, 1) + " m");
+    if (atTarget || onNext) {
+      const auto v = arrival_.recognised(settings_, in.decision, in.time, in.odometry,
+                                         factory_->nodeSeenFrom(l.to, in.odometry));
+      if (v.take) {
+        arrived = true;
+        how = "localization: " + loc.describe() + v.how;
+      } else if (!v.note.empty()) {
+        event(in, out, EventLevel::Info,
+              "localization says " + loc.describe() + " on " + legName(status_.leg) + " " + v.note);
+      }
     }
   }
   if (arrived) {
@@ -668,33 +678,6 @@ void MissionExecutor::stepLost(const MissionInput& in, MissionCommand& out) {
   event(in, out, EventLevel::Info,
         "relocalization attempt " + std::to_string(status_.relocalizationAttempt) + " of " +
             std::to_string(settings_.relocalizationAttempts));
-}
-
-void MissionExecutor::updateProgress(const MissionInput& in) {
-  if (!route_ || status_.state == MissionState::Idle) return;
-  double total = 0.0, done = 0.0;
-  for (std::size_t i = 0; i < route_->legs.size(); ++i) {
-    const double len = legLength(route_->legs[i]);
-    total += len;
-    if (static_cast<int>(i) < status_.leg) done += len;
-  }
-  if (status_.state == MissionState::Traversing && status_.leg >= 0) {
-    const auto& l = route_->legs[static_cast<std::size_t>(status_.leg)];
-    const double len = legLength(l);
-    double p = std::clamp((status_.numbers.distanceMetres - legStartDistance_) / len, 0.0, 0.95);
-    const auto& loc = in.localization;
-    if (loc && loc->state == navigation::LocalizationState::OnEdge && loc->edgeFrom == l.from &&
-        loc->edgeTo == l.to && loc->progress)
-      p = std::clamp(*loc->progress, 0.0, 1.0);  // the views' own estimate wins (fig. 3.3)
-    status_.edgeProgress = p;
-    done += p * len;
-  } else if (status_.state == MissionState::FinalHoming || status_.state == MissionState::Done) {
-    done = total;
-    status_.edgeProgress = status_.state == MissionState::Done ? 1.0 : 0.0;
-  }
-  status_.routeProgress = total > 0.0 ? done / total : (status_.state == MissionState::Done);
-  if (!isTerminal(status_.state) && settings_.nominalSpeed > 0.0)
-    status_.etaSeconds = (total - done) / settings_.nominalSpeed;
 }
 
 }  // namespace visnav::mission

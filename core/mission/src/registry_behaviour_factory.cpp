@@ -1,7 +1,9 @@
 #include "visnav/mission/registry_behaviour_factory.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "visnav/geometry/planar_transform.h"
 #include "visnav/navigation/layer_stacks.h"
 #include "visnav/navigation/topological_graph.h"
 
@@ -57,6 +59,50 @@ EdgeStack RegistryBehaviourFactory::edgeStack(const navigation::RouteLeg& leg,
 
 EdgeStack RegistryBehaviourFactory::finalHomingStack(const store::NodeRecord& goal) {
   return build({"obstacle_avoidance", "homing"}, {std::nullopt, goal, true, nullptr, course_});
+}
+
+void RegistryBehaviourFactory::localizedAt(std::int64_t node, const geometry::RobotPose& odometry,
+                                           std::optional<double> headingToNode) {
+  if (!headingToNode || !graph_.contains(node)) return;
+  const auto& p = graph_.node(node).pose;
+  course_->place({p.x, p.z, geometry::wrapAngle(p.theta + *headingToNode)}, odometry);
+}
+
+std::optional<geometry::RobotPose> RegistryBehaviourFactory::nodeSeenFrom(
+    std::int64_t node, const geometry::RobotPose& odometry) const {
+  if (!course_->placed() || !graph_.contains(node)) return std::nullopt;
+  const auto& p = graph_.node(node).pose;
+  return geometry::relativePose(odometry, course_->toSession({p.x, p.z, p.theta}));
+}
+
+std::optional<double> RegistryBehaviourFactory::localizationSeen(
+    const navigation::LocalizationStatus& status, const geometry::RobotPose& odometry,
+    double time) {
+  headings_.emplace_back(time, odometry.theta);
+  while (!headings_.empty() && headings_.front().first < time - 1.0) headings_.pop_front();
+  if (status.sequence == lastSequence_) return std::nullopt;
+  lastSequence_ = status.sequence;
+  if (!course_->placed() || status.state != navigation::LocalizationState::AtNode ||
+      !status.headingToNode || !graph_.contains(status.node))
+    return std::nullopt;
+  double lo = 0.0, hi = 0.0;  // the heading's spread over the last second, about the newest
+  for (const auto& [t, theta] : headings_) {
+    const double d = geometry::wrapAngle(theta - odometry.theta);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  const auto seen = nodeSeenFrom(status.node, odometry);
+  if (hi - lo > 0.02 || !seen || std::hypot(seen->x, seen->z) > reorientWithin) return std::nullopt;
+  auto here = geometry::relativePose(course_->toSession({}), odometry);  // the robot, taught
+  // Drift is slow and single measurements are noisy (corridor views of far, repeated texture
+  // gave jumps of 10-38 deg): a larger disagreement is an outlier, a smaller one is taken in part.
+  const double measured =
+      geometry::wrapAngle(graph_.node(status.node).pose.theta + *status.headingToNode);
+  const double error = geometry::wrapAngle(measured - here.theta);
+  if (std::abs(error) > reorientMaxError) return std::nullopt;
+  here.theta = geometry::wrapAngle(here.theta + reorientGain * error);
+  course_->place(here, odometry);
+  return -reorientGain * error;
 }
 
 }  // namespace visnav::mission

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "visnav/geometry/robot_pose.h"
+#include "visnav/mission/arrival_gate.h"
 #include "visnav/mission/edge_behaviour_factory.h"
 #include "visnav/mission/mission_settings.h"
 #include "visnav/mission/mission_status.h"
@@ -143,9 +144,9 @@ class MissionExecutor {
   double startBeforePause_ = 0.0;
   std::optional<double> lostSince_;
   StallWatch stall_;
+  ArrivalGate arrival_;
   std::optional<double> waitUntil_;  ///< failure policy "wait": stopped until then
   bool waitedThisLeg_ = false;
-  bool earlyArrivalNoted_ = false;        ///< "recognised too early" logged on this leg
   std::uint64_t relocalizeSequence_ = 0;  ///< localization sequence when the request was made
   std::optional<geometry::RobotPose> lastOdometry_;
   std::optional<double> lastStamp_;           ///< odometry stamp of the previous step
@@ -155,7 +156,6 @@ class MissionExecutor {
   bool staleNow_ = false;                     ///< this step found the odometry stale
   std::optional<std::string> odometryFault_;  ///< this step's odometry fault
   double legStartDistance_ = 0.0;
-  geometry::RobotPose legStartPose_;  ///< odometry when the leg began (arrival gate)
   std::int64_t lastGoalReached_ = 0;
 };
 

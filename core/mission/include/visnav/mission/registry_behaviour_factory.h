@@ -13,6 +13,8 @@
 // treats that as an edge failure, so a build without the behaviour fails the mission clearly
 // instead of driving with half a stack.
 
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -52,13 +54,35 @@ class RegistryBehaviourFactory : public EdgeBehaviourFactory {
 
   EdgeStack edgeStack(const navigation::RouteLeg& leg, store::NodeType toType) override;
   EdgeStack finalHomingStack(const store::NodeRecord& goal) override;
-  void beginRun() override { course_->clear(); }
+  void beginRun() override {
+    course_->clear();
+    headings_.clear();
+  }
+  /// With a measured heading, the course frame is placed with the robot on the node's taught
+  /// position, turned by it (the lateral offset stays unknown until a door or homing places it
+  /// again); without one the first taught course places it as if the robot stood on the pose.
+  void localizedAt(std::int64_t node, const geometry::RobotPose& odometry,
+                   std::optional<double> headingToNode) override;
+  /// A heading measured at a node within `reorientWithin` of the robot (by the frame), while the
+  /// robot has not turned for a second, turns the frame about the robot: its position in the
+  /// frame stays, its taught heading moves `reorientGain` of the way to the node's plus the
+  /// measured one; a disagreement over `reorientMaxError` (rad) is an outlier. Odometry heading
+  /// drift along a corridor otherwise shifts the next node sideways (0.9 m after 14 m, seed 1).
+  std::optional<double> localizationSeen(const navigation::LocalizationStatus& status,
+                                         const geometry::RobotPose& odometry, double time) override;
+  double reorientWithin = 1.5;  ///< m
+  double reorientGain = 0.3;
+  double reorientMaxError = 0.09;  ///< rad (5 deg)
+  std::optional<geometry::RobotPose> nodeSeenFrom(
+      std::int64_t node, const geometry::RobotPose& odometry) const override;
 
  private:
   EdgeStack build(const std::vector<std::string>& layers, BehaviourRequest request);
   navigation::TopologicalGraph graph_;
   std::map<std::string, BehaviourMaker> makers_;
   std::shared_ptr<navigation::CourseFrame> course_ = std::make_shared<navigation::CourseFrame>();
+  std::deque<std::pair<double, double>> headings_;  ///< (time, odometry heading), the last second
+  std::uint64_t lastSequence_ = 0;
 };
 
 }  // namespace visnav::mission
