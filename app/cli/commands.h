@@ -27,6 +27,8 @@ int pluginsCommand(const std::vector<std::string>& args);
 int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted);
 /// calibrate mirror IMAGES... | hand-eye PAIRS (docs/calibration.md); 3 when refused.
 int calibrateCommand(const std::vector<std::string>& args);
+/// map list | export MAP --out FILE | import FILE [--name NAME] (docs/cli.md "map").
+int mapCommand(const std::vector<std::string>& args);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);
 

@@ -67,6 +67,12 @@ commands:
   hardware check PROFILE [--seconds S] [--json OUT]
                             open the devices of a hardware profile (docs/hardware.md), run the
                             engine with actuators at zero, report each device; exits 5 on a fault
+  map list [--database DB]   the maps of the operator database (default as for demo)
+  map export MAP --out FILE [--database DB]
+                            one map (id or name) with its views, features and runs as one file
+  map import FILE [--name NAME] [--database DB]
+                            a map file checked whole, then added under a new id (docs/cli.md);
+                            a broken file is refused and the database is left unchanged
   calibrate mirror IMAGE... [--max-elevation DEG] [--min-elevation DEG] [--json OUT]
                             the omni mirror's image circle and its "mirror" settings
                             (docs/calibration.md); exits 3 when the images hold no disc
@@ -134,6 +140,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::pluginsCommand(rest);
     } else if (cmd == "hardware") {
       rc = visnav::cli::hardwareCommand(rest, interrupted);
+    } else if (cmd == "map") {
+      rc = visnav::cli::mapCommand(rest);
     } else if (cmd == "calibrate") {
       rc = visnav::cli::calibrateCommand(rest);
     } else {

@@ -12,23 +12,11 @@
 #include <QtTest>
 #include <csignal>
 
+#include "../support/cli_run.h"
+
+using visnav::testing::runCli;
+
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  QString out, err;
-};
-
-CliRun runCli(const QStringList& args) {
-  QProcess p;
-  p.start(VISNAV_CLI, args);
-  CliRun r;
-  if (!p.waitForFinished(120000)) return r;
-  r.exitCode = p.exitCode();
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
 
 QJsonObject readJson(const QString& file) {
   QFile f(file);

@@ -1,0 +1,26 @@
+#pragma once
+// Runs the visnav-cli executable (VISNAV_CLI, the build's path) with arguments and collects its
+// exit code and output, for the tests of its commands.
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+namespace visnav::testing {
+
+struct CliRun {
+  int exitCode = -1;  ///< -1: did not finish within the timeout
+  QString out, err;
+};
+
+inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
+  QProcess p;
+  p.start(VISNAV_CLI, args);
+  CliRun r;
+  if (!p.waitForFinished(timeoutMs)) return r;
+  r.exitCode = p.exitCode();
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+}  // namespace visnav::testing
