@@ -3,6 +3,7 @@
 #include "map_document.h"
 #include "visnav/store/database.h"
 #include "visnav/store/map_repository.h"
+#include "visnav/teach/edge_rules.h"
 
 namespace visnav::ui {
 
@@ -61,13 +62,23 @@ SetEdgeTypeCommand::SetEdgeTypeCommand(MapDocument& doc, const store::EdgeRecord
                           .arg(edgeTypeLabel(type).toLower())),
       edge_(edge.id),
       before_(edge.type),
-      after_(type) {}
+      after_(type),
+      behavioursBefore_(edge.behaviours),
+      behavioursAfter_(edge.behaviours == teach::defaultBehaviours(edge.type)
+                           ? teach::defaultBehaviours(type)
+                           : edge.behaviours) {}
 
 void SetEdgeTypeCommand::redo() {
-  write([&](Database& db) { MapRepository(db).setEdgeType(edge_, after_); });
+  write([&](Database& db) {
+    MapRepository(db).setEdgeType(edge_, after_);
+    MapRepository(db).setEdgeBehaviours(edge_, behavioursAfter_);
+  });
 }
 void SetEdgeTypeCommand::undo() {
-  write([&](Database& db) { MapRepository(db).setEdgeType(edge_, before_); });
+  write([&](Database& db) {
+    MapRepository(db).setEdgeType(edge_, before_);
+    MapRepository(db).setEdgeBehaviours(edge_, behavioursBefore_);
+  });
 }
 
 MoveNodeCommand::MoveNodeCommand(MapDocument& doc, const store::NodeRecord& node,

@@ -54,6 +54,8 @@ class SetNodeTypeCommand : public MapCommand {
 
 class SetEdgeTypeCommand : public MapCommand {
  public:
+  /// The behaviour set follows the type when it was the old type's teach default (an empty set
+  /// stays empty: the planner derives it from the type); a set chosen otherwise stays.
   SetEdgeTypeCommand(MapDocument& doc, const store::EdgeRecord& edge, store::EdgeType type);
   void redo() override;
   void undo() override;
@@ -61,6 +63,7 @@ class SetEdgeTypeCommand : public MapCommand {
  private:
   std::int64_t edge_;
   store::EdgeType before_, after_;
+  std::vector<std::string> behavioursBefore_, behavioursAfter_;
 };
 
 /// Moves where the node is drawn (its display position); the odometry pose is kept.

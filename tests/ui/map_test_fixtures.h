@@ -13,6 +13,7 @@
 #include "visnav/store/feature_codec.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/store/view_repository.h"
+#include "visnav/teach/edge_rules.h"
 #include "visnav/vision/feature_extractor.h"
 
 namespace mapfixtures {
@@ -76,13 +77,15 @@ inline SmallMap buildSmallMap(Database& db, const std::string& name) {
   int seed = 0;
   for (auto n : {m.a, m.b, m.c})
     addView(db, n, CameraKind::Mono, testImage(seed++), diagonalFeatures(25));
-  const auto edge = [&](std::int64_t f, std::int64_t t, EdgeType type) {
-    return maps.addEdge({0, m.map, f, t, type, {}, {}, 1.0, {}});
+  const auto edge = [&](std::int64_t f, std::int64_t t, EdgeType type,
+                        std::vector<std::string> behaviours = {}) {
+    return maps.addEdge({0, m.map, f, t, type, std::move(behaviours), {}, 1.0, {}});
   };
   m.ab = edge(m.a, m.b, EdgeType::Corridor);
   m.bc = edge(m.b, m.c, EdgeType::Door);
   m.cb = edge(m.c, m.b, EdgeType::Door);
-  m.ac = edge(m.a, m.c, EdgeType::OpenSpace);
+  // As teach mode stores it: with the type's behaviour set.
+  m.ac = edge(m.a, m.c, EdgeType::OpenSpace, visnav::teach::defaultBehaviours(EdgeType::OpenSpace));
   return m;
 }
 

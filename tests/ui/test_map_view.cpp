@@ -232,6 +232,11 @@ class TestMapView : public QObject {
     type->setCurrentIndex(door);
     emit type->activated(door);
     QCOMPARE(text(db, QString("SELECT type FROM edges WHERE id = %1").arg(m_.ac)), QString("door"));
+    // Its behaviour set follows (it was open space's): door passing, not open space's homing only.
+    const auto behaviours = [&] {
+      return text(db, QString("SELECT behaviours FROM edges WHERE id = %1").arg(m_.ac));
+    };
+    QVERIFY2(behaviours().contains("door_passing"), qPrintable(behaviours()));
 
     // 4. Drag A 60 px right and 40 px up: x decreases (x points left), z increases.
     const double scale = view->pixelsPerMetre();
@@ -294,6 +299,7 @@ class TestMapView : public QObject {
     undo->undo();                                     // edge type
     QCOMPARE(text(db, QString("SELECT type FROM edges WHERE id = %1").arg(m_.ac)),
              QString("open_space"));
+    QVERIFY2(!behaviours().contains("door_passing"), qPrintable(behaviours()));
     undo->undo();  // node type
     QCOMPARE(nodeSql("type", m_.b), QString("door"));
     QVERIFY(dumpAll(db) != initial);  // negative control: the name still differs
