@@ -325,8 +325,10 @@ class TestEngine : public QObject {
 
   void wallClockPeriodUnderLoad() {
     // 20 ms of synthetic work in every 33.3 ms cycle; the period's p99 error stays <= 5 ms.
+    // 10 s = 300 cycles, so that p99 is a percentile: over 90 cycles (3 s) it was the single
+    // worst period, and one 7.9 ms hiccup beside a rendering test failed a CI rehearsal.
     engine::EngineConfig cfg;
-    cfg.stopAfter = 3s;
+    cfg.stopAfter = 10s;
     Rig rig(cfg, std::make_shared<hardware::WallClock>());
     auto& eng = *rig.engine;
     eng.addTask("load", 0ns, [](const engine::CycleContext&) {
@@ -343,7 +345,7 @@ class TestEngine : public QObject {
         "SCHED_FIFO %s",
         static_cast<unsigned long long>(r.cycles), r.meanPeriodMs, r.p99PeriodErrorMs,
         r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
-    QVERIFY(r.cycles >= 85 && r.cycles <= 91);
+    QVERIFY(r.cycles >= 295 && r.cycles <= 301);
     QVERIFY(r.meanCycleMs >= 19.5);
     QVERIFY2(r.p99PeriodErrorMs <= 5.0, qPrintable(QString::number(r.p99PeriodErrorMs)));
     QVERIFY(std::abs(r.meanPeriodMs - 33.333) < 1.0);
