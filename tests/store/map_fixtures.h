@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <sqlite3.h>
 #include <QCryptographicHash>
 #include <QFile>
 
@@ -111,6 +112,18 @@ inline QByteArray fileHash(const QString& path) {
     if (in.open(QIODevice::ReadOnly)) h.addData(in.readAll());
   }
   return h.result();
+}
+
+/// Zeroes the descriptors of the last feature row of the database file `path` (its length and
+/// CRC check then fail): a damaged map file for the import's negative controls.
+inline void zeroLastFeatureBlob(const QString& path) {
+  sqlite3* raw = nullptr;
+  sqlite3_open(QFile::encodeName(path).constData(), &raw);
+  sqlite3_exec(raw,
+               "UPDATE features SET descriptors = zeroblob(length(descriptors)) "
+               "WHERE rowid = (SELECT max(rowid) FROM features)",
+               nullptr, nullptr, nullptr);
+  sqlite3_close(raw);
 }
 
 /// The crash-test child: teaches waypoints in a loop through a CaptureWriter and writes the id

@@ -3,7 +3,6 @@
 // and imported into another with the same rows. Negative controls: a damaged file is refused
 // naming it, and the target database's bytes do not change; an unknown map is a usage error
 // naming the database.
-#include <sqlite3.h>
 #include <QtTest>
 
 #include "../support/cli_run.h"
@@ -64,15 +63,7 @@ class TestMapCli : public QObject {
     // Negative control: a damaged copy is refused naming the file; the target is unchanged.
     const QString damaged = dir_.filePath("damaged.visnavmap");
     QVERIFY(QFile::copy(file, damaged));
-    {
-      sqlite3* raw = nullptr;
-      sqlite3_open(QFile::encodeName(damaged).constData(), &raw);
-      sqlite3_exec(raw,
-                   "UPDATE features SET descriptors = zeroblob(length(descriptors)) "
-                   "WHERE rowid = (SELECT max(rowid) FROM features)",
-                   nullptr, nullptr, nullptr);
-      sqlite3_close(raw);
-    }
+    zeroLastFeatureBlob(damaged);
     const QByteArray before = fileHash(dst);
     auto bad = runCli({"map", "import", damaged, "--database", dst});
     QCOMPARE(bad.exitCode, 1);

@@ -392,15 +392,7 @@ class TestMapStore : public QObject {
     };
     const QString damagedBlob = file("blob.visnavmap");
     QVERIFY(QFile::copy(good, damagedBlob));
-    {
-      sqlite3* raw = nullptr;
-      sqlite3_open(QFile::encodeName(damagedBlob).constData(), &raw);
-      sqlite3_exec(raw,
-                   "UPDATE features SET descriptors = zeroblob(length(descriptors)) "
-                   "WHERE rowid = (SELECT max(rowid) FROM features)",
-                   nullptr, nullptr, nullptr);
-      sqlite3_close(raw);
-    }
+    fixtures::zeroLastFeatureBlob(damagedBlob);
     const QString foreign = file("foreign.visnavmap");
     QVERIFY(QFile::copy(good, foreign));
     {
