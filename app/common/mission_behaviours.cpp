@@ -242,17 +242,18 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
             ds.expectedBearing = geometry::wrapAngle(std::atan2(dx, dz) - leg->from.theta);
             ds.expectedDistance = leg->length();
           }
+          const auto pose = views->poses.find(r.target.id);
+          const auto door =
+              r.course && r.target.type == store::NodeType::Door && pose != views->poses.end()
+                  ? std::optional(taughtPose(pose->second))
+                  : std::nullopt;
           // With the mission's course frame placed, the door node's taught pose through it.
-          const auto door = views->poses.find(r.target.id);
-          if (r.course && r.course->placed() && r.target.type == store::NodeType::Door &&
-              door != views->poses.end())
-            ds.expectedDoorAt = r.course->toSession(taughtPose(door->second));
+          if (door && r.course->placed()) ds.expectedDoorAt = r.course->toSession(*door);
           auto passing = std::make_shared<navigation::DoorPassing>(c->omni, c->omniHeight, ds);
+          if (!door) return passing;
           // Through a door node's doorway, the door places the mission's course frame.
-          if (!r.course || r.target.type != store::NodeType::Door || door == views->poses.end())
-            return passing;
           return std::make_shared<navigation::PlaceFrameThroughDoor>(std::move(passing), r.course,
-                                                                     taughtPose(door->second));
+                                                                     *door);
         });
     // Homing arriving at a node places the mission's course frame there (course_frame.h).
     add("homing",

@@ -9,6 +9,15 @@
 
 namespace visnav::mission {
 
+namespace {
+
+/// A node's taught odometry pose, as the course frame takes it.
+geometry::RobotPose taughtPose(const store::NodeRecord& n) {
+  return {n.pose.x, n.pose.z, n.pose.theta};
+}
+
+}  // namespace
+
 std::vector<std::string> RegistryBehaviourFactory::names() const {
   std::vector<std::string> out;
   for (const auto& [n, m] : makers_) out.push_back(n);
@@ -64,15 +73,15 @@ EdgeStack RegistryBehaviourFactory::finalHomingStack(const store::NodeRecord& go
 void RegistryBehaviourFactory::localizedAt(std::int64_t node, const geometry::RobotPose& odometry,
                                            std::optional<double> headingToNode) {
   if (!headingToNode || !graph_.contains(node)) return;
-  const auto& p = graph_.node(node).pose;
-  course_->place({p.x, p.z, geometry::wrapAngle(p.theta + *headingToNode)}, odometry);
+  auto taught = taughtPose(graph_.node(node));
+  taught.theta = geometry::wrapAngle(taught.theta + *headingToNode);
+  course_->place(taught, odometry);
 }
 
 std::optional<geometry::RobotPose> RegistryBehaviourFactory::nodeSeenFrom(
     std::int64_t node, const geometry::RobotPose& odometry) const {
   if (!course_->placed() || !graph_.contains(node)) return std::nullopt;
-  const auto& p = graph_.node(node).pose;
-  return geometry::relativePose(odometry, course_->toSession({p.x, p.z, p.theta}));
+  return geometry::relativePose(odometry, course_->toSession(taughtPose(graph_.node(node))));
 }
 
 std::optional<double> RegistryBehaviourFactory::localizationSeen(
@@ -93,11 +102,11 @@ std::optional<double> RegistryBehaviourFactory::localizationSeen(
   }
   const auto seen = nodeSeenFrom(status.node, odometry);
   if (hi - lo > 0.02 || !seen || std::hypot(seen->x, seen->z) > reorientWithin) return std::nullopt;
-  auto here = geometry::relativePose(course_->toSession({}), odometry);  // the robot, taught
+  auto here = course_->toTaught(odometry);
   // Drift is slow and single measurements are noisy (corridor views of far, repeated texture
   // gave jumps of 10-38 deg): a larger disagreement is an outlier, a smaller one is taken in part.
   const double measured =
-      geometry::wrapAngle(graph_.node(status.node).pose.theta + *status.headingToNode);
+      geometry::wrapAngle(taughtPose(graph_.node(status.node)).theta + *status.headingToNode);
   const double error = geometry::wrapAngle(measured - here.theta);
   if (std::abs(error) > reorientMaxError) return std::nullopt;
   here.theta = geometry::wrapAngle(here.theta + reorientGain * error);

@@ -17,6 +17,11 @@ geometry::RobotPose CourseFrame::toSession(const geometry::RobotPose& taught) co
   return geometry::composePose(*sessionFromTaught_, taught);
 }
 
+geometry::RobotPose CourseFrame::toTaught(const geometry::RobotPose& session) const {
+  if (!sessionFromTaught_) throw std::logic_error("course frame: not placed");
+  return geometry::relativePose(*sessionFromTaught_, session);
+}
+
 PlaceFrameOnArrival::PlaceFrameOnArrival(std::shared_ptr<Behaviour> inner,
                                          std::shared_ptr<CourseFrame> frame,
                                          geometry::RobotPose taughtNode)

@@ -23,6 +23,8 @@ class CourseFrame {
   void place(const geometry::RobotPose& taught, const geometry::RobotPose& now);
   /// A taught pose in this session's odometry; requires placed().
   geometry::RobotPose toSession(const geometry::RobotPose& taught) const;
+  /// A pose of this session's odometry in the taught frame; requires placed().
+  geometry::RobotPose toTaught(const geometry::RobotPose& session) const;
   void clear() { sessionFromTaught_.reset(); }
 
  private:
