@@ -1,7 +1,10 @@
 # core/mission tests: the executor's state machine on scripted inputs with test-only behaviour
 # doubles (every transition, pause/resume/abort, LOST -> bounded relocalization ->
 # AwaitingOperator, failure policies), and stored runs (rows in the database). No rendering.
-visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp mission_doubles.h
+visnav_qtest(test_mission_executor SOURCES test_mission_executor.cpp executor_rig.h mission_doubles.h
+  LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
+# When localization may end a leg (the arrival gate), through the executor.
+visnav_qtest(test_arrival_gate SOURCES test_arrival_gate.cpp executor_rig.h mission_doubles.h
   LIBS visnav::mission LABELS mission navigation TIMEOUT 30)
 # The course frame of the registry factory: oriented at the start, turned by headings measured.
 visnav_qtest(test_registry_course_frame SOURCES test_registry_course_frame.cpp mission_doubles.h
