@@ -121,11 +121,18 @@ class TestCaptureWriter : public QObject {
       map = MapRepository(db).createMap("q");
     }
     CaptureWriter writer(Database::open(p(path), OpenMode::MustExist), 1);
+    // The captures are made first and submitted back to back: made inside the loop, under
+    // ASan each image took about as long as the writer needs for one, the queue drained between
+    // submits and nothing was refused (a CI rehearsal failed so).
+    std::vector<WaypointCapture> captures;
+    for (int i = 0; i < 8; ++i) {
+      captures.push_back(fixtures::waypoint(map, i, {}, {}, 100, 32, false));
+      captures.back().views[0].image =
+          fixtures::texturedImage(640, 640, static_cast<std::uint32_t>(i));
+    }
     std::vector<std::future<CaptureResult>> futures;
     int refusedAtOnce = 0;
-    for (int i = 0; i < 8; ++i) {
-      auto c = fixtures::waypoint(map, i, {}, {}, 100, 32, false);
-      c.views[0].image = fixtures::texturedImage(640, 640, static_cast<std::uint32_t>(i));
+    for (auto& c : captures) {
       auto f = writer.submit(std::move(c));
       if (f.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         const auto r = f.get();
