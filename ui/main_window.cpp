@@ -273,6 +273,10 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
               mission_->addGoal(node, name);
               dock("missionDock")->raise();
             });
+    connect(map_, &MapPanel::relocalizeAtRequested, this,
+            [this, useShownMap](qint64 node, const QString& name) {
+              if (useShownMap()) mission_->relocalizeAt(node, name);
+            });
     connect(
         mission_, &MissionPanel::routeChanged, this,
         [this](const std::vector<std::int64_t>& nodes) { map_->view()->setPlannedPath(nodes); });

@@ -294,6 +294,9 @@ void MapPanel::showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globa
           ->setObjectName("mapGoHere");
       menu.addAction(tr("Add to goal &queue"), this,
                      [this, nodeId, name] { emit queueHereRequested(nodeId, name); });
+      menu.addAction(tr("The robot is &here (relocalize)"), this,
+                     [this, nodeId, name] { emit relocalizeAtRequested(nodeId, name); })
+          ->setObjectName("mapRelocalizeAt");
       menu.addSeparator();
     }
     menu.addAction(rename_);

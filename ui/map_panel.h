@@ -70,6 +70,8 @@ class MapPanel : public QWidget {
   /// Context menu "Go here" (launch a mission to the node) / "Add to goal queue".
   void goHereRequested(qint64 nodeId, const QString& name);
   void queueHereRequested(qint64 nodeId, const QString& name);
+  /// The operator says the robot stands at this node ("relocalize at node N").
+  void relocalizeAtRequested(qint64 nodeId, const QString& name);
 
  private:
   void buildActions();

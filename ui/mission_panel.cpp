@@ -118,6 +118,10 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   pause_ = action(tr("Pause"), Qt::Key_F6, "missionPause");
   resume_ = action(tr("Resume"), Qt::Key_F7, "missionResume");
   abort_ = action(tr("Abort"), Qt::Key_F8, "missionAbort");
+  relocalizeHere_ = action(tr("Relocalize"), Qt::Key_F9, "missionRelocalizeHere");
+  relocalizeHere_->setToolTip(
+      tr("Relocalize here (F9): forget the last node and localize over the whole map; to say "
+         "where the robot is, right-click its node on the map"));
   connect(launch_, &QAction::triggered, this, &MissionPanel::launchQueue);
   connect(pause_, &QAction::triggered, this, [this] {
     if (auto m = host_->mission()) m->pause();
@@ -127,6 +131,9 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   });
   connect(abort_, &QAction::triggered, this, [this] {
     if (auto m = host_->mission()) m->abort("operator abort (mission console)");
+  });
+  connect(relocalizeHere_, &QAction::triggered, this, [this] {
+    if (auto m = host_->mission()) m->relocalize(0);
   });
 
   auto* outer = new QVBoxLayout(this);
@@ -143,8 +150,9 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   top->addWidget(queue_, 1);
   auto* buttons = new QVBoxLayout;
   auto *row1 = new QHBoxLayout, *row2 = new QHBoxLayout;
-  for (auto [a, row] : {std::pair{launch_, row1}, std::pair{pause_, row1}, std::pair{resume_, row2},
-                        std::pair{abort_, row2}}) {
+  for (auto [a, row] :
+       {std::pair{launch_, row1}, std::pair{pause_, row1}, std::pair{relocalizeHere_, row1},
+        std::pair{resume_, row2}, std::pair{abort_, row2}}) {
     auto* b = new QToolButton(this);
     b->setDefaultAction(a);
     b->setToolButtonStyle(Qt::ToolButtonTextOnly);
@@ -276,6 +284,19 @@ void MissionPanel::refreshQueue() {
   for (std::size_t i = 0; i < goals_.size(); ++i)
     queue_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(goalNames_[i]));
   launch_->setEnabled(!goals_.empty() && host_->mission());
+  relocalizeHere_->setEnabled(host_->mission() != nullptr);
+}
+
+void MissionPanel::relocalizeAt(std::int64_t nodeId, const QString& name) {
+  auto m = host_->mission();
+  if (!m) return;
+  try {
+    m->relocalize(nodeId);
+  } catch (const std::exception& e) {
+    logLine(tr("relocalize refused: %1").arg(e.what()));
+    return;
+  }
+  emit message(tr("Localization continues from %1").arg(name), 4000);
 }
 
 void MissionPanel::launchQueue() {

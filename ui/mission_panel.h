@@ -50,6 +50,9 @@ class MissionPanel : public QWidget {
   void attachInstalled(const std::filesystem::path& database, std::int64_t mapId);
 
   void addGoal(std::int64_t nodeId, const QString& name);
+  /// The operator's "the robot is at node N": localization continues from N (the map's context
+  /// menu). A mission waiting for the operator after LOST goes on from there.
+  void relocalizeAt(std::int64_t nodeId, const QString& name);
   void clearGoals();
   std::vector<std::int64_t> goals() const { return goals_; }
 
@@ -57,12 +60,16 @@ class MissionPanel : public QWidget {
   QAction* pauseAction() const { return pause_; }
   QAction* resumeAction() const { return resume_; }
   QAction* abortAction() const { return abort_; }
+  /// "Relocalize here" (F9): forget the last node, localize globally on the next frame.
+  QAction* relocalizeHereAction() const { return relocalizeHere_; }
   QLabel* stateLabel() const { return state_; }
   QProgressBar* routeProgress() const { return routeBar_; }
   QListWidget* layerList() const { return layers_; }
   QTableWidget* runsTable() const { return runs_; }
   QPlainTextEdit* runLog() const { return log_; }
-  QList<QAction*> missionActions() const { return {launch_, pause_, resume_, abort_}; }
+  QList<QAction*> missionActions() const {
+    return {launch_, pause_, resume_, abort_, relocalizeHere_};
+  }
 
  public slots:
   void showTelemetry(const TelemetryPtr& t);
@@ -85,7 +92,8 @@ class MissionPanel : public QWidget {
   std::int64_t installedMap_ = 0;
   std::vector<std::int64_t> goals_;
   std::vector<QString> goalNames_;
-  QAction *launch_ = nullptr, *pause_ = nullptr, *resume_ = nullptr, *abort_ = nullptr;
+  QAction *launch_ = nullptr, *pause_ = nullptr, *resume_ = nullptr, *abort_ = nullptr,
+          *relocalizeHere_ = nullptr;
   QLabel *state_ = nullptr, *edge_ = nullptr, *eta_ = nullptr;
   QProgressBar *routeBar_ = nullptr, *edgeBar_ = nullptr;
   QListWidget *queue_ = nullptr, *layers_ = nullptr;

@@ -72,10 +72,10 @@ void MissionTask::abort(std::string why) {
   std::lock_guard lock(mutex_);
   commands_.push_back({[why](mission::MissionExecutor& e) { e.abort(why); }});
 }
-void MissionTask::acknowledgeLost(std::int64_t node) {
+void MissionTask::relocalize(std::int64_t node) {
   if (node != 0) checkNode(node);
   std::lock_guard lock(mutex_);
-  commands_.push_back({[node](mission::MissionExecutor& e) { e.acknowledgeLost(node); }});
+  commands_.push_back({[node](mission::MissionExecutor& e) { e.relocalize(node); }});
 }
 
 std::vector<std::int64_t> MissionTask::storedRuns() const {

@@ -54,7 +54,8 @@ class MissionTask {
   /// The operator resumes / confirms after a fault (see above).
   void resume();
   void abort(std::string why = "operator abort");
-  void acknowledgeLost(std::int64_t node = 0);
+  /// "Relocalize here" (node 0) / "relocalize at node N" (MissionExecutor::relocalize).
+  void relocalize(std::int64_t node = 0);
 
   /// The map the executor plans on (immutable).
   const navigation::TopologicalGraph& graph() const { return executor_->graph(); }

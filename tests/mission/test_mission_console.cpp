@@ -82,12 +82,13 @@ class TestMissionConsole : public QObject {
   void launchWatchPauseResumeComplete() {
     QTemporaryDir dir;
     const std::filesystem::path dbPath = (dir.path() + "/console.db").toStdString();
-    std::int64_t mapId = 0, goal = 0, start = 0;
+    std::int64_t mapId = 0, goal = 0, start = 0, n1 = 0;
     {
       auto db = store::Database::open(dbPath);
       std::vector<std::int64_t> n;
       mapId = mission::testing::makeChainMap(db, "console", n, 3, 0.4, false);
       start = n[0];
+      n1 = n[1];
       goal = n[2];
     }
 
@@ -178,6 +179,20 @@ class TestMissionConsole : public QObject {
     QVERIFY(waitFor([&] { return panel.runsTable()->rowCount() == 1; }, 3000));
     QCOMPARE(panel.runsTable()->item(0, 2)->text(), QString("arrived"));
     QVERIFY(panel.runsTable()->item(0, 4)->text().toDouble() > 0.5);  // distance m
+
+    // The operator's relocalization from the console reaches the executor (its log line comes
+    // back through telemetry); a node of no map is refused with its number.
+    QVERIFY(panel.relocalizeHereAction()->isEnabled());
+    panel.relocalizeAt(n1, "node b");
+    QVERIFY2(
+        waitFor([&] { return panel.runLog()->toPlainText().contains("the robot is at"); }, 3000),
+        qPrintable(panel.runLog()->toPlainText()));
+    panel.relocalizeHereAction()->trigger();
+    QVERIFY(waitFor(
+        [&] { return panel.runLog()->toPlainText().contains("operator: relocalize here"); }, 3000));
+    panel.relocalizeAt(987654, "nowhere");
+    QVERIFY(panel.runLog()->toPlainText().contains("relocalize refused"));
+    QVERIFY(panel.runLog()->toPlainText().contains("987654"));
 
     auto db = store::Database::open(dbPath);
     store::MissionRepository repo(db);

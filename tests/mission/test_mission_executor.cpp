@@ -294,7 +294,7 @@ class TestMissionExecutor : public QObject {
     QCOMPARE(r.relocalizeRequests.size(), std::size_t(3));
     QVERIFY(!r.drive);
     // The operator says where the robot is.
-    r.ex.acknowledgeLost(2);
+    r.ex.relocalize(2);
     r.step();
     QCOMPARE(r.state(), MissionState::Localizing);
     QCOMPARE(r.relocalizeRequests.back().node, std::int64_t(2));
@@ -302,7 +302,32 @@ class TestMissionExecutor : public QObject {
     r.step();
     QCOMPARE(r.state(), MissionState::Traversing);
     QCOMPARE(r.ex.status().edgeFrom, std::int64_t(2));
-    QVERIFY_THROWS_EXCEPTION(navigation::NavigationError, r.ex.acknowledgeLost(99));
+    QVERIFY_THROWS_EXCEPTION(navigation::NavigationError, r.ex.relocalize(99));
+  }
+
+  // The operator's "relocalize here / at node N" outside LOST: the localization is told, the
+  // log says so, and a running mission goes on where it was (the control: from LOST the same
+  // command restarts at Localizing, above).
+  void theOperatorRelocalizesInAnyState() {
+    Rig r(lineMap(3), noLocalizationArrival());
+    r.ex.relocalize(2);  // no mission yet
+    r.step();
+    QCOMPARE(r.state(), MissionState::Idle);
+    QCOMPARE(r.relocalizeRequests.size(), std::size_t(1));
+    QCOMPARE(r.relocalizeRequests.back().node, std::int64_t(2));
+    QVERIFY(r.logged("operator: the robot is at"));
+    r.ex.launch({3});
+    r.at(LocalizationState::AtNode, 1);
+    QVERIFY(r.until(MissionState::Traversing, 20));
+    const auto edge = r.ex.status().edgeFrom;
+    r.ex.relocalize();
+    r.step();
+    QCOMPARE(r.state(), MissionState::Traversing);
+    QCOMPARE(r.ex.status().edgeFrom, edge);
+    QVERIFY(r.drive);
+    QCOMPARE(r.relocalizeRequests.size(), std::size_t(2));
+    QCOMPARE(r.relocalizeRequests.back().node, std::int64_t(0));
+    QVERIFY(r.logged("operator: relocalize here"));
   }
 
   void relocalizationSucceedsOnTheSecondAttempt() {

@@ -80,11 +80,11 @@ void MissionExecutor::resume() {
 void MissionExecutor::abort(std::string why) {
   pending_.push_back(Pending{Pending::Kind::Abort, {}, std::move(why)});
 }
-void MissionExecutor::acknowledgeLost(std::int64_t node) {
+void MissionExecutor::relocalize(std::int64_t node) {
   if (node != 0 && !graph_.contains(node))
     throw navigation::NavigationError("mission: node " + std::to_string(node) + " is not in map '" +
                                       graph_.map().map.name + "'");
-  pending_.push_back(Pending{Pending::Kind::Acknowledge, {}, {}, node});
+  pending_.push_back(Pending{Pending::Kind::Relocalize, {}, {}, node});
 }
 void MissionExecutor::reportFault(std::string why) {
   pending_.push_back(Pending{Pending::Kind::Fault, {}, std::move(why)});
@@ -374,15 +374,19 @@ void MissionExecutor::applyCommands(const MissionInput& in, MissionCommand& out)
         if (active) enter(MissionState::Aborted, in, out, c.why, EventLevel::Warning);
         status_.queue.clear();
         break;
-      case K::Acknowledge:
+      case K::Relocalize: {
+        out.relocalize = RelocalizeRequest{c.node};
+        const std::string what = c.node == 0
+                                     ? "operator: relocalize here"
+                                     : "operator: the robot is at " + graph_.describe(c.node);
         if (s == MissionState::AwaitingOperator || s == MissionState::Lost) {
-          out.relocalize = RelocalizeRequest{c.node};
           relocalizeSequence_ = in.localization ? in.localization->sequence : 0;
-          enter(MissionState::Localizing, in, out,
-                c.node == 0 ? "operator: relocalize here"
-                            : "operator: the robot is at " + graph_.describe(c.node));
+          enter(MissionState::Localizing, in, out, what);
+        } else {
+          event(in, out, EventLevel::Info, what);
         }
         break;
+      }
     }
   }
 }

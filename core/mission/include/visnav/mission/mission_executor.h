@@ -83,8 +83,11 @@ class MissionExecutor {
   void pause();
   void resume();  ///< from Paused, or from EStopped once the e-stop is released
   void abort(std::string why = "operator abort");
-  /// From AwaitingOperator (or Lost): relocalize here (node 0) or at `node`, then continue.
-  void acknowledgeLost(std::int64_t node = 0);
+  /// The operator's "relocalize here" (node 0: forget the last node, localize globally) or
+  /// "relocalize at node N" (continue from N). From AwaitingOperator or Lost the mission then
+  /// continues (Localizing); in any other state only the localization is told, and the event
+  /// log says so.
+  void relocalize(std::int64_t node = 0);
   /// A fault found outside the executor (e.g. runs cannot be stored): logged as a fault event,
   /// and a running mission pauses with it as the reason (resume as after an operator pause).
   void reportFault(std::string why);
@@ -96,7 +99,7 @@ class MissionExecutor {
 
  private:
   struct Pending {
-    enum class Kind { Launch, Enqueue, Pause, Resume, Abort, Acknowledge, Fault } kind;
+    enum class Kind { Launch, Enqueue, Pause, Resume, Abort, Relocalize, Fault } kind;
     std::vector<std::int64_t> goals = {};
     std::string why = {};
     std::int64_t node = 0;
