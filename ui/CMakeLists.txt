@@ -43,6 +43,7 @@ add_library(visnav_ui STATIC
   gamepad_input.cpp
   gamepad_teleop.cpp
   teach_panel.cpp
+  teach_thresholds_page.cpp
   teleop_panel.cpp
   themed_icon.cpp
   window_layout_store.cpp

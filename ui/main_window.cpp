@@ -223,7 +223,7 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
            sceneDock);
 
   if (bridge_.canTeach()) {
-    teach_ = new TeachPanel(bridge_, this);
+    teach_ = new TeachPanel(bridge_, settings_, this);
     addPanel(teach_, tr("Teach"), "teachDock", Qt::BottomDockWidgetArea, ":/icons/teach.svg");
     connect(&bridge_, &EngineBridge::telemetryUpdated, teach_, &TeachPanel::showTelemetry);
   }

@@ -3,6 +3,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -17,6 +19,7 @@
 
 #include "engine_bridge.h"
 #include "status_colours.h"
+#include "teach_thresholds_page.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/teach/edge_rules.h"
 #include "visnav/teach/teach_session.h"
@@ -58,8 +61,10 @@ QString number(double x, int decimals = 2) {
 
 }  // namespace
 
-TeachPanel::TeachPanel(EngineBridge& bridge, QWidget* parent) : QWidget(parent), bridge_(bridge) {
+TeachPanel::TeachPanel(EngineBridge& bridge, QSettings& settings, QWidget* parent)
+    : QWidget(parent), bridge_(bridge), settings_(settings) {
   setObjectName("teachPanel");
+  bridge_.setTeachThresholds(TeachThresholdsPage::load(settings_));
   try {
     db_.emplace(store::Database::open(bridge_.teachDatabasePath(), store::OpenMode::MustExist));
   } catch (const std::exception& e) {
@@ -100,6 +105,29 @@ TeachPanel::TeachPanel(EngineBridge& bridge, QWidget* parent) : QWidget(parent),
 }
 
 TeachPanel::~TeachPanel() = default;
+
+TeachThresholdsPage* TeachPanel::thresholdsPage() {
+  if (!thresholdsPage_) {
+    thresholdsDialog_ = new QDialog(this);
+    thresholdsDialog_->setObjectName("teachThresholdsDialog");
+    thresholdsDialog_->setWindowTitle(tr("Waypoint quality thresholds"));
+    auto* layout = new QVBoxLayout(thresholdsDialog_);
+    thresholdsPage_ = new TeachThresholdsPage(settings_, thresholdsDialog_);
+    layout->addWidget(thresholdsPage_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, thresholdsDialog_);
+    connect(buttons, &QDialogButtonBox::rejected, thresholdsDialog_, &QDialog::close);
+    layout->addWidget(buttons);
+    connect(thresholdsPage_, &TeachThresholdsPage::thresholdsChanged, this,
+            [this](const teach::QualityThresholds& t) { bridge_.setTeachThresholds(t); });
+  }
+  return thresholdsPage_;
+}
+
+void TeachPanel::showThresholds() {
+  thresholdsPage();
+  thresholdsDialog_->show();
+  thresholdsDialog_->raise();
+}
 
 QWidget* TeachPanel::buildMapBox() {
   auto* box = new QGroupBox(tr("Map"), this);
@@ -202,6 +230,12 @@ QWidget* TeachPanel::buildQualityBox() {
   warning_->setWordWrap(true);
   warning_->setTextFormat(Qt::PlainText);
   v->addWidget(warning_);
+  auto* thresholds = new QPushButton(tr("Thresholds…"), box);
+  thresholds->setObjectName("teachThresholdsButton");
+  thresholds->setToolTip(tr("When a waypoint counts as weak (saved)"));
+  thresholds->setFocusPolicy(Qt::NoFocus);
+  connect(thresholds, &QPushButton::clicked, this, &TeachPanel::showThresholds);
+  v->addWidget(thresholds, 0, Qt::AlignRight);
   result_ = new QLabel(box);  // the last capture's outcome
   result_->setObjectName("teachResult");
   result_->setWordWrap(true);

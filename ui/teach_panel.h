@@ -21,6 +21,8 @@
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QDialog;
+class QSettings;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -31,14 +33,17 @@ class QTimer;
 namespace visnav::ui {
 
 class EngineBridge;
+class TeachThresholdsPage;
 
 class TeachPanel : public QWidget {
   Q_OBJECT
  public:
   static constexpr int kConfirmMs = 5000;
 
-  /// Requires bridge.canTeach(); opens its own connection to bridge.teachDatabasePath().
-  explicit TeachPanel(EngineBridge& bridge, QWidget* parent = nullptr);
+  /// Requires bridge.canTeach(); opens its own connection to bridge.teachDatabasePath(). The
+  /// waypoint-quality thresholds come from `settings` (TeachThresholdsPage) and go to the
+  /// engine at once.
+  TeachPanel(EngineBridge& bridge, QSettings& settings, QWidget* parent = nullptr);
   ~TeachPanel() override;
 
   /// "Capture waypoint" with shortcut C; MainWindow puts it into its Teach menu.
@@ -58,6 +63,9 @@ class TeachPanel : public QWidget {
   std::int64_t teachingMap() const { return teachingMap_; }
   /// A weak waypoint waits for the confirming second press.
   bool awaitingConfirmation() const;
+  /// The thresholds page (created on first use; "Thresholds…" shows it in a dialog).
+  TeachThresholdsPage* thresholdsPage();
+  void showThresholds();
 
  public slots:
   void showTelemetry(const visnav::ui::TelemetryPtr& telemetry);
@@ -81,6 +89,9 @@ class TeachPanel : public QWidget {
   void clearConfirmation();
 
   EngineBridge& bridge_;
+  QSettings& settings_;
+  QDialog* thresholdsDialog_ = nullptr;
+  TeachThresholdsPage* thresholdsPage_ = nullptr;
   std::optional<store::Database> db_;
   QString dbError_;
   QComboBox *maps_ = nullptr, *continueFrom_ = nullptr, *nodeType_ = nullptr, *edgeType_ = nullptr;

@@ -8,11 +8,13 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QtTest>
 
 #include "engine_bridge.h"
@@ -22,6 +24,7 @@
 #include "map_view.h"
 #include "session.h"
 #include "teach_panel.h"
+#include "teach_thresholds_page.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/store/view_repository.h"
 
@@ -223,8 +226,15 @@ class TestTeachUi : public QObject {
     QVERIFY(p->teachingMap() > 0);
     const std::int64_t map = p->teachingMap();
     const std::size_t before = nodeCount(map);
-    bridge_->setTeachThresholds({100000, 0.0, 0});  // no view has that many features
+    // The operator raises the feature threshold on the thresholds page: no view has 5000
+    // features (the extractor keeps 1000), so the live verdict turns weak, naming the value.
+    auto* page = p->thresholdsPage();
+    page->minEntropyBox()->setValue(0.0);
+    page->minSharedBox()->setValue(0);
+    page->minFeaturesBox()->setValue(5000);
+    QCOMPARE(settings_->value("teach/v1/minFeatures").toInt(), 5000);  // saved at once
     QTRY_VERIFY_WITH_TIMEOUT(p->warningLabel()->text().contains("Weak waypoint"), 10000);
+    QVERIFY2(p->warningLabel()->text().contains("5000"), qPrintable(p->warningLabel()->text()));
     p->nameEdit()->setText("weak one");
     window_->setFocus();
     QTest::keyClick(window_.get(), Qt::Key_C);
@@ -235,7 +245,18 @@ class TestTeachUi : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_C);
     QVERIFY(!p->awaitingConfirmation());
     QTRY_COMPARE_WITH_TIMEOUT(nodeCount(map), before + 1, 30000);
-    bridge_->setTeachThresholds({});
+    // Back to the defaults through the page; an unusable saved entry loads as its
+    // default, the others as saved.
+    page->setValue({});
+    page->minFeaturesBox()->setValue(81);
+    page->minFeaturesBox()->setValue(80);
+    QCOMPARE(settings_->value("teach/v1/minShared").toInt(), 5);
+    settings_->setValue("teach/v1/minEntropy", "lots");
+    settings_->setValue("teach/v1/minFeatures", 120);
+    const auto loaded = ui::TeachThresholdsPage::load(*settings_);
+    QCOMPARE(loaded.minEntropy, 0.6);
+    QCOMPARE(loaded.minFeatures, std::size_t(120));
+    settings_->remove("teach/v1");
   }
 };
 
