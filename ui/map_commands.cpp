@@ -81,6 +81,23 @@ void SetEdgeTypeCommand::undo() {
   });
 }
 
+SetFailurePolicyCommand::SetFailurePolicyCommand(MapDocument& doc, const store::EdgeRecord& edge,
+                                                 const store::FailurePolicy& policy)
+    : MapCommand(doc, QObject::tr("Edge %1→%2: on failure %3")
+                          .arg(edge.fromNode)
+                          .arg(edge.toNode)
+                          .arg(failurePolicyLabel(policy))),
+      edge_(edge.id),
+      before_(edge.failurePolicy),
+      after_(policy) {}
+
+void SetFailurePolicyCommand::redo() {
+  write([&](Database& db) { MapRepository(db).setFailurePolicy(edge_, after_); });
+}
+void SetFailurePolicyCommand::undo() {
+  write([&](Database& db) { MapRepository(db).setFailurePolicy(edge_, before_); });
+}
+
 MoveNodeCommand::MoveNodeCommand(MapDocument& doc, const store::NodeRecord& node,
                                  std::optional<store::DisplayPosition> position)
     : MapCommand(doc, position ? QObject::tr("Move %1").arg(nodeLabel(node))

@@ -66,6 +66,19 @@ class SetEdgeTypeCommand : public MapCommand {
   std::vector<std::string> behavioursBefore_, behavioursAfter_;
 };
 
+/// What the mission does when the edge's behaviours fail (retry n, wait s, replan, abort).
+class SetFailurePolicyCommand : public MapCommand {
+ public:
+  SetFailurePolicyCommand(MapDocument& doc, const store::EdgeRecord& edge,
+                          const store::FailurePolicy& policy);
+  void redo() override;
+  void undo() override;
+
+ private:
+  std::int64_t edge_;
+  store::FailurePolicy before_, after_;
+};
+
 /// Moves where the node is drawn (its display position); the odometry pose is kept.
 class MoveNodeCommand : public MapCommand {
  public:

@@ -134,6 +134,11 @@ void MapDocument::removeEdge(std::int64_t edgeId) {
   if (const auto* e = edge(edgeId)) undo_->push(new RemoveEdgeCommand(*this, *e));
 }
 
+void MapDocument::setFailurePolicy(std::int64_t edgeId, const store::FailurePolicy& policy) {
+  if (const auto* e = edge(edgeId); e && e->failurePolicy != policy)
+    undo_->push(new SetFailurePolicyCommand(*this, *e, policy));
+}
+
 QString nodeTypeLabel(store::NodeType type) {
   switch (type) {
     case store::NodeType::Room:
@@ -156,6 +161,23 @@ QString edgeTypeLabel(store::EdgeType type) {
       break;
   }
   return MapDocument::tr("Corridor");
+}
+
+QString failurePolicyLabel(const store::FailurePolicy& policy) {
+  using K = store::FailurePolicy::Kind;
+  switch (policy.kind) {
+    case K::Retry:
+      return policy.retries == 1
+                 ? MapDocument::tr("retry once, then replan")
+                 : MapDocument::tr("retry %1 times, then replan").arg(policy.retries);
+    case K::Wait:
+      return MapDocument::tr("wait %1 s and try again, then fail").arg(policy.waitSeconds);
+    case K::Abort:
+      return MapDocument::tr("abort the mission");
+    case K::Replan:
+      break;
+  }
+  return MapDocument::tr("replan around the edge");
 }
 
 QString nodeLabel(const store::NodeRecord& node) {

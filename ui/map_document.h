@@ -59,6 +59,7 @@ class MapDocument : public QObject {
   void deleteNode(std::int64_t nodeId);
   void addEdge(std::int64_t from, std::int64_t to, store::EdgeType type);
   void removeEdge(std::int64_t edgeId);
+  void setFailurePolicy(std::int64_t edgeId, const store::FailurePolicy& policy);
 
  public slots:
   /// Read the graph again (after an edit, or when the teach writer committed a waypoint).
@@ -81,6 +82,8 @@ class MapDocument : public QObject {
 /// "Room", "Door", "Corridor" / "Corridor", "Door", "Open space" for the UI.
 QString nodeTypeLabel(store::NodeType type);
 QString edgeTypeLabel(store::EdgeType type);
+/// "retry 3 times, then replan", "wait 10 s, then fail", "replan", "abort".
+QString failurePolicyLabel(const store::FailurePolicy& policy);
 /// A node's label: its name, or "#id" when it has none.
 QString nodeLabel(const store::NodeRecord& node);
 

@@ -160,7 +160,7 @@ void MapNodeDetails::showEdge(const store::EdgeRecord& edge, const QString& from
                             edgeTypeLabel(edge.type).toLower())
                        .arg(edge.cost)
                        .arg(behaviours.isEmpty() ? tr("(default of its type)") : behaviours)
-                       .arg(QString::fromStdString(edge.failurePolicy.toJson()).toHtmlEscaped()));
+                       .arg(failurePolicyLabel(edge.failurePolicy).toHtmlEscaped()));
 }
 
 int MapNodeDetails::currentView() const {

@@ -1,9 +1,12 @@
 #include "map_panel.h"
 
+#include <functional>
 #include <map>
+#include <optional>
 
 #include <QAction>
 #include <QComboBox>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -281,6 +284,53 @@ void MapPanel::deleteSelected() {
   }
 }
 
+void MapPanel::addFailurePolicyMenu(QMenu& menu, const store::EdgeRecord& edge) {
+  using K = store::FailurePolicy::Kind;
+  auto* m = menu.addMenu(tr("On &failure"));
+  m->setObjectName("mapFailurePolicyMenu");
+  const auto id = edge.id;
+  const auto current = edge.failurePolicy;
+  auto item = [&](const QString& text, K kind,
+                  std::function<std::optional<store::FailurePolicy>()> ask) {
+    auto* a = m->addAction(text, this, [this, id, ask] {
+      if (const auto p = ask()) doc_->setFailurePolicy(id, *p);
+    });
+    a->setCheckable(true);
+    a->setChecked(current.kind == kind);
+  };
+  const auto fixed = [](K kind) {
+    return [kind]() -> std::optional<store::FailurePolicy> {
+      store::FailurePolicy p;
+      p.kind = kind;
+      return p;
+    };
+  };
+  item(tr("&Replan around the edge"), K::Replan, fixed(K::Replan));
+  item(tr("&Abort the mission"), K::Abort, fixed(K::Abort));
+  item(tr("Re&try…"), K::Retry, [this, current]() -> std::optional<store::FailurePolicy> {
+    bool ok = false;
+    const int n =
+        QInputDialog::getInt(this, tr("Retry the edge"), tr("Attempts again before replanning:"),
+                             current.kind == K::Retry ? current.retries : 2, 0, 20, 1, &ok);
+    if (!ok) return std::nullopt;
+    store::FailurePolicy p;
+    p.kind = K::Retry;
+    p.retries = n;
+    return p;
+  });
+  item(tr("&Wait…"), K::Wait, [this, current]() -> std::optional<store::FailurePolicy> {
+    bool ok = false;
+    const double s = QInputDialog::getDouble(
+        this, tr("Wait for the way to clear"), tr("Seconds to wait before trying once more:"),
+        current.kind == K::Wait ? current.waitSeconds : 10.0, 0.0, 600.0, 1, &ok);
+    if (!ok) return std::nullopt;
+    store::FailurePolicy p;
+    p.kind = K::Wait;
+    p.waitSeconds = s;
+    return p;
+  });
+}
+
 void MapPanel::showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globalPos) {
   QMenu menu(this);
   if (nodeId) {
@@ -321,6 +371,7 @@ void MapPanel::showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globa
       a->setCheckable(true);
       a->setChecked(edge && edge->type == t);
     }
+    if (edge) addFailurePolicyMenu(menu, *edge);
     menu.addSeparator();
     menu.addAction(delete_);
   } else {

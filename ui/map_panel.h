@@ -1,9 +1,9 @@
 #pragma once
 // The map dock of the operator window: a map chooser for the database's maps, the map view,
 // the details pane and the undo history, and the edit actions (also in the window's Edit menu):
-// undo (Ctrl+Z), redo (Ctrl+Shift+Z), rename (F2, the name field), node / edge type, add edge,
-// delete (Del), fit. Every edit is one transaction in the database and is drawn after reading
-// it back (MapDocument).
+// undo (Ctrl+Z), redo (Ctrl+Shift+Z), rename (F2, the name field), node / edge type, an edge's
+// failure policy (its context menu), add edge, delete (Del), fit. Every edit is one transaction in
+// the database and is drawn after reading it back (MapDocument).
 //
 // Fed from outside: showTelemetry() for the robot's odometry pose; view()->setActivations(),
 // setCurrentNode(), setPlannedPath() from localization and planning; reloadMap() when the teach
@@ -17,9 +17,14 @@
 class QAction;
 class QComboBox;
 class QLineEdit;
+class QMenu;
 class QTabWidget;
 class QUndoStack;
 class QUndoView;
+
+namespace visnav::store {
+struct EdgeRecord;
+}
 
 namespace visnav::ui {
 
@@ -82,6 +87,8 @@ class MapPanel : public QWidget {
   void applyType(int index);
   void deleteSelected();
   void showContextMenu(qint64 nodeId, qint64 edgeId, const QPoint& globalPos);
+  /// "On failure" for an edge: replan, abort, retry n (asks n), wait s (asks s); undoable.
+  void addFailurePolicyMenu(QMenu& menu, const store::EdgeRecord& edge);
 
   std::uint64_t localizationShown_ = 0;  ///< sequence of the last localization status drawn
   MapDocument* doc_ = nullptr;

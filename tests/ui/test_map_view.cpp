@@ -282,10 +282,38 @@ class TestMapView : public QObject {
     const QString newEdge = QString("from_node = %1 AND to_node = %2").arg(m_.c).arg(m_.a);
     QCOMPARE(text(db, "SELECT type FROM edges WHERE " + newEdge), QString("open_space"));
     const auto newEdgeId = count(db, "SELECT id FROM edges WHERE " + newEdge);
+
+    // 7. A->C: retry 3 times on failure (its context menu's "On failure"). The same policy again
+    // is no edit.
+    const auto policyOf = [&](std::int64_t edge) {
+      return text(db, QString("SELECT failure_policy FROM edges WHERE id = %1").arg(edge));
+    };
+    QCOMPARE(policyOf(m_.ac), QString(R"({"kind":"replan"})"));
+    store::FailurePolicy retry3;
+    retry3.kind = store::FailurePolicy::Kind::Retry;
+    retry3.retries = 3;
+    panel->document().setFailurePolicy(m_.ac, retry3);
+    QCOMPARE(policyOf(m_.ac), QString(R"({"kind":"retry","n":3})"));
+    QVERIFY2(undo->text(undo->count() - 1).contains("retry 3 times, then replan"),
+             qPrintable(undo->text(undo->count() - 1)));
+    panel->document().setFailurePolicy(m_.ac, retry3);
+    QCOMPARE(undo->count(), 7);
+
+    // 8. Remove the new edge C->A: select it, Del.
+    view->selectEdge(newEdgeId);
+    QVERIFY(panel->deleteAction()->isEnabled());
+    panel->deleteAction()->trigger();
+    QCOMPARE(count(db, "SELECT count(*) FROM edges WHERE " + newEdge), 0);
+    QVERIFY(!panel->document().edge(newEdgeId));
     const QString afterAll = dumpAll(db);
-    QCOMPARE(undo->count(), 6);
+    QCOMPARE(undo->count(), 8);
 
     // Undo, step by step, checking the rows.
+    undo->undo();  // remove edge: back with its id
+    QCOMPARE(count(db, "SELECT id FROM edges WHERE " + newEdge), newEdgeId);
+    QVERIFY(panel->document().edge(newEdgeId));
+    undo->undo();  // failure policy
+    QCOMPARE(policyOf(m_.ac), QString(R"({"kind":"replan"})"));
     undo->undo();  // add edge
     QCOMPARE(count(db, "SELECT count(*) FROM edges WHERE " + newEdge), 0);
     undo->undo();  // delete B: node, view, features, edges back with the same content
@@ -308,12 +336,12 @@ class TestMapView : public QObject {
     QCOMPARE(dumpAll(db), initial);
     QVERIFY(!undo->canUndo());
 
-    // Redo everything: the same rows as after the edits, the new edge with its first id.
-    for (int i = 0; i < 6; ++i) undo->redo();
+    // Redo everything: the same rows as after the edits (the new edge removed again).
+    for (int i = 0; i < 8; ++i) undo->redo();
     QCOMPARE(dumpAll(db), afterAll);
-    QCOMPARE(count(db, "SELECT id FROM edges WHERE " + newEdge), newEdgeId);
+    QCOMPARE(policyOf(m_.ac), QString(R"({"kind":"retry","n":3})"));
     // And back, through the Undo action (Ctrl+Z in the window).
-    for (int i = 0; i < 6; ++i) panel->undoAction()->trigger();
+    for (int i = 0; i < 8; ++i) panel->undoAction()->trigger();
     QCOMPARE(dumpAll(db), initial);
   }
 
