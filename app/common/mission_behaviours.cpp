@@ -10,7 +10,9 @@
 #include "app_paths.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/corridor_centering.h"
+#include "visnav/navigation/corridor_frame_alignment.h"
 #include "visnav/navigation/docking_behaviour.h"
+#include "visnav/navigation/docking_template.h"
 #include "visnav/navigation/door_passing.h"
 #include "visnav/navigation/homing_layer.h"
 #include "visnav/navigation/node_zone_gate.h"
@@ -87,7 +89,8 @@ const std::optional<std::array<navigation::PlanePoint, 4>>& dockingReference(
     const cv::Mat bytes(1, int(v.image.size()), CV_8UC1, const_cast<std::byte*>(v.image.data()));
     const cv::Mat image = cv::imdecode(bytes, cv::IMREAD_COLOR);
     if (image.empty()) continue;
-    if (auto ref = navigation::captureDockingReference(detector, image, v.pan, v.tilt)) {
+    auto ref = navigation::captureDockingReference(detector, image, v.pan, v.tilt);
+    if (ref && navigation::templateDepth(*c.dockingTemplate, *ref) <= c.maxDockingDepth) {
       slot = ref;
       views.dockingPan[node] = v.pan;
       views.dockingTilt[node] = v.tilt;
@@ -196,12 +199,19 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
       if (!c->leaveOut.count(name)) f.add(name, std::move(maker));
     };
     // The route planner's and the teach mode's name of the same layer (layer_stacks.h).
+    // On a corridor edge its wall fits also keep the course frame on the corridor
+    // (corridor_frame_alignment.h; `--without corridor_alignment` leaves that out).
     for (const char* name : {"corridor_following", "corridor_centering"})
       add(name, [c, views](const mission::BehaviourRequest& r) {
-        return nearNode(
-            *c, *views, r,
-            std::make_shared<navigation::CorridorCentering>(c->reactive.corridorCentering),
-            navigation::NodeZone::PassiveInside);
+        auto centering =
+            std::make_shared<navigation::CorridorCentering>(c->reactive.corridorCentering);
+        std::shared_ptr<navigation::Behaviour> layer = centering;
+        const auto leg = taughtLeg(*views, r);
+        if (leg && r.course && r.leg->type == store::EdgeType::Corridor &&
+            !c->leaveOut.count("corridor_alignment"))
+          layer = std::make_shared<navigation::CorridorFrameAlignment>(centering, r.course,
+                                                                       leg->from, leg->to);
+        return nearNode(*c, *views, r, std::move(layer), navigation::NodeZone::PassiveInside);
       });
     // Constant velocity along the taught edge: towards the target node's taught pose relative
     // to the start node's, then its taught heading (taught_course.h).

@@ -50,6 +50,11 @@ struct MissionBehaviourContext {
   /// m before a node that sees the docking template where the taught course into it ends and
   /// the final docking starts (the docking controller's basin: bench docking_final).
   double dockingStandoff = 1.0;
+  /// A node docks (its final homing is controller (a) on the template, and the course into it
+  /// stops short) only when its taught pan-tilt view has the template at most this far ahead
+  /// (templateDepth). "corridor z 16" sees the station through door 4 from 5 m: docking from
+  /// there fails, and the 1 m standoff put the course's end against the corridor wall.
+  double maxDockingDepth = 2.5;
   /// The zones around a leg's target node (node_zone_gate.h), max(metres, nodeZoneShare x the
   /// leg's taught length): homing acts only inside homingZone (MissionSettings::arriveNear*, where
   /// localization may end the leg); corridor centering and turn-around yield inside yieldZone.

@@ -306,6 +306,7 @@ class TestDocking : public QObject {
     navigation::DockingMarkerDetector det(worldTemplate(world_), k);
     std::vector<double> errors;
     int found = 0, views = 0;
+    double depthError = 0.0;
     for (double back : {0.0, 0.5, 1.0, 1.6})
       for (double lat : {-0.3, 0.0, 0.3})
         for (double hd : {-20.0, 15.0}) {
@@ -321,6 +322,14 @@ class TestDocking : public QObject {
             continue;
           }
           ++found;
+          // The template's depth from its virtual-plane points against the true depth of the
+          // markers' centre ahead of the pan-tilt point (0.1 m ahead of the axle).
+          Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+          for (int i = 0; i < 4; ++i) centre += s.marker(i) / 4.0;
+          const double depth =
+              (centre.x() - r.x) * std::sin(r.theta) + (centre.z() - r.z) * std::cos(r.theta) - 0.1;
+          const double seen = navigation::templateDepth(det.dockingTemplate(), d.virtualPoints);
+          depthError = std::max(depthError, std::abs(seen / depth - 1.0));
           for (int i = 0; i < 4; ++i) {  // labelled position: the marker centre projected
             const Eigen::Vector3d p = wMc.inverse() * s.marker(i);
             const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
@@ -332,9 +341,28 @@ class TestDocking : public QObject {
     const double med = errors[errors.size() / 2], mx = errors.back();
     qInfo("detector: %d of %d rendered views, marker pixel error median %.3f px, max %.3f px",
           found, views, med, mx);
+    qInfo("template depth from the virtual plane: worst %.1f %% off", depthError * 100);
     QCOMPARE(found, views);
+    // Short by about cos(bearing) off the robot's axis: 0.52 m for 0.69 m, 38 deg to the side.
+    QVERIFY2(depthError <= 0.3, qPrintable(QString::number(depthError)));
     QVERIFY2(med <= 0.5, qPrintable(QString::number(med)));
     QVERIFY2(mx <= 1.5, qPrintable(QString::number(mx)));
+
+    // From farther back (like "corridor z 16", 5 m away through door 4) the template is still
+    // found, and its depth says it is too far to dock from (maxDockingDepth 2.5 m).
+    int farFound = 0;
+    for (double back : {2.5, 3.0, 3.5, 4.0}) {
+      const geometry::RobotPose far{goal.x - back, goal.z, goal.theta};
+      const auto [pan, tilt] = lookAtDock(world_, s, far);
+      const auto d =
+          det.detect(renderer->renderPerspective(cameraPose(world_, far, pan, tilt), k), pan, tilt);
+      if (!d.found) continue;
+      ++farFound;
+      const double depth = navigation::templateDepth(det.dockingTemplate(), d.virtualPoints);
+      qInfo("%.1f m back: template depth %.2f m", back, depth);
+      QVERIFY(depth > 2.5);
+    }
+    QVERIFY(farFound >= 1);
 
     // Negative controls: a mirrored template (the lowered marker on the other side), a view
     // without the dock.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace visnav::navigation {
@@ -26,6 +27,15 @@ bool toVerticalVirtualPlane(double xn, double yn, double pan, double tilt, Plane
 
 bool fromVerticalVirtualPlane(const PlanePoint& p, double pan, double tilt, PlanePoint& out) {
   return assign(virtualToNormalised(p, pan, tilt, VirtualPlaneKind::Vertical, kParallel), out);
+}
+
+double templateDepth(const DockingTemplate& t, const std::array<PlanePoint, 4>& onPlane) {
+  const auto length = [](const PlanePoint& a, const PlanePoint& b) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+  };
+  const double metres = length(t.markers[0], t.markers[1]) + length(t.markers[2], t.markers[3]);
+  const double seen = length(onPlane[0], onPlane[1]) + length(onPlane[2], onPlane[3]);
+  return seen > 0.0 ? metres / seen : std::numeric_limits<double>::infinity();
 }
 
 DockingTemplate DockingTemplate::fromMarkers(const std::vector<PlanePoint>& markers,

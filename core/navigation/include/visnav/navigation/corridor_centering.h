@@ -56,6 +56,9 @@ class CorridorCentering final : public Behaviour {
   /// The newest estimates, after the hold.
   const WallEstimate& left() const { return left_; }
   const WallEstimate& right() const { return right_; }
+  /// Perception frames each side's estimate has been held without a new fit (0 = fresh).
+  int leftAge() const { return leftAge_; }
+  int rightAge() const { return rightAge_; }
 
  private:
   CorridorCenteringSettings settings_;

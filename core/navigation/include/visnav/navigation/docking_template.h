@@ -29,6 +29,13 @@ struct DockingTemplate {
   std::string validate() const;
 };
 
+/// How far the template is ahead of the pan-tilt point (metres along the robot's heading), from
+/// its markers on the vertical virtual plane (unit depth, `onPlane` in template order): the
+/// lengths of the upper and lower marker pairs over the template's. Off the robot's axis the
+/// plane stretches the pairs, and the depth reads short, by about the cosine of the bearing
+/// (0.52 m for 0.69 m at 38 deg; tests/navigation/test_docking.cpp).
+double templateDepth(const DockingTemplate& t, const std::array<PlanePoint, 4>& onPlane);
+
 /// The pan-tilt camera's normalised image point (OpenCV camera axes) moved onto the vertical
 /// virtual camera plane of the robot (pan = tilt = 0): the rotation of eq. 4.6 about the
 /// pan-tilt point (assumption 1 of sec. 4.2), then the intersection with the plane (eq. 4.4-4.5).
