@@ -135,7 +135,7 @@ DockingLegRun runDockingLeg(const DockingScene& scene, const DockingLegOptions& 
   auto docking = std::make_shared<navigation::DockingBehaviour>(
       navigation::DockingMarkerDetector(scene.tmpl, scene.world.robot.perspective),
       navigation::JacobianHomingController(scene.tmpl, o.controller), scene.reference,
-      dockingBehaviourSettings(scene));
+      o.behaviour ? *o.behaviour : dockingBehaviourSettings(scene));
   auto task = std::make_shared<app::BehaviourTask>(
       eng,
       std::make_shared<navigation::SubsumptionArbiter>(

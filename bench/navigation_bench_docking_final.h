@@ -47,6 +47,8 @@ struct DockingLegOptions {
   double headingDeg = 0.0;  ///< relative to the docking heading
   double timeout = 40.0;    ///< s of simulated time
   navigation::JacobianHomingSettings controller;
+  /// The behaviour's settings; unset = dockingBehaviourSettings(scene).
+  std::optional<navigation::DockingBehaviourSettings> behaviour;
   std::filesystem::path workDir;  ///< for the start's world file
   /// Non-empty: record the leg there (docs/recording.md), `recordRun` as the manifest's "run".
   std::filesystem::path recordTo;

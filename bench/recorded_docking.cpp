@@ -43,7 +43,10 @@ json behaviourJson(const navigation::DockingBehaviourSettings& s) {
           {"max_tilt", s.maxTilt},
           {"lost_timeout", s.lostTimeout},
           {"search_pan", s.searchPan ? json(*s.searchPan) : json()},
-          {"search_tilt", s.searchTilt ? json(*s.searchTilt) : json()}};
+          {"search_tilt", s.searchTilt ? json(*s.searchTilt) : json()},
+          {"min_start_gap", s.minStartGap},
+          {"back_off_gap", s.backOffGap},
+          {"back_off_speed", s.backOffSpeed}};
 }
 
 navigation::DockingBehaviourSettings behaviourFromJson(const json& j) {
@@ -56,6 +59,10 @@ navigation::DockingBehaviourSettings behaviourFromJson(const json& j) {
   s.lostTimeout = j.at("lost_timeout").get<double>();
   if (!j.at("search_pan").is_null()) s.searchPan = j["search_pan"].get<double>();
   if (!j.at("search_tilt").is_null()) s.searchTilt = j["search_tilt"].get<double>();
+  // A run recorded before the back-off existed had none.
+  s.minStartGap = j.value("min_start_gap", 0.0);
+  s.backOffGap = j.value("back_off_gap", s.backOffGap);
+  s.backOffSpeed = j.value("back_off_speed", s.backOffSpeed);
   return s;
 }
 

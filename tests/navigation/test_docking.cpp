@@ -408,6 +408,35 @@ class TestDocking : public QObject {
     }
   }
 
+  // Started 0.43 m behind the docking pose with 9 cm of lateral error (where the course of the
+  // seed-1 route handed over, docs/missions.md), controller (a) turned 45 deg and lost the
+  // template. Backing off into the basin first, it docks; the control without the back-off fails.
+  void shortStartBacksOffFirst() {
+    const auto scene = bench::makeDockingScene(kWorld, kStandoff);
+    for (const bool backOff : {true, false}) {
+      bench::DockingLegOptions o;
+      o.seed = 7;
+      o.back = 0.43;
+      o.lateral = 0.09;
+      o.headingDeg = 2.0;
+      o.workDir = tmp_.path().toStdString();
+      auto bs = bench::dockingBehaviourSettings(scene);
+      if (!backOff) bs.minStartGap = 0.0;
+      o.behaviour = bs;
+      const auto r = bench::runDockingLeg(scene, o);
+      qInfo("short start, back-off %d: %s after %.1f s, lateral %.4f m, heading %.2f deg (%s)",
+            int(backOff), r.outcome.c_str(), r.seconds, r.lateral, r.headingDeg, r.reason.c_str());
+      if (backOff) {
+        QVERIFY2(r.outcome == "docked", r.reason.c_str());
+        QVERIFY2(std::abs(r.lateral) <= 0.02, qPrintable(QString::number(r.lateral)));
+        QVERIFY2(std::abs(r.headingDeg) <= 2.0, qPrintable(QString::number(r.headingDeg)));
+        QCOMPARE(r.collisions, std::uint64_t(0));
+      } else {
+        QVERIFY2(r.outcome != "docked", r.reason.c_str());
+      }
+    }
+  }
+
   void formerStallDocksInTheSimulator() {
     // Bench docking_final, seed 1, start 16 (+1.2 cm, -2.0 deg, run seed 1016): the old
     // controller stalled there at the goal depth with 4-6 deg heading and timed out; now it

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core/mat.hpp>
 #include <stdexcept>
 
@@ -22,6 +23,7 @@ DockingBehaviour::DockingBehaviour(DockingMarkerDetector detector,
                                    DockingBehaviourSettings settings)
     : detector_(std::move(detector)), controller_(std::move(controller)), settings_(settings) {
   controller_.setReference(reference);
+  referenceDepth_ = templateDepth(detector_.dockingTemplate(), reference);
 }
 
 void DockingBehaviour::reset() {
@@ -31,6 +33,8 @@ void DockingBehaviour::reset() {
   output_ = {};
   lastSequence_ = 0;
   seen_ = done_ = false;
+  started_ = false;
+  backOffUntil_.reset();
   lastSeenTime_ = -1.0;
 }
 
@@ -65,14 +69,32 @@ BehaviourOutput DockingBehaviour::step(const BehaviourInput& in) {
 
   detection_ = detector_.detect(*in.panTiltImage, in.pan, in.tilt);
   if (!detection_.found) return output_ = hold(in, "markers not found: " + detection_.reason);
-  last_ = controller_.step(detection_.virtualPoints);
-  if (!last_.valid) return output_ = hold(in, last_.reason);
-  lastSeenTime_ = in.time;
+  const double depth = templateDepth(detector_.dockingTemplate(), detection_.virtualPoints);
+  if (!started_) {
+    started_ = true;
+    if (depth - referenceDepth_ < settings_.minStartGap)
+      backOffUntil_ = referenceDepth_ + settings_.backOffGap;
+  }
+  if (backOffUntil_ && depth >= *backOffUntil_) backOffUntil_.reset();
 
   BehaviourOutput o;
   o.active = true;
-  o.twist = last_.twist;
-  o.reason = "docking: " + last_.reason;
+  if (backOffUntil_) {
+    lastSeenTime_ = in.time;
+    o.twist = {-settings_.backOffSpeed, 0.0};
+    char buf[128];
+    std::snprintf(
+        buf, sizeof buf,
+        "docking: backing off into the docking basin: template %.2f m ahead, until %.2f m", depth,
+        *backOffUntil_);
+    o.reason = buf;
+  } else {
+    last_ = controller_.step(detection_.virtualPoints);
+    if (!last_.valid) return output_ = hold(in, last_.reason);
+    lastSeenTime_ = in.time;
+    o.twist = last_.twist;
+    o.reason = "docking: " + last_.reason;
+  }
   // Gaze (sec. 4.3 for (a)): look at the markers' centroid on the virtual plane; feed forward
   // the base's turn so the template stays put while the robot rotates.
   double cx = 0, cy = 0;
@@ -89,7 +111,7 @@ BehaviourOutput DockingBehaviour::step(const BehaviourInput& in) {
   g.tilt = std::clamp(settings_.gazeGain * (tiltWanted - in.tilt), -settings_.maxTiltRate,
                       settings_.maxTiltRate);
   o.gaze = g;
-  if (last_.converged) {
+  if (!backOffUntil_ && last_.converged) {
     o.twist = {};
     o.gaze = GazeRates{};
     o.progress = BehaviourProgress::Done;

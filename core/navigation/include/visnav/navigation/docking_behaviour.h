@@ -7,6 +7,13 @@
 // base's turn). Done when the controller has converged from image errors alone; Failed when
 // the markers stay out of sight (or refused) for lostTimeout. The base stops whenever the
 // markers are not seen.
+//
+// Controller (a) docks from 1 m behind the reference pose (bench docking_final: +-0.2 m,
+// +-10 deg), but from 0.43 m behind with 9 cm of lateral error it turns 45 deg to correct it
+// and loses the template (tests/navigation/test_docking.cpp). A diff-drive base cannot move
+// sideways over a short distance. So when the first detection puts the template less than
+// `minStartGap` farther than in the reference view (templateDepth), the base first backs
+// straight off, the head on the markers, until the gap is `backOffGap`.
 
 #include <array>
 #include <memory>
@@ -27,6 +34,10 @@ struct DockingBehaviourSettings {
   /// Where the head looks while the markers are not in view (e.g. the reference view's pan
   /// and tilt); unset = the head holds still.
   std::optional<double> searchPan, searchTilt;
+  /// m: the first detection's depth minus the reference's below this -> back off first (0: never).
+  double minStartGap = 0.7;
+  double backOffGap = 1.0;     ///< m, the gap the back-off ends at
+  double backOffSpeed = 0.15;  ///< m/s
 };
 
 /// The reference view for docking: the markers of an image taken at the docking pose, on the
@@ -60,6 +71,9 @@ class DockingBehaviour final : public Behaviour {
   DockingMarkerDetection detection_;
   BehaviourOutput output_;
   std::uint64_t lastSequence_ = 0;
+  double referenceDepth_ = 0.0;         ///< templateDepth of the reference view
+  std::optional<double> backOffUntil_;  ///< depth the back-off ends at, while backing off
+  bool started_ = false;                ///< the first detection has been judged
   bool seen_ = false, done_ = false;
   double lastSeenTime_ = -1.0;
 };
