@@ -87,14 +87,14 @@ TeachPanel::TeachPanel(EngineBridge& bridge, QSettings& settings, QWidget* paren
   left->addWidget(buildCaptureBox());
   left->addStretch(1);
   layout->addLayout(left, 3);
-  layout->addWidget(buildQualityBox(), 4);
+  layout->addWidget(buildQualityBox(), 6);
   auto* listBox = new QGroupBox(tr("Waypoints of the map"), this);
   auto* listLayout = new QVBoxLayout(listBox);
   list_ = new QListWidget(listBox);
   list_->setObjectName("teachWaypointList");
   list_->setFocusPolicy(Qt::NoFocus);
   listLayout->addWidget(list_);
-  layout->addWidget(listBox, 3);
+  layout->addWidget(listBox, 2);
 
   reloadMaps();
   updateEdgeDefault();

@@ -40,4 +40,11 @@ if(TARGET visnav_osg_render)
   set_property(TEST test_mission_render APPEND PROPERTY ENVIRONMENT
     "QTEST_FUNCTION_TIMEOUT=550000")
   add_dependencies(test_mission_render visnav-plugin-sim-osg)
+  # The whole docking route, seed 1 (teach + a 108 s mission; 157 s of wall time with two
+  # rendered runs at once).
+  visnav_qtest(test_mission_route SOURCES test_mission_route.cpp LIBS visnav_appcommon
+    LABELS mission navigation render TIMEOUT 900)
+  set_property(TEST test_mission_route APPEND PROPERTY ENVIRONMENT
+    "QTEST_FUNCTION_TIMEOUT=850000")
+  add_dependencies(test_mission_route visnav-plugin-sim-osg)
 endif()
