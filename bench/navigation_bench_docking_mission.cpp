@@ -58,16 +58,23 @@ void runDockingMission(const NavigationBenchOptions& options, nlohmann::json& ou
   }
   out["docking_success"] = success;
   out["docking_lateral_error_m"] = quantile(lateral, 0.5);
-  // p95 of the engine's work per cycle: the worst run's p95 (each run's own p95).
-  out["cycle_ms"] = cycle.empty() ? 0.0 : *std::max_element(cycle.begin(), cycle.end());
+  // p95 of the engine's work per cycle, the worst run's: the scheduled tasks (perception,
+  // localization, behaviours, mission), without the simulator's rendering in the device reads
+  // and without the lock-step waits for localization's background job (a robot's wall-clock
+  // engine has neither). With them: cycle_ms_with_devices.
+  const auto worst = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  out["cycle_ms"] = worst(tasks);
+  out["cycle_ms_with_devices"] = worst(cycle);
   out["docking_mission"] = {
       {"starts", starts},
       {"success", success},
       {"collisions", collisions},
       {"lateral_error_median_m", quantile(lateral, 0.5)},
-      {"cycle_ms_p95_max", out["cycle_ms"]},
-      // the same without the device reads (the simulator's rendering)
-      {"task_ms_p95_max", tasks.empty() ? 0.0 : *std::max_element(tasks.begin(), tasks.end())},
+      {"cycle_ms_p95_max", worst(cycle)},
+      // the same without the device reads (the simulator's rendering) and lock-step waits
+      {"task_ms_p95_max", worst(tasks)},
       {"teach_wall_time_s", taught.wallSeconds},
       {"runs", runs}};
 }

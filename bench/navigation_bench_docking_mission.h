@@ -5,8 +5,9 @@
 // with the behaviours of core/navigation (app/common/mission_behaviours.h). A start counts when
 // the mission arrives with final lateral error <= 2 cm, heading error <= 2 deg (SimulatorOracle
 // against the pose the goal was taught at) and no collision. Writes docking_success (of N),
-// docking_lateral_error_m (median over the starts), cycle_ms (p95 engine work per cycle during
-// the missions) and a "docking_mission" object with every run.
+// docking_lateral_error_m (median over the starts), cycle_ms (p95 of the engine's scheduled work
+// per cycle during the missions: no rendering, no lock-step waits; the worst run's) and a
+// "docking_mission" object with every run.
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>

@@ -298,36 +298,28 @@ void MapPanel::addFailurePolicyMenu(QMenu& menu, const store::EdgeRecord& edge) 
     a->setCheckable(true);
     a->setChecked(current.kind == kind);
   };
-  const auto fixed = [](K kind) {
-    return [kind]() -> std::optional<store::FailurePolicy> {
-      store::FailurePolicy p;
-      p.kind = kind;
-      return p;
-    };
+  const auto policy = [](K kind, int retries = 0, double waitSeconds = 0.0) {
+    store::FailurePolicy p;
+    p.kind = kind;
+    p.retries = retries;
+    p.waitSeconds = waitSeconds;
+    return std::optional(p);
   };
-  item(tr("&Replan around the edge"), K::Replan, fixed(K::Replan));
-  item(tr("&Abort the mission"), K::Abort, fixed(K::Abort));
-  item(tr("Re&try…"), K::Retry, [this, current]() -> std::optional<store::FailurePolicy> {
+  item(tr("&Replan around the edge"), K::Replan, [=] { return policy(K::Replan); });
+  item(tr("&Abort the mission"), K::Abort, [=] { return policy(K::Abort); });
+  item(tr("Re&try…"), K::Retry, [=, this]() -> std::optional<store::FailurePolicy> {
     bool ok = false;
     const int n =
         QInputDialog::getInt(this, tr("Retry the edge"), tr("Attempts again before replanning:"),
                              current.kind == K::Retry ? current.retries : 2, 0, 20, 1, &ok);
-    if (!ok) return std::nullopt;
-    store::FailurePolicy p;
-    p.kind = K::Retry;
-    p.retries = n;
-    return p;
+    return ok ? policy(K::Retry, n) : std::nullopt;
   });
-  item(tr("&Wait…"), K::Wait, [this, current]() -> std::optional<store::FailurePolicy> {
+  item(tr("&Wait…"), K::Wait, [=, this]() -> std::optional<store::FailurePolicy> {
     bool ok = false;
     const double s = QInputDialog::getDouble(
         this, tr("Wait for the way to clear"), tr("Seconds to wait before trying once more:"),
         current.kind == K::Wait ? current.waitSeconds : 10.0, 0.0, 600.0, 1, &ok);
-    if (!ok) return std::nullopt;
-    store::FailurePolicy p;
-    p.kind = K::Wait;
-    p.waitSeconds = s;
-    return p;
+    return ok ? policy(K::Wait, 0, s) : std::nullopt;
   });
 }
 

@@ -392,8 +392,10 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
               [localization, launched](const engine::CycleContext& c) {
                 if (launched->load()) (*localization)(c);
               });
-  eng.addTask("localization.collect", hardware::Duration(0),
-              [localization](const engine::CycleContext& c) { localization->collect(c); });
+  eng.addTask(
+      "localization.collect", hardware::Duration(0),
+      [localization](const engine::CycleContext& c) { localization->collect(c); },
+      engine::TaskKind::LockStepWait);
   auto behaviour = std::make_shared<BehaviourTask>(
       eng, std::make_shared<navigation::SubsumptionArbiter>(), "mission");
   eng.addTask("navigation", std::chrono::milliseconds(100),
@@ -608,7 +610,8 @@ std::string missionDemoSummary(const nlohmann::json& r) {
   s << "  engine cycle     " << r["cycle_ms_median"].get<double>() << " ms median, "
     << r["cycle_ms_p95"].get<double>() << " ms p95 (work per cycle, this machine)\n";
   s << "  engine tasks     " << r["task_ms_median"].get<double>() << " ms median, "
-    << r["task_ms_p95"].get<double>() << " ms p95 (the cycle without device reads and rendering)\n";
+    << r["task_ms_p95"].get<double>()
+    << " ms p95 (the cycle without device reads, rendering and lock-step waits)\n";
   if (r.contains("task_ms_by_task")) {
     s << "  by task (p95)   ";
     s.precision(1);

@@ -50,8 +50,10 @@ std::shared_ptr<BehaviourTask> addNavigationTasks(engine::Engine& engine,
     set.localization->setLockStep(engine.clock().isSimulated());
     engine.addTask("localization", schedule.localization,
                    [task = set.localization](const engine::CycleContext& c) { (*task)(c); });
-    engine.addTask("localization.collect", hardware::Duration(0),
-                   [task = set.localization](const engine::CycleContext& c) { task->collect(c); });
+    engine.addTask(
+        "localization.collect", hardware::Duration(0),
+        [task = set.localization](const engine::CycleContext& c) { task->collect(c); },
+        engine::TaskKind::LockStepWait);
   }
   auto behaviour =
       std::make_shared<BehaviourTask>(engine, std::move(set.arbiter), std::move(set.sourcePrefix));

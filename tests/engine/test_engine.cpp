@@ -379,6 +379,37 @@ class TestEngine : public QObject {
     QVERIFY(quiet && quiet->taskMs < 1.0);
   }
 
+  void lockStepWaitsAreNotTaskTime() {
+    // A 2 ms task of work and an 8 ms lock-step wait (localization collecting its job): taskMs
+    // holds the work, waitMs the wait, cycleMs both. The control: the same 8 ms declared as work
+    // lands in taskMs.
+    for (const auto kind : {engine::TaskKind::LockStepWait, engine::TaskKind::Work}) {
+      Rig rig(lockStep(1.0));
+      auto& eng = *rig.engine;
+      std::shared_ptr<const engine::Telemetry> t;
+      eng.addTask("work", 0ns, [&](const engine::CycleContext& c) {
+        std::this_thread::sleep_for(2ms);
+        if (c.cycle == 10) t = eng.telemetry();
+      });
+      eng.addTask(
+          "collect", 0ns, [](const engine::CycleContext&) { std::this_thread::sleep_for(8ms); },
+          kind);
+      eng.start();
+      eng.waitUntilStopped();
+      QVERIFY(t);
+      qInfo("kind %d: cycle %.2f ms, tasks %.2f ms, waits %.2f ms", int(kind), t->cycleMs,
+            t->taskMs, t->waitMs);
+      QVERIFY(t->cycleMs >= t->taskMs + t->waitMs);
+      if (kind == engine::TaskKind::LockStepWait) {
+        QVERIFY2(t->taskMs >= 2.0 && t->taskMs < 8.0, qPrintable(QString::number(t->taskMs)));
+        QVERIFY2(t->waitMs >= 8.0, qPrintable(QString::number(t->waitMs)));
+      } else {
+        QVERIFY2(t->taskMs >= 10.0, qPrintable(QString::number(t->taskMs)));
+        QCOMPARE(t->waitMs, 0.0);
+      }
+    }
+  }
+
   void reportSplitsTheTaskTimeByTask() {
     // Which task costs the cycle: a 5 ms task every cycle, a 2 ms one at a third of the rate and
     // an idle one, each with its own runs and percentiles in the engine's report.

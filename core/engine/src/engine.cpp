@@ -68,6 +68,7 @@ struct Engine::State {
   hardware::SensorHistory history;
   CycleStatistics cycleMs, periodErrorMs, periodMs;
   double lastTaskMs = 0;  ///< the scheduled tasks' share of the last cycle's work
+  double lastWaitMs = 0;  ///< of the last cycle, the lock-step waits (TaskKind::LockStepWait)
   std::optional<Time> lastStart;
   std::deque<Time> recentStarts;
   std::optional<SensorWatchdog> watchdog;
@@ -117,17 +118,20 @@ Engine::~Engine() {
 }
 
 void Engine::addTask(std::string name, Duration period,
-                     std::function<void(const CycleContext&)> task) {
-  state_->tasks.add(std::move(name), period, [this, task = std::move(task)](Time now) {
-    const CycleContext ctx{now,
-                           state_->cycle,
-                           state_->odometry,
-                           state_->panTilt,
-                           state_->frames,
-                           state_->products,
-                           &state_->history};
-    task(ctx);
-  });
+                     std::function<void(const CycleContext&)> task, TaskKind kind) {
+  state_->tasks.add(
+      std::move(name), period,
+      [this, task = std::move(task)](Time now) {
+        const CycleContext ctx{now,
+                               state_->cycle,
+                               state_->odometry,
+                               state_->panTilt,
+                               state_->frames,
+                               state_->products,
+                               &state_->history};
+        task(ctx);
+      },
+      Duration(0), kind);
 }
 
 void Engine::start() {
@@ -186,7 +190,7 @@ void Engine::loop() {
   supervisorQuit_ = true;
   if (supervisor.joinable()) supervisor.join();
   zeroActuators(clock_->isSimulated() ? planned : clock_->now());
-  state_->lastTaskMs = 0.0;  // the stopped engine's last telemetry: no work
+  state_->lastTaskMs = state_->lastWaitMs = 0.0;  // the stopped engine's last telemetry: no work
   publish(clock_->isSimulated() ? planned : clock_->now(), 0.0);
   {
     std::lock_guard lock(reportMutex_);
@@ -226,8 +230,10 @@ void Engine::cycle(Time now) {
   s.sensors.runDue(now);
   checkSensors(now);
   const auto tasks0 = std::chrono::steady_clock::now();
-  s.tasks.runDue(now);
-  s.lastTaskMs = Ms(std::chrono::steady_clock::now() - tasks0).count();
+  const auto due = s.tasks.runDue(now);
+  // The tasks' share of the cycle, without the bookkeeping between them; lock-step waits apart.
+  s.lastTaskMs = std::max(0.0, Ms(std::chrono::steady_clock::now() - tasks0).count() - due.waitMs);
+  s.lastWaitMs = due.waitMs;
   handleCommands(now);               // an e-stop raised by a task or another thread in this cycle
   if (s.grabNow) checkSensors(now);  // a Resume from a task: the devices must still be back
   if (!clock_->isSimulated() && config_.overrunFactor > 0) {
@@ -492,6 +498,7 @@ void Engine::publish(Time now, double cycleMs) {
   t->framesRendered = s.framesRendered;
   t->cycleMs = cycleMs;
   t->taskMs = s.lastTaskMs;
+  t->waitMs = s.lastWaitMs;
   t->meanCycleMs = s.cycleMs.mean();
   t->rateHz = s.recentStarts.size() > 1
                   ? static_cast<double>(s.recentStarts.size() - 1) /

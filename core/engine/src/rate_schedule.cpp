@@ -5,24 +5,29 @@
 namespace visnav::engine {
 
 void RateSchedule::add(std::string name, hardware::Duration period,
-                       std::function<void(hardware::Time)> task, hardware::Duration phase) {
-  entries_.push_back(
-      {std::move(name), period, std::move(task), hardware::Time(phase), 0, CycleStatistics(4096)});
+                       std::function<void(hardware::Time)> task, hardware::Duration phase,
+                       TaskKind kind) {
+  entries_.push_back({std::move(name), period, std::move(task), hardware::Time(phase), kind, 0,
+                      CycleStatistics(4096)});
 }
 
-void RateSchedule::runDue(hardware::Time now) {
+DueRunTimes RateSchedule::runDue(hardware::Time now) {
+  DueRunTimes out;
   for (auto& e : entries_) {
     if (now < e.next) continue;
     const auto t0 = std::chrono::steady_clock::now();
     e.task(now);
-    e.ms.add(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    e.ms.add(ms);
+    (e.kind == TaskKind::LockStepWait ? out.waitMs : out.workMs) += ms;
     ++e.runs;
     if (e.period.count() <= 0) continue;
     // Keep the grid of due times; skip missed slots instead of running them in a burst.
     e.next += e.period;
     if (e.next <= now) e.next += e.period * ((now - e.next) / e.period + 1);
   }
+  return out;
 }
 
 std::uint64_t RateSchedule::runs(const std::string& name) const {

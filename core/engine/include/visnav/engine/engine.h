@@ -90,8 +90,9 @@ class Engine {
 
   /// Add work to the multi-rate schedule (before start()). Runs on the engine thread after the
   /// devices are read; the commands it post()s are applied in the same cycle's actuation.
+  /// A TaskKind::LockStepWait task's time is counted in Telemetry::waitMs, not taskMs.
   void addTask(std::string name, hardware::Duration period,
-               std::function<void(const CycleContext&)> task);
+               std::function<void(const CycleContext&)> task, TaskKind kind = TaskKind::Work);
 
   void start();
   /// Ask the loop to end after the current cycle, and wait for it.

@@ -49,8 +49,12 @@ struct Telemetry {
   std::uint64_t framesRendered = 0;
   double cycleMs = 0;  ///< work time of the last cycle
   /// Of cycleMs, the scheduled tasks' (perception, localization, behaviours, mission): without
-  /// the device reads and camera grabs, which in the lock-step simulator include its rendering.
+  /// the device reads and camera grabs, which in the lock-step simulator include its rendering,
+  /// and without the lock-step waits.
   double taskMs = 0;
+  /// Of cycleMs, the lock-step waits for background jobs (TaskKind::LockStepWait: localization
+  /// collecting its SIFT job, so the simulated clock does not run ahead of it).
+  double waitMs = 0;
   double meanCycleMs = 0;  ///< since start
   double rateHz = 0;       ///< achieved cycle rate over the last second of clock time
   /// Latest output of each scheduled task (perception, teach, localization, ...).
