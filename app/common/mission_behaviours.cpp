@@ -149,20 +149,19 @@ std::shared_ptr<navigation::Behaviour> homingLayer(const MissionBehaviourContext
 
 /// A leg's layer gated by the zone around its target node (node_zone_gate.h): homing acts only
 /// in the zone where localization may end the leg; centering and turn-around yield in a wider
-/// one, where the taught course brings the robot onto the node. The final homing is not gated.
-std::shared_ptr<navigation::Behaviour> nearNode(const MissionBehaviourContext& c,
-                                                const TaughtViews& views,
-                                                const mission::BehaviourRequest& r,
-                                                std::shared_ptr<navigation::Behaviour> layer,
-                                                navigation::NodeZone mode,
-                                                std::function<bool()> busy = {}) {
+/// one, where the taught course brings the robot onto the node (and obstacle avoidance near a
+/// docking node, `minRadius`). The final homing is not gated.
+std::shared_ptr<navigation::Behaviour> nearNode(
+    const MissionBehaviourContext& c, const TaughtViews& views, const mission::BehaviourRequest& r,
+    std::shared_ptr<navigation::Behaviour> layer, navigation::NodeZone mode,
+    std::function<bool()> busy = {}, double minRadius = 0.0) {
   const auto leg = taughtLeg(views, r);
   const auto node = views.poses.find(r.target.id);
   if (!layer || !leg || !r.course || node == views.poses.end()) return layer;
   const double share = c.nodeZoneShare * leg->length();
-  const double radius = mode == navigation::NodeZone::ActiveInside
-                            ? std::max(c.homingZoneMetres, share)
-                            : std::max(c.yieldZoneMetres, share);
+  const double radius = std::max(minRadius, mode == navigation::NodeZone::ActiveInside
+                                                ? std::max(c.homingZoneMetres, share)
+                                                : std::max(c.yieldZoneMetres, share));
   return std::make_shared<navigation::NodeZoneGate>(
       std::move(layer), r.course, taughtPose(node->second), radius, mode, std::move(busy));
 }
@@ -233,15 +232,24 @@ BehaviourRegistration missionBehaviours(const MissionBehaviourContext& context) 
           return nearNode(*c, *views, r, turn, navigation::NodeZone::PassiveInside,
                           [turn] { return turn->turning(); });
         });
-    add("obstacle_avoidance", [c](const mission::BehaviourRequest& r) {
-      auto s = c->reactive.obstacleAvoidance;
-      // sec. 4.5: towards a door "the door posts represent no obstacles"; that avoidance looks
-      // at the opening only, without the side-wall memory.
-      const bool door = r.target.type == store::NodeType::Door;
-      if (door) s.ignorePosts = true;
-      return std::make_shared<navigation::ObstacleAvoidance>(
-          s, door ? nullptr : std::shared_ptr<const navigation::ReactiveMemory>(r.memory));
-    });
+    add("obstacle_avoidance",
+        [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
+          auto s = c->reactive.obstacleAvoidance;
+          // sec. 4.5: towards a door "the door posts represent no obstacles"; that avoidance
+          // looks at the opening only, without the side-wall memory.
+          const bool door = r.target.type == store::NodeType::Door;
+          if (door) s.ignorePosts = true;
+          auto avoidance = std::make_shared<navigation::ObstacleAvoidance>(
+              s, door ? nullptr : std::shared_ptr<const navigation::ReactiveMemory>(r.memory));
+          // Near the leg's node the taught course places the robot; avoidance, steering "back
+          // to the course" with no usable column, drove it on across the corridor into the
+          // plain wall after door 0 (seed 1004). Into a docking node the station ahead is the
+          // goal, not an obstacle: there it yields from farther, and the taught course stops at
+          // its standoff (seed 1002: avoidance drove into the station; docs/missions.md).
+          const bool docking = r.leg && dockingReference(*c, *views, r.target.id);
+          return nearNode(*c, *views, r, std::move(avoidance), navigation::NodeZone::PassiveInside,
+                          {}, docking ? c->dockingStandoff + c->dockingAvoidanceMargin : 0.0);
+        });
     add("door_passing",
         [c, views](const mission::BehaviourRequest& r) -> std::shared_ptr<navigation::Behaviour> {
           // sec. 3.2: the door is expected where the taught odometry poses of the edge's nodes

@@ -55,6 +55,9 @@ struct MissionBehaviourContext {
   /// (templateDepth). "corridor z 16" sees the station through door 4 from 5 m: docking from
   /// there fails, and the 1 m standoff put the course's end against the corridor wall.
   double maxDockingDepth = 2.5;
+  /// On a leg into a docking node, obstacle avoidance yields within dockingStandoff + this of
+  /// the node: the station ahead is the goal.
+  double dockingAvoidanceMargin = 0.6;
   /// The zones around a leg's target node (node_zone_gate.h), max(metres, nodeZoneShare x the
   /// leg's taught length): homing acts only inside homingZone (MissionSettings::arriveNear*, where
   /// localization may end the leg); corridor centering and turn-around yield inside yieldZone.
