@@ -20,8 +20,12 @@ double median(std::vector<double> v) {
 }  // namespace
 
 void DoorOpeningCheck::add(const vision::PerceptionFrame& frame, double leftBearing,
-                           double rightBearing, double doorDistance, double speed,
+                           double rightBearing, double doorDistance, double speed, double turnRate,
                            double cameraHeight, double lintelHeight) {
+  const bool steady = lastSpeed_ >= 0.0 && std::abs(speed - lastSpeed_) <= s_.steadySpeedChange &&
+                      std::abs(turnRate) <= s_.maxTurnRate;
+  lastSpeed_ = speed;
+  if (!steady) return;
   if (!frame.motion || !frame.motion->omni || speed < s_.minSpeed || doorDistance <= 0.05) return;
   const auto& flow = frame.motion->frontalFlow;
   const auto& k = frame.motion->frontalK;

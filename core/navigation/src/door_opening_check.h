@@ -25,6 +25,12 @@ struct DoorOpeningSettings {
   /// Depth (m) seen through the opening beyond the door plane that makes the door open.
   double openBeyond = 0.9;
   double minSpeed = 0.04;  ///< m/s: slower, the flow carries no depth
+  /// A frame counts only while the motion is steady: the speed changed by at most this since
+  /// the last frame (m/s) and the base turns slower than maxTurnRate (rad/s). The flow spans a
+  /// baseline of past frames; just after the turn towards the door it read 0.79 m beyond the
+  /// plane of open door 0 (seed 1008), and "closed" ended the mission.
+  double steadySpeedChange = 0.01;
+  double maxTurnRate = 0.1;
 };
 
 enum class DoorOpeningVerdict { Undecided, Open, Closed };
@@ -36,13 +42,14 @@ class DoorOpeningCheck {
 
   /// One perception frame (new frames only). `leftBearing` / `rightBearing`: the opening's
   /// azimuths in the robot frame (rad, + left), already shrunk away from the posts;
-  /// `doorDistance`: distance to the door plane along the heading (m); `speed`: measured
-  /// forward speed (m/s).
+  /// `doorDistance`: distance to the door plane along the heading (m); `speed`, `turnRate`:
+  /// the measured forward speed (m/s) and turn rate (rad/s).
   /// Only vectors between the door's sill and lintel rows at `doorDistance` count (the floor in
   /// front of the door and the wall above it are no evidence): `cameraHeight` is the omni
   /// camera's height above the floor, `lintelHeight` the lintel's (m).
   void add(const vision::PerceptionFrame& frame, double leftBearing, double rightBearing,
-           double doorDistance, double speed, double cameraHeight, double lintelHeight);
+           double doorDistance, double speed, double turnRate, double cameraHeight,
+           double lintelHeight);
 
   DoorOpeningVerdict verdict() const;
   /// The verdict now, from whatever was seen (the robot ran out of room to creep): open only
@@ -56,6 +63,7 @@ class DoorOpeningCheck {
  private:
   DoorOpeningSettings s_;
   int frames_ = 0, texturedFrames_ = 0;
+  double lastSpeed_ = -1.0;     ///< the speed at the last frame (< 0: none yet)
   std::vector<double> beyond_;  ///< per textured frame: median depth beyond the door plane, m
 };
 

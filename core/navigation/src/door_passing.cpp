@@ -461,7 +461,8 @@ geometry::Twist2D DoorPassing::Impl::control(const BehaviourInput& in, std::stri
       const Eigen::Vector2d x = t->xAxis();
       check.add(*in.perception, door::azimuthOf(t->leftPost() - inset * x, r),
                 door::azimuthOf(t->rightPost() + inset * x, r),
-                -p.z / std::max(0.3, std::cos(p.theta)), in.velocity.v, omniHeight, s.lintelHeight);
+                -p.z / std::max(0.3, std::cos(p.theta)), in.velocity.v, in.velocity.omega,
+                omniHeight, s.lintelHeight);
     }
     auto verdict = check.verdict();
     if (verdict == DoorOpeningVerdict::Undecided && p.z > -s.verifyStop)
