@@ -65,26 +65,32 @@ std::optional<CorridorReading> CorridorFrameAlignment::read(const BehaviourInput
 
 BehaviourOutput CorridorFrameAlignment::step(const BehaviourInput& in) {
   auto out = inner_->step(in);
+  if (in.perception && in.perception->number != lastFrame_) {
+    lastFrame_ = in.perception->number;
+    align(in);
+  }
   out.reason += note_;  // the last alignment, until the next
-  if (!in.perception || in.perception->number == lastFrame_) return out;
-  lastFrame_ = in.perception->number;
+  return out;
+}
+
+void CorridorFrameAlignment::align(const BehaviourInput& in) {
   // The flow spans a baseline of past frames: while the speed changes it does not match the
   // measured speed, and the distances are wrong (1.0 and 4.0 m for 0.6 and 1.8 m, starting).
   if (!lastSpeed_ || std::abs(in.velocity.v - *lastSpeed_) > settings_.steadySpeedChange)
     steadySince_ = in.time;
   lastSpeed_ = in.velocity.v;
-  if (!frame_ || !frame_->placed() || in.time - steadySince_ < settings_.steadySeconds) return out;
+  if (!frame_ || !frame_->placed() || in.time - steadySince_ < settings_.steadySeconds) return;
   const auto m = read(in);
-  if (!m) return out;
+  if (!m) return;
   if (!width_) {  // the running width starts as the median of the first readings
     firstWidths_.push_back(m->width);
-    if (int(firstWidths_.size()) < settings_.widthSeedReadings) return out;
+    if (int(firstWidths_.size()) < settings_.widthSeedReadings) return;
     std::nth_element(firstWidths_.begin(), firstWidths_.begin() + firstWidths_.size() / 2,
                      firstWidths_.end());
     width_ = firstWidths_[firstWidths_.size() / 2];
   }
   if (std::abs(m->width - *width_) > settings_.maxWidthChange * *width_)
-    return out;  // a doorway or a recess on one side, not the corridor's walls
+    return;  // a doorway or a recess on one side, not the corridor's walls
   width_ = 0.9 * *width_ + 0.1 * m->width;
   // The taught centre line: from the start node to the target, heading along it; its left
   // normal is the robot's x axis at that heading (docs/frames.md: x left).
@@ -108,10 +114,7 @@ BehaviourOutput CorridorFrameAlignment::step(const BehaviourInput& in) {
                 offsetNow, m->offset,
                 geometry::wrapAngle(now.theta - axis) * 180 / std::numbers::pi,
                 m->headingRad * 180 / std::numbers::pi, m->width);
-  out.reason.resize(out.reason.size() - note_.size());
   note_ = buf;
-  out.reason += note_;
-  return out;
 }
 
 }  // namespace visnav::navigation

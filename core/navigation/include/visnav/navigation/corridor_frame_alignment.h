@@ -66,6 +66,8 @@ class CorridorFrameAlignment final : public Behaviour {
 
  private:
   std::optional<CorridorReading> read(const BehaviourInput& input) const;
+  /// One new perception frame: nudge the frame when its reading is usable.
+  void align(const BehaviourInput& input);
 
   std::shared_ptr<CorridorCentering> inner_;
   std::shared_ptr<CourseFrame> frame_;
