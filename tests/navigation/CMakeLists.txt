@@ -64,3 +64,5 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
     LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 300)
   add_dependencies(test_door_passing visnav-plugin-sim-osg)
 endif()
+visnav_qtest(test_door_opening_check SOURCES test_door_opening_check.cpp LIBS visnav::navigation
+  LABELS navigation TIMEOUT 30)

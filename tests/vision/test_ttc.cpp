@@ -102,6 +102,32 @@ class TimeToContactTests : public QObject {
     QVERIFY(vision::pyramidalLucasKanade(blank, blank, 1.0, s).vectors.empty());
   }
 
+  void maskedCornersCanTakeTheWholeImagesThreshold() {
+    // A strongly textured image with a nearly flat patch (grey 126-130): masked to the patch,
+    // the threshold relative to the patch's own strongest corner finds its noise; relative to
+    // the whole image (qualityOverWholeImage, as the open-door check asks) it finds none.
+    cv::Mat img(90, 200, CV_8UC1);
+    cv::randu(img, 0, 255);
+    cv::GaussianBlur(img, img, {3, 3}, 0);
+    const cv::Rect patch(80, 20, 40, 50);
+    cv::Mat flat(patch.size(), CV_8UC1);
+    cv::randu(flat, 126, 131);
+    flat.copyTo(img(patch));
+    cv::Mat mask = cv::Mat::zeros(img.size(), CV_8UC1);
+    mask(cv::Rect(patch.x + 4, patch.y + 4, patch.width - 8, patch.height - 8)).setTo(255);
+    vision::OpticalFlowSettings s;
+    s.qualityLevel = 0.01;
+    const auto own = vision::pyramidalLucasKanade(img, img, 1.0, s, mask);
+    s.qualityOverWholeImage = true;
+    const auto whole = vision::pyramidalLucasKanade(img, img, 1.0, s, mask);
+    QVERIFY2(own.vectors.size() >= 20, qPrintable(QString::number(own.vectors.size())));
+    QCOMPARE(whole.vectors.size(), std::size_t(0));
+    // Textured inside the mask, the whole image's threshold keeps its corners.
+    mask.setTo(0);
+    mask(cv::Rect(10, 20, 40, 50)).setTo(255);
+    QVERIFY(vision::pyramidalLucasKanade(img, img, 1.0, s, mask).vectors.size() >= 20);
+  }
+
   void wallApproachMatchesGroundTruth() {
     std::vector<double> all, conf;
     for (int seed = 1; seed <= 10; ++seed)

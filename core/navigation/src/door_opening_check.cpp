@@ -1,9 +1,12 @@
-#include "door_opening_check.h"
+#include "visnav/navigation/door_opening_check.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <opencv2/core.hpp>
 
+#include "visnav/vision/optical_flow.h"
 #include "visnav/vision/perception_pipeline.h"
 
 namespace visnav::navigation {
@@ -21,59 +24,114 @@ double median(std::vector<double> v) {
 
 void DoorOpeningCheck::add(const vision::PerceptionFrame& frame, double leftBearing,
                            double rightBearing, double doorDistance, double speed, double turnRate,
-                           double cameraHeight, double lintelHeight) {
+                           const geometry::RobotPose& odometry, double cameraHeight,
+                           double lintelHeight) {
   const bool steady = lastSpeed_ >= 0.0 && std::abs(speed - lastSpeed_) <= s_.steadySpeedChange &&
                       std::abs(turnRate) <= s_.maxTurnRate;
   lastSpeed_ = speed;
-  if (!steady) return;
-  if (!frame.motion || !frame.motion->omni || speed < s_.minSpeed || doorDistance <= 0.05) return;
-  const auto& flow = frame.motion->frontalFlow;
-  const auto& k = frame.motion->frontalK;
+  const bool usable = steady && frame.motion && frame.motion->omni &&
+                      !frame.motion->frontal.empty() && speed >= s_.minSpeed && doorDistance > 0.05;
+  if (!usable) {
+    anchors_.clear();
+    return;
+  }
   ++frames_;
-  if (flow.dt <= 0.0) return;
-  // Rows of the door's sill (floor at the door plane) and lintel in the frontal view (level).
+  const auto& m = *frame.motion;
+  // The newest anchor at least a baseline behind: this view is measured against it, and it and
+  // the anchors before it are done (a sliding window: one measurement per frame).
+  const double baseline = std::min(s_.baseline, s_.baselineShare * doorDistance);
+  const auto far = [&](const Anchor& a) {
+    return std::hypot(odometry.x - a.odometry.x, odometry.z - a.odometry.z) >= baseline;
+  };
+  auto newestFar = std::find_if(anchors_.rbegin(), anchors_.rend(), far);
+  if (newestFar != anchors_.rend()) {
+    measure(*newestFar, m.frontal, odometry);
+    anchors_.erase(anchors_.begin(), newestFar.base());
+  }
+  // A new anchor: this view, and its opening between the posts and between sill and lintel.
+  Anchor a{m.frontal, m.frontalK, odometry, doorDistance, {}};
+  const auto& k = m.frontalK;
+  const double uLeft = k.cx - k.fx * std::tan(leftBearing);  // + left is towards smaller u
+  const double uRight = k.cx - k.fx * std::tan(rightBearing);
   const double vSill = k.cy + k.fy * cameraHeight / doorDistance;
   const double vLintel = k.cy - k.fy * (lintelHeight - cameraHeight) / doorDistance;
-  std::vector<double> depth;
+  // A corner's window is blockSize wide: keep clear of the lintel's edge by a few pixels.
+  a.opening = cv::Rect(cv::Point(int(std::ceil(uLeft)), int(std::ceil(vLintel)) + 4),
+                       cv::Point(int(std::floor(uRight)), int(std::floor(vSill))));
+  anchors_.push_back(std::move(a));
+}
+
+void DoorOpeningCheck::measure(const Anchor& a, const cv::Mat& view,
+                               const geometry::RobotPose& odometry) {
+  // Corners in the opening, with the quality threshold of the whole view: noise in an
+  // untextured opening is no texture.
+  vision::OpticalFlowSettings lk;
+  lk.maxCorners = s_.maxCorners;
+  lk.minDistance = 2.0;
+  lk.blockSize = 3;
+  lk.qualityLevel = s_.cornerQuality;
+  lk.qualityOverWholeImage = true;
+  cv::Mat mask = cv::Mat::zeros(a.view.size(), CV_8UC1);
+  const cv::Rect inside = a.opening & cv::Rect(0, 0, mask.cols, mask.rows);
+  if (inside.area() > 0) mask(inside).setTo(255);
+  auto flow = vision::pyramidalLucasKanade(a.view, view, 1.0, lk, mask);
+  // eq. A.3-A.4: the view turned with the base by the odometry's heading change.
+  vision::purgeRotation(flow, a.k,
+                        vision::levelCameraYawRotation(odometry.theta - a.odometry.theta));
+  const double b = std::hypot(odometry.x - a.odometry.x, odometry.z - a.odometry.z);
+  const auto& k = a.k;
   for (const auto& f : flow.vectors) {
-    const double u = 0.5 * (f.from.x + f.to.x), v = 0.5 * (f.from.y + f.to.y);
-    const double azimuth = std::atan2(k.cx - u, k.fx);  // + left
-    if (azimuth > leftBearing || azimuth < rightBearing || v > vSill || v < vLintel) continue;
-    // Pure forward translation along the optical axis (rotation purged): the focus of expansion
-    // is the principal point and a point at depth Z moves radially with dr/dt = r v / Z.
+    // Translation by b along the optical axis: the focus of expansion is the principal point
+    // and a point at depth Z (at the anchor) moves radially from it, r1 / r0 = Z / (Z - b), so
+    // 1 / Z = (r1 - r0) / (r1 b).
     const double r0 = std::hypot(f.from.x - k.cx, f.from.y - k.cy);
     const double r1 = std::hypot(f.to.x - k.cx, f.to.y - k.cy);
-    if (0.5 * (r0 + r1) < 6.0) continue;  // too close to the focus of expansion
-    const double dr = r1 - r0;
-    const double z = dr > 1e-3 ? 0.5 * (r0 + r1) * speed * flow.dt / dr : 50.0;
-    depth.push_back(std::min(z, 50.0));
+    if (r1 < 6.0) continue;  // too close to the focus of expansion
+    rho_.push_back(a.doorDistance * (r1 - r0) / (r1 * b));
   }
-  if (int(depth.size()) < s_.minVectorsPerFrame) return;
-  ++texturedFrames_;
-  beyond_.push_back(median(depth) - doorDistance);
+  ++baselines_;
+  distance_.push_back(a.doorDistance);
+}
+
+double DoorOpeningCheck::medianDistance() const {
+  return median(distance_);
 }
 
 DoorOpeningVerdict DoorOpeningCheck::verdict() const {
-  if (texturedFrames_ >= s_.minFrames || frames_ >= s_.maxFrames) return decideNow();
+  if ((int(rho_.size()) >= s_.minVectors && baselines_ >= s_.minBaselines) ||
+      frames_ >= s_.maxFrames)
+    return decideNow();
   return DoorOpeningVerdict::Undecided;
 }
 
 DoorOpeningVerdict DoorOpeningCheck::decideNow() const {
-  if (texturedFrames_ < std::max(3, s_.minFrames / 2)) return DoorOpeningVerdict::Closed;
-  return median(beyond_) > s_.openBeyond ? DoorOpeningVerdict::Open : DoorOpeningVerdict::Closed;
+  if (!textured()) return DoorOpeningVerdict::Closed;
+  // Depth beyond the plane > openBeyond  <=>  rho < d / (d + openBeyond).
+  const double d = medianDistance();
+  return median(rho_) < d / (d + s_.openBeyond) ? DoorOpeningVerdict::Open
+                                                : DoorOpeningVerdict::Closed;
 }
 
 std::string DoorOpeningCheck::explain() const {
   char buf[200];
-  if (texturedFrames_ < std::max(3, s_.minFrames / 2)) {
+  if (!textured()) {
     std::snprintf(buf, sizeof buf,
-                  "homogeneous opening: texture in %d of %d frames (no depth seen through it)",
-                  texturedFrames_, frames_);
-  } else {
-    std::snprintf(buf, sizeof buf,
-                  "median depth %.2f m beyond the door plane over %d textured of %d frames",
-                  median(beyond_), texturedFrames_, frames_);
+                  "homogeneous opening: %zu corners tracked over %d baselines in %d frames (no "
+                  "depth seen through it)",
+                  rho_.size(), baselines_, frames_);
+    return buf;
   }
+  const double rho = median(rho_), d = medianDistance();
+  if (rho > 1e-3)
+    std::snprintf(buf, sizeof buf,
+                  "median depth %.2f m beyond the door plane (rho %.2f over %zu corners in %d "
+                  "baselines)",
+                  d / rho - d, rho, rho_.size(), baselines_);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "no depth: the opening does not approach (rho %.2f over %zu corners in %d "
+                  "baselines)",
+                  rho, rho_.size(), baselines_);
   return buf;
 }
 

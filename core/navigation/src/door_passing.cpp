@@ -6,9 +6,9 @@
 #include <opencv2/core/mat.hpp>
 
 #include "door_frame_geometry.h"
-#include "door_opening_check.h"
 #include "visnav/navigation/door_detector.h"
 #include "visnav/navigation/door_ekf.h"
+#include "visnav/navigation/door_opening_check.h"
 #include "visnav/vision/perception_pipeline.h"
 
 namespace visnav::navigation {
@@ -462,7 +462,7 @@ geometry::Twist2D DoorPassing::Impl::control(const BehaviourInput& in, std::stri
       check.add(*in.perception, door::azimuthOf(t->leftPost() - inset * x, r),
                 door::azimuthOf(t->rightPost() + inset * x, r),
                 -p.z / std::max(0.3, std::cos(p.theta)), in.velocity.v, in.velocity.omega,
-                omniHeight, s.lintelHeight);
+                in.odometry, omniHeight, s.lintelHeight);
     }
     auto verdict = check.verdict();
     if (verdict == DoorOpeningVerdict::Undecided && p.z > -s.verifyStop)

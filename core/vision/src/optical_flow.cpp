@@ -1,7 +1,9 @@
 #include "visnav/vision/optical_flow.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -15,18 +17,31 @@ namespace {
 std::vector<cv::Point2f> detectCorners(const cv::Mat& grey, const OpticalFlowSettings& s,
                                        const cv::Mat& mask) {
   std::vector<cv::Point2f> corners;
-  if (s.cornerCols <= 0 || s.cornerRows <= 0 || s.cornersPerCell <= 0) {
+  const bool cells = s.cornerCols > 0 && s.cornerRows > 0 && s.cornersPerCell > 0;
+  if (!cells && (mask.empty() || !s.qualityOverWholeImage)) {
     cv::goodFeaturesToTrack(grey, corners, s.maxCorners, s.qualityLevel, s.minDistance, mask,
                             s.blockSize);  // eq. 2.9: min eigenvalue of A above a threshold
     return corners;
   }
-  // Per-cell quotas with the global threshold of eq. 2.9 (qualityLevel x strongest corner).
+  // The threshold of eq. 2.9 (qualityLevel x strongest corner) over the mask, or over the whole
+  // image when asked.
   cv::Mat eig;
   cv::cornerMinEigenVal(grey, eig, s.blockSize);
   double maxEig = 0.0;
-  cv::minMaxLoc(eig, nullptr, &maxEig, nullptr, nullptr, mask);
+  cv::minMaxLoc(eig, nullptr, &maxEig, nullptr, nullptr,
+                s.qualityOverWholeImage ? cv::Mat() : mask);
   if (!(maxEig > 0.0)) return corners;
   const double threshold = s.qualityLevel * maxEig;
+  const auto strong = [&](const cv::Point2f& q) {
+    return eig.at<float>(cvRound(q.y), cvRound(q.x)) >= threshold;
+  };
+  if (!cells) {
+    std::vector<cv::Point2f> all;
+    cv::goodFeaturesToTrack(grey, all, s.maxCorners, 1e-6, s.minDistance, mask, s.blockSize);
+    std::copy_if(all.begin(), all.end(), std::back_inserter(corners), strong);
+    return corners;
+  }
+  // Per-cell quotas.
   for (int r = 0; r < s.cornerRows; ++r) {
     for (int c = 0; c < s.cornerCols; ++c) {
       const cv::Rect cell(c * grey.cols / s.cornerCols, r * grey.rows / s.cornerRows,
@@ -39,7 +54,7 @@ std::vector<cv::Point2f> detectCorners(const cv::Mat& grey, const OpticalFlowSet
                               s.blockSize);
       for (const auto& p : local) {
         const cv::Point2f q(p.x + float(cell.x), p.y + float(cell.y));
-        if (eig.at<float>(cvRound(q.y), cvRound(q.x)) >= threshold) corners.push_back(q);
+        if (strong(q)) corners.push_back(q);
       }
     }
   }

@@ -40,6 +40,9 @@ struct OpticalFlowSettings {
   /// region is not starved by a strong near one. The quality threshold stays global
   /// (qualityLevel x the strongest corner of the whole image): a textureless cell gets none.
   int cornerCols = 0, cornerRows = 0, cornersPerCell = 0;
+  /// With a mask: the quality threshold is taken over the whole image, not only the mask (an
+  /// untextured masked region then gets no corners from its noise).
+  bool qualityOverWholeImage = false;
   int windowSize = 21;  ///< LK window, px
   int pyramidLevels = 3;
   /// Track back from the new frame and drop vectors that do not return within this many
