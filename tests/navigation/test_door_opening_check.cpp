@@ -2,12 +2,12 @@
 // creeps at 0.25 m/s from 2.4 m towards a door 0.9 m wide in a textured wall, one view every
 // 0.1 s (200 x 90 px, 75 deg, the omni frontal view's geometry), with seeded image noise.
 // Asserts: with a wall 2.5 m behind the opening the door reads open and the depth behind it is
-// within 0.6 m of the truth; a closed textured leaf reads closed, within 0.3 m of the plane; an
-// untextured leaf is a homogeneous opening (closed); the base turning slowly with the odometry
-// telling it still reads open (the rotation is purged). Negative controls: the same open door
-// measured over one frame's travel (2.5 cm, the perception pipeline's flow baseline) is not
-// measured within 0.6 m (it reads 1.2 m); and with the odometry's heading frozen while the base
-// turns, the unpurged rotation spoils the depth.
+// within 0.25 m of the truth; a closed textured leaf reads closed, within 0.3 m of the plane; an
+// untextured leaf is a homogeneous opening (closed); the base turning slowly reads open, with the
+// odometry telling the turn (purged) and with the odometry missing it (estimated from the flow).
+// Negative controls: the same open door measured over one frame's travel (2.5 cm, the perception
+// pipeline's flow baseline) is not measured within 0.6 m; and without the estimate a turn the
+// odometry missed spoils the depth.
 
 #include <QtTest>
 #include <cmath>
@@ -146,7 +146,7 @@ class TestDoorOpeningCheck : public QObject {
       const auto leaf = creep(Opening::TexturedLeaf, seed);
       qInfo("seed %u: open door: %s; closed leaf: %s", seed, open.why.c_str(), leaf.why.c_str());
       QCOMPARE(open.verdict, DoorOpeningVerdict::Open);
-      QVERIFY2(std::abs(beyond(open.why) - 2.5) <= 0.6, open.why.c_str());
+      QVERIFY2(std::abs(beyond(open.why) - 2.5) <= 0.25, open.why.c_str());
       QCOMPARE(leaf.verdict, DoorOpeningVerdict::Closed);
       QVERIFY2(std::abs(beyond(leaf.why)) <= 0.3, leaf.why.c_str());
     }
@@ -163,11 +163,22 @@ class TestDoorOpeningCheck : public QObject {
     const auto r = creep(Opening::Through, 4u, {}, 0.06, true);
     qInfo("turning at 0.06 rad/s: %s", r.why.c_str());
     QCOMPARE(r.verdict, DoorOpeningVerdict::Open);
-    QVERIFY2(std::abs(beyond(r.why) - 2.5) <= 0.6, r.why.c_str());
-    // Negative control: the odometry misses the turn, the rotation stays in the flow.
+    QVERIFY2(std::abs(beyond(r.why) - 2.5) <= 0.25, r.why.c_str());
+  }
+
+  void turnTheOdometryMissedIsEstimated() {
+    // The odometry says straight while the base turns at 0.06 rad/s: the sideways shift is
+    // estimated from the flow. Negative control: without the estimate the rotation stays in
+    // the flow and spoils the depth.
     const auto blind = creep(Opening::Through, 4u, {}, 0.06, false);
-    qInfo("turn not purged: %s", blind.why.c_str());
-    QVERIFY2(std::abs(beyond(blind.why) - 2.5) > 0.6, blind.why.c_str());
+    qInfo("turn the odometry missed: %s", blind.why.c_str());
+    QCOMPARE(blind.verdict, DoorOpeningVerdict::Open);
+    QVERIFY2(std::abs(beyond(blind.why) - 2.5) <= 0.35, blind.why.c_str());
+    DoorOpeningSettings uncorrected;
+    uncorrected.correctResidualYaw = false;
+    const auto raw = creep(Opening::Through, 4u, uncorrected, 0.06, false);
+    qInfo("not estimated: %s", raw.why.c_str());
+    QVERIFY2(std::abs(beyond(raw.why) - 2.5) > 0.6, raw.why.c_str());
   }
 
   void oneFrameBaselineCannotTell() {

@@ -78,14 +78,31 @@ void DoorOpeningCheck::measure(const Anchor& a, const cv::Mat& view,
   // eq. A.3-A.4: the view turned with the base by the odometry's heading change.
   vision::purgeRotation(flow, a.k,
                         vision::levelCameraYawRotation(odometry.theta - a.odometry.theta));
-  const double b = std::hypot(odometry.x - a.odometry.x, odometry.z - a.odometry.z);
+  const double dx = odometry.x - a.odometry.x, dz = odometry.z - a.odometry.z;
+  const double b = std::hypot(dx, dz);
   const auto& k = a.k;
+  // The focus of expansion: the direction of the chord travelled, in the current view (the
+  // base drives along an arc when it turns; half the heading change off the axis, 3 px for
+  // 0.05 rad, is a large share of the radius of a corner near the centre of the view).
+  const double chord = std::atan2(dx, dz) - odometry.theta;  // + left
+  const double ex = k.cx - k.fx * std::tan(chord), ey = k.cy;
+  // A heading change the odometry missed shifts every vector sideways by about fx times it
+  // (eq. A.3 at the centre of the view): 1.2 px over 0.2 m on door 0 (seed 1003), which made
+  // the corridor wall 2.4 m behind the door read at the plane. The vertical flow carries no such
+  // shift, and a vector's horizontal flow should be x dv / y: the residual is the median of
+  // du - x dv / y over the corners well off the horizon row.
+  std::vector<double> shifts;
   for (const auto& f : flow.vectors) {
-    // Translation by b along the optical axis: the focus of expansion is the principal point
-    // and a point at depth Z (at the anchor) moves radially from it, r1 / r0 = Z / (Z - b), so
-    // 1 / Z = (r1 - r0) / (r1 b).
-    const double r0 = std::hypot(f.from.x - k.cx, f.from.y - k.cy);
-    const double r1 = std::hypot(f.to.x - k.cx, f.to.y - k.cy);
+    const double x = f.from.x - ex, y = f.from.y - ey;
+    if (std::abs(y) < std::max(4.0, 0.3 * std::hypot(x, y))) continue;
+    shifts.push_back((f.to.x - f.from.x) - x * (f.to.y - f.from.y) / y);
+  }
+  const double shift = s_.correctResidualYaw && shifts.size() >= 5 ? median(shifts) : 0.0;
+  for (const auto& f : flow.vectors) {
+    // Translation by b: a point at depth Z (at the anchor) moves radially from the focus of
+    // expansion, r1 / r0 = Z / (Z - b), so 1 / Z = (r1 - r0) / (r1 b) (eq. A.4).
+    const double r0 = std::hypot(f.from.x - ex, f.from.y - ey);
+    const double r1 = std::hypot(f.to.x - shift - ex, f.to.y - ey);
     if (r1 < 6.0) continue;  // too close to the focus of expansion
     rho_.push_back(a.doorDistance * (r1 - r0) / (r1 * b));
   }

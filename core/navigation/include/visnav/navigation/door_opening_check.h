@@ -49,6 +49,9 @@ struct DoorOpeningSettings {
   /// turn towards the door the odometry's heading lags the view.
   double steadySpeedChange = 0.01;
   double maxTurnRate = 0.1;
+  /// Estimate the sideways shift of a heading change the odometry missed from the flow itself
+  /// (false: the negative control of test_door_opening_check).
+  bool correctResidualYaw = true;
   int maxCorners = 400;  ///< corners tracked from the opening of the anchor view
   /// The corners' quality level (eq. 2.9), relative to the strongest corner of the whole view.
   double cornerQuality = 0.01;
