@@ -95,7 +95,8 @@ BehaviourOutput CorridorCentering::step(const BehaviourInput& in) {
     o.active = true;
     o.twist.v = s.speed;
     double omega = 0.0;
-    if (left_.valid && right_.valid) {
+    const bool agree = std::abs(left_.headingRad + right_.headingRad) <= s.maxSideDisagreement;
+    if (left_.valid && right_.valid && agree) {
       // eq. 3.1 on the bearing-normalised nearness (over the measured speed: 1/d), damped by the
       // fitted heading. psi_left > 0 = towards the left wall; psi_right > 0 = towards the right.
       const double v = std::max(std::abs(in.velocity.v), s.minMeasuredSpeed);
@@ -106,8 +107,9 @@ BehaviourOutput CorridorCentering::step(const BehaviourInput& in) {
       o.reason = "balancing " + describe("left", left_, leftAge_) + ", " +
                  describe("right", right_, rightAge_);
     } else {
-      o.reason = "straight on: " + describe("left", left_, leftAge_) + ", " +
-                 describe("right", right_, rightAge_);
+      o.reason = std::string(left_.valid && right_.valid ? "straight on, the sides disagree: "
+                                                         : "straight on: ") +
+                 describe("left", left_, leftAge_) + ", " + describe("right", right_, rightAge_);
     }
     o.twist.omega = std::clamp(omega, -s.maxTurnRate, s.maxTurnRate);
     last_ = o;

@@ -33,6 +33,11 @@ struct CorridorCenteringSettings {
   int minVectors = 4;              ///< per side, for an estimate
   int holdCycles = 10;             ///< perception frames a side's estimate is kept without flow
   double minMeasuredSpeed = 0.05;  ///< m/s; below it the flow says nothing about distance
+  /// Two sides whose fitted headings disagree by more than this (|psi_l + psi_r|, rad: parallel
+  /// walls give 0) are no corridor: one side is a doorway (an open door, a leaf standing out).
+  /// The robot then drives straight on. Seed 1012: at open door 1 the right side read 57-64 deg
+  /// against 1-17 deg on the left, the balance turned the robot 37 deg towards the left wall.
+  double maxSideDisagreement = 0.44;  // 25 deg
   /// Negative control only: eq. 3.1 with its sign flipped (steers towards the nearer wall).
   bool flipSign = false;
 };
