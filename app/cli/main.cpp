@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <opencv2/core/version.hpp>
 #include <thread>
@@ -107,18 +108,28 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   std::atomic<bool> interrupted{false}, done{false};
+  const std::string cmd = args[0];
+  // The commands that drive an engine stop it on a signal (emergency stop, then a clean exit).
+  // The others (bench, servo, tune, replay, map, calibrate: simulated or in-process devices
+  // only) have nothing to stop: the signal ends them at once, before any result is written
+  // (results are written whole or not at all). A second signal ends any command at once.
+  const bool stopsOnSignal =
+      cmd == "demo" || cmd == "mission" || cmd == "record" || cmd == "hardware";
   std::thread watcher([&] {
     const timespec timeout{0, 100'000'000};
     while (!done.load()) {
-      if (sigtimedwait(&signals, nullptr, &timeout) > 0) {
-        std::cerr << "visnav-cli: signal received: emergency stop\n";
-        interrupted = true;
+      const int sig = sigtimedwait(&signals, nullptr, &timeout);
+      if (sig <= 0) continue;
+      if (!stopsOnSignal || interrupted.load()) {
+        std::cerr << "visnav-cli: signal received: " << cmd << " interrupted, nothing written\n";
+        std::_Exit(128 + sig);
       }
+      std::cerr << "visnav-cli: signal received: emergency stop\n";
+      interrupted = true;
     }
   });
   int rc = 0;
   try {
-    const std::string cmd = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (cmd == "--version" || cmd == "version") {
       printVersion();

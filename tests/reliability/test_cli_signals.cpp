@@ -1,11 +1,13 @@
 // SIGINT and SIGTERM to `visnav-cli demo --realtime`: the engine latches the emergency stop
 // (actuators zeroed in that cycle, tests/engine emergencyStopZeroesWithinOneCycle), shuts down
 // and the process exits by itself with code 3 ("ended in a latched stop") and a JSON summary,
-// promptly, not killed by the signal.
+// promptly, not killed by the signal. A command with nothing to stop (`bench engine`, a simulated
+// engine) ends at once on the signal with 128 + its number and writes no result.
 
 #include <signal.h>
 
 #include <QElapsedTimer>
+#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -49,6 +51,32 @@ class TestCliSignals : public QObject {
     const auto j = nlohmann::json::parse(in);
     QCOMPARE(j["stop_reason"].get<std::string>(), std::string("emergency stop"));
     QVERIFY(j["sim_time_s"].get<double>() < 5.0);
+  }
+
+  void signalEndsABenchAtOnce() {
+    // 3000 cycles at 30 Hz would take 100 s of wall time.
+    const QString json = tmp_.filePath("bench-signal.json");
+    QProcess p;
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_DATA_HOME", tmp_.path());
+    p.setProcessEnvironment(env);
+    p.start(VISNAV_CLI, {"bench", "engine", "--cycles", "3000", "--json", json});
+    QVERIFY(p.waitForStarted());
+    QTest::qWait(1500);
+    QCOMPARE(p.state(), QProcess::Running);
+    QElapsedTimer since;
+    since.start();
+    ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+    QVERIFY(p.waitForFinished(10000));
+    const qint64 ms = since.elapsed();
+    qInfo("bench: exited %lld ms after SIGINT, code %d", static_cast<long long>(ms), p.exitCode());
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 128 + SIGINT);
+    QVERIFY2(ms < 1000, qPrintable(QString::number(ms)));
+    QVERIFY2(QString::fromUtf8(p.readAllStandardError()).contains("bench interrupted"),
+             "no message");
+    QVERIFY(!QFile::exists(json));
+    QVERIFY(!QFile::exists(json + ".tmp"));
   }
 };
 
