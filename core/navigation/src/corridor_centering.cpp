@@ -64,6 +64,7 @@ void CorridorCentering::reset() {
   lastFrame_ = 0;
   left_ = right_ = {};
   leftAge_ = rightAge_ = 0;
+  balancing_ = false;
   last_ = {};
 }
 
@@ -96,7 +97,8 @@ BehaviourOutput CorridorCentering::step(const BehaviourInput& in) {
     o.twist.v = s.speed;
     double omega = 0.0;
     const bool agree = std::abs(left_.headingRad + right_.headingRad) <= s.maxSideDisagreement;
-    if (left_.valid && right_.valid && agree) {
+    balancing_ = left_.valid && right_.valid && agree;
+    if (balancing_) {
       // eq. 3.1 on the bearing-normalised nearness (over the measured speed: 1/d), damped by the
       // fitted heading. psi_left > 0 = towards the left wall; psi_right > 0 = towards the right.
       const double v = std::max(std::abs(in.velocity.v), s.minMeasuredSpeed);

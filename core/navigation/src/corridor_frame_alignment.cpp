@@ -69,6 +69,14 @@ BehaviourOutput CorridorFrameAlignment::step(const BehaviourInput& in) {
     lastFrame_ = in.perception->number;
     align(in);
   }
+  // On a corridor edge the taught course, aligned with the corridor, lies below this layer:
+  // with nothing to balance (a side without flow, or the sides disagreeing at a doorway) the
+  // course drives, not a held heading (seed 1005: "straight on" with no flow on the right
+  // kept -9 deg for 10 s into the right wall).
+  if (frame_ && frame_->placed() && !inner_->balancing()) {
+    out.active = false;
+    out.reason = "passive, the course drives: " + out.reason;
+  }
   out.reason += note_;  // the last alignment, until the next
   return out;
 }

@@ -63,6 +63,8 @@ class CorridorCentering final : public Behaviour {
   const WallEstimate& right() const { return right_; }
   /// Perception frames each side's estimate has been held without a new fit (0 = fresh).
   int leftAge() const { return leftAge_; }
+  /// The last frame balanced two agreeing walls (eq. 3.1); false: it drove straight on.
+  bool balancing() const { return balancing_; }
   int rightAge() const { return rightAge_; }
 
  private:
@@ -70,6 +72,7 @@ class CorridorCentering final : public Behaviour {
   std::uint64_t lastFrame_ = 0;
   WallEstimate left_, right_;
   int leftAge_ = 0, rightAge_ = 0;
+  bool balancing_ = false;
   BehaviourOutput last_;
 };
 
