@@ -18,6 +18,22 @@ class TestCliSignals : public QObject {
   Q_OBJECT
   QTemporaryDir tmp_;
 
+  /// Starts visnav-cli with `args` (its data in the temporary folder), waits `settleMs`, sends
+  /// `sig` and returns the milliseconds until it exited (-1: still running after 10 s).
+  qint64 signalAfter(QProcess& p, const QStringList& args, int settleMs, int sig) {
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_DATA_HOME", tmp_.path());
+    p.setProcessEnvironment(env);
+    p.start(VISNAV_CLI, args);
+    if (!p.waitForStarted()) return -1;
+    QTest::qWait(settleMs);
+    if (p.state() != QProcess::Running) return -1;
+    QElapsedTimer since;
+    since.start();
+    ::kill(static_cast<pid_t>(p.processId()), sig);
+    return p.waitForFinished(10000) ? since.elapsed() : -1;
+  }
+
  private slots:
   void signalStopsDemoCleanly_data() {
     QTest::addColumn<int>("sig");
@@ -29,18 +45,9 @@ class TestCliSignals : public QObject {
     QFETCH(int, sig);
     const QString json = tmp_.filePath(QString("signal-%1.json").arg(sig));
     QProcess p;
-    auto env = QProcessEnvironment::systemEnvironment();
-    env.insert("XDG_DATA_HOME", tmp_.path());
-    p.setProcessEnvironment(env);
-    p.start(VISNAV_CLI, {"demo", "--realtime", "--no-render", "--json", json});
-    QVERIFY(p.waitForStarted());
-    QTest::qWait(1200);
-    QCOMPARE(p.state(), QProcess::Running);
-    QElapsedTimer since;
-    since.start();
-    ::kill(static_cast<pid_t>(p.processId()), sig);
-    QVERIFY(p.waitForFinished(10000));
-    const qint64 ms = since.elapsed();
+    const qint64 ms =
+        signalAfter(p, {"demo", "--realtime", "--no-render", "--json", json}, 1200, sig);
+    QVERIFY(ms >= 0);
     qInfo("signal %d: exited %lld ms after the signal", sig, static_cast<long long>(ms));
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);  // handled, not killed by the signal
     QCOMPARE(p.exitCode(), 3);
@@ -57,18 +64,9 @@ class TestCliSignals : public QObject {
     // 3000 cycles at 30 Hz would take 100 s of wall time.
     const QString json = tmp_.filePath("bench-signal.json");
     QProcess p;
-    auto env = QProcessEnvironment::systemEnvironment();
-    env.insert("XDG_DATA_HOME", tmp_.path());
-    p.setProcessEnvironment(env);
-    p.start(VISNAV_CLI, {"bench", "engine", "--cycles", "3000", "--json", json});
-    QVERIFY(p.waitForStarted());
-    QTest::qWait(1500);
-    QCOMPARE(p.state(), QProcess::Running);
-    QElapsedTimer since;
-    since.start();
-    ::kill(static_cast<pid_t>(p.processId()), SIGINT);
-    QVERIFY(p.waitForFinished(10000));
-    const qint64 ms = since.elapsed();
+    const qint64 ms =
+        signalAfter(p, {"bench", "engine", "--cycles", "3000", "--json", json}, 1500, SIGINT);
+    QVERIFY(ms >= 0);
     qInfo("bench: exited %lld ms after SIGINT, code %d", static_cast<long long>(ms), p.exitCode());
     QCOMPARE(p.exitStatus(), QProcess::NormalExit);
     QCOMPARE(p.exitCode(), 128 + SIGINT);
