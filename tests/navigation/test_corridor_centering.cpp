@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "reactive_test_paths.h"
+#include "visnav/navigation/constant_velocity.h"
 #include "visnav/navigation/corridor_centering.h"
 #include "visnav/navigation/corridor_frame_alignment.h"
 #include "visnav/navigation/course_frame.h"
@@ -74,8 +75,12 @@ class TestCorridorCentering : public QObject {
         std::make_shared<navigation::CorridorCentering>(sc.reactive.corridorCentering), frame,
         geometry::RobotPose{0.0, 9.0, 0.0}, geometry::RobotPose{0.0, 16.0, 0.0});
     auto probe = std::make_shared<FrameProbe>(alignment, frame, wrong);
+    // As on a mission's corridor edge, a course layer lies below: the aligned layer lets go
+    // where it has nothing to balance (no flow yet at the start, a doorway) and this drives.
     sc.stack = std::make_shared<navigation::SubsumptionArbiter>(
-        std::vector<std::shared_ptr<navigation::Behaviour>>{probe});
+        std::vector<std::shared_ptr<navigation::Behaviour>>{
+            probe,
+            std::make_shared<navigation::ConstantVelocity>(sc.reactive.corridorCentering.speed)});
     const auto r = bench::runReactive(sc);
     test::logRun("centering", r);
     const double tail = meanAbsOffset(r, 3.0);
