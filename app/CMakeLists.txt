@@ -14,7 +14,8 @@ target_compile_definitions(visnav_appcommon PRIVATE VISNAV_VERSION="${PROJECT_VE
 add_executable(visnav-cli cli/main.cpp cli/demo_command.cpp cli/bench_command.cpp
   cli/plugins_command.cpp cli/cli_args.cpp cli/servo_command.cpp
   cli/hardware_command.cpp cli/tune_command.cpp cli/mission_command.cpp
-  cli/calibrate_command.cpp cli/record_command.cpp cli/map_command.cpp)
+  cli/calibrate_command.cpp cli/record_command.cpp cli/map_command.cpp
+  cli/viewgraph_command.cpp)
 target_link_libraries(visnav-cli PRIVATE visnav_appcommon visnav_bench visnav::calibration
   opencv_imgcodecs)
 target_compile_definitions(visnav-cli PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")

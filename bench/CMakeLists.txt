@@ -16,6 +16,12 @@ target_link_libraries(visnav_servo_scenario PUBLIC visnav::servo visnav::sim
 add_library(visnav_homing_episode STATIC homing_episode.cpp)
 target_include_directories(visnav_homing_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_homing_episode PUBLIC visnav::navigation visnav::sim)
+# Global servoing over reference views on the projected-feature camera (tests/viewgraph, bench).
+add_library(visnav_viewgraph_episode STATIC viewgraph_scenario.cpp global_servo_episode.cpp
+            cost_model_training.cpp)
+target_include_directories(visnav_viewgraph_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visnav_viewgraph_episode PUBLIC visnav::viewgraph visnav::sim
+                      nlohmann_json::nlohmann_json)
 add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_bench.cpp
             perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp
             tune_problem.cpp tune_bench.cpp servo_bench_rendered.cpp navigation_bench.cpp
@@ -25,11 +31,11 @@ add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_be
             navigation_bench_doors.cpp door_layouts.cpp door_visibility.cpp door_matching.cpp
             door_set.cpp door_dump.cpp door_dataset_failures.cpp faults_bench.cpp
             faults_bench_mission.cpp
-            hardware_bench.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
+            hardware_bench.cpp viewgraph_bench.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
 target_sources(visnav_bench PRIVATE ${_visnav_commit_source})
 add_dependencies(visnav_bench visnav_git_commit)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_bench PUBLIC visnav_servo_scenario visnav_appcommon nlohmann_json::nlohmann_json
                       visnav::vision visnav::navigation visnav::tuning visnav_osg_render
-                      visnav_homing_episode visnav::faults visnav_rosbridge_fake)
+                      visnav_homing_episode visnav_viewgraph_episode visnav::faults visnav_rosbridge_fake)
 target_compile_definitions(visnav_bench PRIVATE VISNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

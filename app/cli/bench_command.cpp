@@ -11,6 +11,7 @@
 #include "perception_bench.h"
 #include "servo_bench.h"
 #include "tune_bench.h"
+#include "viewgraph_bench.h"
 
 namespace visnav::cli {
 
@@ -37,7 +38,7 @@ int benchCommand(const std::vector<std::string>& args) {
   if (args.empty())
     throw UsageError(
         "bench: name a suite (engine, perception, map, servo, navigation, tune, faults, "
-        "hardware)");
+        "hardware, viewgraph)");
   const std::string suite = args[0];
   const CliArgs a(
       {args.begin() + 1, args.end()},
@@ -46,7 +47,7 @@ int benchCommand(const std::vector<std::string>& args) {
        "replay-step", "budget",     "threads",       "kinds",          "iterations",   "scenario",
        "seeds",       "pool",       "min-evaluated", "surrogate",      "sigma",        "model",
        "depth",       "injections", "only",          "roundtrips",     "base-views",   "shortlist",
-       "world",       "kd-checks"},
+       "world",       "kd-checks",  "runs"},
       {"check"});
   nlohmann::json out;
   std::vector<std::string> failed;
@@ -178,6 +179,19 @@ int benchCommand(const std::vector<std::string>& args) {
     o.only = splitList(a.value("only").value_or(""));
     out = bench::runFaultsBench(o);
     failed = bench::checkFaultsBench(out);
+  } else if (suite == "viewgraph") {
+    bench::ViewGraphBenchOptions o;
+    o.seed = a.unsignedValue("seed", 1);
+    o.runs = static_cast<int>(a.unsignedValue("runs", 150));
+    o.cycleStarts = static_cast<int>(a.unsignedValue("seeds", 50));
+    if (o.runs < 4 || o.cycleStarts < 1)
+      throw UsageError("bench viewgraph: --runs takes a number >= 4, --seeds >= 1");
+    o.progress = [](const std::string& stage, int done, int total) {
+      std::cerr << "\r" << stage << " " << done + 1 << "/" << total << "      " << std::flush;
+    };
+    out = bench::runViewGraphBench(o);
+    std::cerr << "\n";
+    failed = bench::checkViewGraphBench(out);
   } else if (suite == "hardware") {
     bench::HardwareBenchOptions o;
     o.injections = static_cast<int>(a.unsignedValue("injections", 50));
@@ -189,7 +203,7 @@ int benchCommand(const std::vector<std::string>& args) {
   } else {
     throw UsageError("bench: unknown suite '" + suite +
                      "' (known: engine, perception, map, servo, navigation, tune, faults, "
-                     "hardware)");
+                     "hardware, viewgraph)");
   }
   std::cout << out.dump(2) << "\n";
   if (auto f = a.value("json")) writeJson(*f, out);

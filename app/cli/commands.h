@@ -29,6 +29,8 @@ int hardwareCommand(const std::vector<std::string>& args, const std::atomic<bool
 int calibrateCommand(const std::vector<std::string>& args);
 /// map list | export MAP --out FILE | import FILE [--name NAME] (docs/cli.md "map").
 int mapCommand(const std::vector<std::string>& args);
+/// viewgraph train: record runs, train and score the cost model (docs/viewgraph.md).
+int viewgraphCommand(const std::vector<std::string>& args);
 /// Write JSON atomically (temporary file, then rename).
 void writeJson(const std::string& file, const nlohmann::json& j);
 

@@ -47,6 +47,9 @@ commands:
                             written after every generation (docs/cli.md)
   bench navigation [--parts LIST] [--seed S] [--starts N] [--json OUT] [--check]
                             visual navigation and missions: docking, homing, obstacles, doors, cycle
+  bench viewgraph [--seed S] [--runs N] [--seeds N] [--json OUT] [--check]
+                            global servoing: cost model, ORVS / FCRVS / DBRVS per scene,
+                            limit cycles with and without hysteresis (docs/benchmarks.md)
   bench tune [--json OUT] [--check] [--budget N]
                             hand-tuned vs tuned gains, plain vs model-assisted CMA-ES
   bench faults [--json OUT] [--check] [--injections N] [--only WORDS]
@@ -81,6 +84,10 @@ commands:
         [--parent-frame tool0] [--child-frame camera_link]
                             camera-to-tool extrinsics from pose pairs (docs/calibration.md);
                             exits 3 on degenerate motions
+  viewgraph train [--scene globe] [--runs N] [--seed S] [--held-out F] [--out MODEL] [--json OUT]
+                            record servo runs over the scene's reference views, train the cost
+                            model with and without the control criteria, print tables 6.1 and
+                            6.2 (docs/viewgraph.md); progress on stderr
 
 Ctrl-C (SIGINT) or SIGTERM: emergency stop, then a clean shutdown.
 )";
@@ -155,6 +162,8 @@ int main(int argc, char** argv) {
       rc = visnav::cli::mapCommand(rest);
     } else if (cmd == "calibrate") {
       rc = visnav::cli::calibrateCommand(rest);
+    } else if (cmd == "viewgraph") {
+      rc = visnav::cli::viewgraphCommand(rest);
     } else {
       throw visnav::cli::UsageError("unknown command '" + cmd + "'");
     }

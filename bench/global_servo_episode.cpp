@@ -1,0 +1,131 @@
+#include "global_servo_episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "visnav/servo/moments_controller.h"
+#include "visnav/sim/free_flying_camera.h"
+#include "visnav/viewgraph/training_convergence.h"
+
+namespace visnav::bench {
+
+namespace {
+
+constexpr double kDt = 0.04;
+
+void apply(sim::FreeFlyingCamera& body, const servo::CameraTwist& t) {
+  body.apply(t.v, t.w, kDt);
+}
+
+}  // namespace
+
+std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
+                                                  const CostRunSettings& settings,
+                                                  CostRunStats* stats,
+                                                  const std::function<void(int, int)>& progress) {
+  std::vector<viewgraph::CostSample> samples;
+  CostRunStats st;
+  std::mt19937_64 rng(settings.seed);
+  std::uniform_int_distribution<int> pick(0, int(s.views.size()) - 1);
+  servo::MomentsController controller(s.camera);
+  const viewgraph::ErrorRanges none;
+  const auto matcher = viewgraph::labelMatcher();
+  for (int run = 0; run < settings.runs; ++run) {
+    if (progress) progress(run, settings.runs);
+    sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, settings.seed * 7919 + run);
+    const int target = pick(rng);
+    const auto& reference = s.views[std::size_t(target)].image;
+    // A start that sees enough of the reference (bounded redraws).
+    Eigen::Isometry3d start = s.trainingStart(target, rng);
+    for (int k = 0; k < 20 && matcher(viewImage(camera.exactView(start)), reference).size() < 5;
+         ++k)
+      start = s.trainingStart(target, rng);
+    sim::FreeFlyingCamera body(start);
+    controller.reset();
+    viewgraph::TrainingConvergence rule;
+    std::vector<viewgraph::ControlCriteria> steps;
+    int convergedAt = -1;
+    for (int i = 0; i < settings.maxIterations; ++i) {
+      const auto current = viewImage(camera.view(body.pose()));
+      const auto m = matcher(current, reference);
+      auto c = viewgraph::controlCriteria(current, reference, m, s.camera,
+                                          controller.settings().moments, none);
+      if (!c.valid) break;  // lost the reference: the run gives no samples
+      if (rule.update(c.errors)) {
+        convergedAt = i;
+        break;
+      }
+      steps.push_back(std::move(c));
+      apply(body, controller.compute(current.features, reference.features, m).twist);
+    }
+    ++st.runs;
+    if (convergedAt < 0) continue;
+    ++st.converged;
+    for (int i = 0; i < int(steps.size()); ++i)
+      samples.push_back({steps[std::size_t(i)], double(convergedAt - i), run});
+  }
+  st.samples = samples.size();
+  if (stats) *stats = st;
+  return samples;
+}
+
+GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
+                                 const viewgraph::ReferenceViewGraph& graph,
+                                 const viewgraph::GoalPlan& plan, const viewgraph::CostModel& model,
+                                 const GlobalServoSettings& settings) {
+  GlobalServoResult r;
+  servo::MomentsController controller(s.camera);
+  viewgraph::ViewSwitcher switcher(graph, plan, model, s.camera, controller.settings().moments,
+                                   viewgraph::labelMatcher(), settings.switching);
+  sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, settings.seed);
+  sim::FreeFlyingCamera body(s.start);
+  const auto matcher = viewgraph::labelMatcher();
+  double evalMs = 0.0;
+  int evals = 0, idle = 0;
+  for (int i = 0; i < settings.maxIterations; ++i) {
+    r.iterationsRun = i + 1;
+    const auto current = viewImage(camera.view(body.pose()));
+    const std::size_t before = switcher.evaluations().size();
+    const auto t0 = std::chrono::steady_clock::now();
+    const int ref = switcher.update(current);
+    if (switcher.evaluations().size() > before) {
+      evalMs +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      ++evals;
+    }
+    if (ref < 0) {
+      if (++idle > 50) {
+        r.failure = "no reference view matchable for 50 iterations";
+        break;
+      }
+      continue;
+    }
+    idle = 0;
+    if (switcher.switchedLastUpdate()) controller.reset();
+    const auto& reference = graph.view(ref).image;
+    const auto out =
+        controller.compute(current.features, reference.features, matcher(current, reference));
+    if (ref == plan.goal && out.state == servo::ServoState::Converged) {
+      r.converged = true;
+      r.iterations = i + 1;
+      break;
+    }
+    apply(body, out.twist);
+  }
+  r.sequence = switcher.sequence();
+  r.switches = std::max(0, int(r.sequence.size()) - 1);
+  r.maxEntries = switcher.maxEntries();
+  for (const int v : r.sequence) r.sparseViews += s.sparse[std::size_t(v)] ? 1 : 0;
+  const auto e = sim::taskSpaceError(*graph.view(plan.goal).pose, body.pose());
+  r.residualMm = 1000.0 * e.translationNorm();
+  r.residualDeg = e.angle() * 180.0 / std::numbers::pi;
+  r.msPerSwitchEvaluation = evals > 0 ? evalMs / evals : 0.0;
+  if (!r.converged && r.failure.empty())
+    r.failure = "not converged on the goal view within " + std::to_string(settings.maxIterations) +
+                " iterations (reference " +
+                graph.view(switcher.reference() < 0 ? plan.goal : switcher.reference()).name + ")";
+  return r;
+}
+
+}  // namespace visnav::bench

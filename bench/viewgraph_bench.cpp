@@ -1,0 +1,121 @@
+#include "viewgraph_bench.h"
+
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "bench_machine.h"
+#include "cost_model_training.h"
+#include "visnav/sim/feature_globe.h"
+
+namespace visnav::bench {
+
+namespace {
+
+nlohmann::json strategyJson(const viewgraph::ReferenceViewGraph& g, const GlobalServoResult& r) {
+  nlohmann::json j;
+  j["converged"] = r.converged;
+  j["iterations"] = r.iterations;
+  j["switches"] = r.switches;
+  j["max_entries"] = r.maxEntries;
+  j["sparse_views"] = r.sparseViews;
+  j["residual_mm"] = r.residualMm;
+  j["residual_deg"] = r.residualDeg;
+  j["ms_per_switch_eval"] = r.msPerSwitchEvaluation;
+  for (const int v : r.sequence) j["sequence"].push_back(g.view(v).name);
+  if (!r.failure.empty()) j["failure"] = r.failure;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
+  nlohmann::json out;
+  addProvenance(out);
+  out["opencv_threads"] = 1;  // the MLP's training is pinned to one thread (cost_model.cpp)
+  const auto scenario = globeScenario(o.seed);
+  CostModelTrainingOptions t;
+  t.runs.runs = o.runs;
+  t.runs.seed = o.seed;
+  if (o.progress)
+    t.progress = [&](int done, int total) { o.progress("training runs", done, total); };
+  const auto training = trainCostModel(scenario, t);
+  out["cost_model"] = costModelJson(training);
+  const auto graph = viewGraph(scenario, training.withCriteria);
+  const auto plan = viewgraph::planToGoal(graph, scenario.goal);
+  nlohmann::json& globe = out["scenes"]["globe"];
+  globe["views"] = graph.size();
+  globe["edges"] = graph.edges().size();
+  double evalMs = 0.0;
+  for (const auto strategy :
+       {viewgraph::SwitchStrategy::Optimal, viewgraph::SwitchStrategy::FixedConvergence,
+        viewgraph::SwitchStrategy::DistanceBased}) {
+    GlobalServoSettings s;
+    s.switching.strategy = strategy;
+    s.seed = o.seed;
+    const auto r = runGlobalServo(scenario, graph, plan, training.withCriteria, s);
+    const std::string key = viewgraph::toString(strategy);
+    globe[key] = r.converged ? r.iterations : -1;
+    globe["detail"][key] = strategyJson(graph, r);
+    if (strategy == viewgraph::SwitchStrategy::Optimal) evalMs = r.msPerSwitchEvaluation;
+  }
+  out["ms_per_switch_eval"] = evalMs;
+  // Limit cycles: seeded starts around the start pose, with and without hysteresis.
+  nlohmann::json& cycles = out["limit_cycles"];
+  for (const bool hysteresis : {true, false}) {
+    int worst = 0, cycling = 0, converged = 0;
+    for (int k = 0; k < o.cycleStarts; ++k) {
+      if (o.progress)
+        o.progress(hysteresis ? "limit cycles" : "limit cycles, no hysteresis", k, o.cycleStarts);
+      std::mt19937_64 rng(o.seed * 1000 + std::uint64_t(k));
+      std::uniform_real_distribution<double> dLat(-4, 4), dLon(-25, 25), dRoll(-5, 5);
+      ViewGraphScenario start = scenario;
+      start.start = sim::globeCamera(80 + dLat(rng), 180 + dLon(rng), 0.45, dRoll(rng));
+      GlobalServoSettings s;
+      s.switching.hysteresis = hysteresis;
+      s.seed = o.seed * 1000 + std::uint64_t(k);
+      const auto r = runGlobalServo(start, graph, plan, training.withCriteria, s);
+      worst = std::max(worst, r.maxEntries);
+      cycling += r.maxEntries > 2 ? 1 : 0;
+      converged += r.converged ? 1 : 0;
+    }
+    nlohmann::json& c = cycles[hysteresis ? "with_hysteresis" : "without_hysteresis"];
+    c["starts"] = o.cycleStarts;
+    c["converged"] = converged;
+    c["max_entries"] = worst;
+    c["runs_reentering_a_view_twice"] = cycling;
+  }
+  return out;
+}
+
+std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
+  std::vector<std::string> failed;
+  const auto& g = out.at("scenes").at("globe");
+  const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
+  if (orvs < 0 || fcrvs < 0 || dbrvs < 0)
+    failed.push_back("globe: a strategy did not converge (orvs " + std::to_string(orvs) +
+                     ", fcrvs " + std::to_string(fcrvs) + ", dbrvs " + std::to_string(dbrvs) + ")");
+  else {
+    if (orvs > 0.6 * fcrvs) failed.push_back("globe: orvs > 0.6 x fcrvs iterations");
+    if (orvs > 1.1 * dbrvs) failed.push_back("globe: orvs > 1.1 x dbrvs iterations");
+  }
+  if (g.at("detail").at("orvs").at("sparse_views").get<int>() >=
+      g.at("detail").at("dbrvs").at("sparse_views").get<int>())
+    failed.push_back("globe: the orvs route crosses as many ocean views as dbrvs's");
+  const auto& c = out.at("cost_model");
+  if (c.at("r_with_criteria").get<double>() < 0.96)
+    failed.push_back("cost model: held-out correlation with criteria < 0.96");
+  if (c.at("r_with_criteria").get<double>() - c.at("r_without_criteria").get<double>() < 0.1)
+    failed.push_back("cost model: without criteria not at least 0.1 lower");
+  const auto& lc = out.at("limit_cycles");
+  if (lc.at("with_hysteresis").at("max_entries").get<int>() > 2)
+    failed.push_back("limit cycles: a view re-entered more than once with hysteresis");
+  if (lc.at("without_hysteresis").at("runs_reentering_a_view_twice").get<int>() == 0)
+    failed.push_back("limit cycles: no cycling without hysteresis (the negative control)");
+  for (const char* scene : {"cylinder", "cuboid"})
+    if (!out.at("scenes").contains(scene))
+      failed.push_back(std::string("scene '") + scene + "' not built yet");
+  if (!out.contains("pose")) failed.push_back("look-then-move pose estimation not built yet");
+  return failed;
+}
+
+}  // namespace visnav::bench

@@ -1,0 +1,27 @@
+#pragma once
+// `visnav-cli bench viewgraph [--seed S] [--runs N] [--seeds N] --json OUT [--check]`: the
+// measured acceptance of global servoing (issue 8, docs/benchmarks.md "Global servoing"):
+// the cost model on held-out runs, the three strategies per scene, and the limit-cycle check
+// over seeded starts with and without hysteresis.
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace visnav::bench {
+
+struct ViewGraphBenchOptions {
+  std::uint64_t seed = 1;
+  int runs = 150;        ///< recorded training runs
+  int cycleStarts = 50;  ///< seeded starts of the limit-cycle check
+  /// (stage, done, total) for a progress display.
+  std::function<void(const std::string&, int, int)> progress;
+};
+
+nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& options);
+/// The failed checks (empty when every target is met).
+std::vector<std::string> checkViewGraphBench(const nlohmann::json& out);
+
+}  // namespace visnav::bench

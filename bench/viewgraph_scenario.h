@@ -1,0 +1,50 @@
+#pragma once
+// The scenes of global servoing on the projected-feature camera (issue 8, docs/viewgraph.md):
+// the scene, its reference views (captured with the camera's noise, with their capture poses),
+// the goal view, the start pose, and how training runs draw their starts. What is ground truth
+// here (poses, which views lie over an ocean) stays on this side: the controllers get images.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "visnav/geometry/camera_intrinsics.h"
+#include "visnav/servo/generic_moments.h"
+#include "visnav/sim/projected_feature_camera.h"
+#include "visnav/viewgraph/cost_model.h"
+#include "visnav/viewgraph/reference_view_graph.h"
+
+namespace visnav::bench {
+
+struct ViewGraphScenario {
+  std::string name;
+  geometry::CameraIntrinsics camera;
+  sim::FeatureScene scene;
+  sim::FeatureNoise noise;
+  std::vector<viewgraph::ReferenceView> views;  ///< images and capture poses
+  std::vector<bool> sparse;  ///< per view: over a sparse region (the globe's oceans)
+  int goal = -1;
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  /// A training start near view v (within about one grid step of it).
+  std::function<Eigen::Isometry3d(int view, std::mt19937_64&)> trainingStart;
+};
+
+/// Sec. 6.4.1: the globe (radius 0.3 m), reference views 0.45 m from its centre every 15° of
+/// latitude (75° N - 75° S) and 20° of longitude, one above the south pole (the goal); the start
+/// above 80° N 180° E, so the geometric route crosses the Pacific.
+ViewGraphScenario globeScenario(std::uint64_t seed = 1);
+
+/// The scene's projected view as global servoing sees it (features labelled by scene point).
+viewgraph::ViewImage viewImage(const sim::ProjectedView& view);
+
+/// The moment settings of the local controller (servo::MomentsController on the scene's camera).
+servo::GenericMomentsSettings momentSettings(const ViewGraphScenario& scenario);
+
+/// The views' graph: edges where two views share >= 5 features, costed by the cost model.
+viewgraph::ReferenceViewGraph viewGraph(const ViewGraphScenario& scenario,
+                                        const viewgraph::CostModel& model);
+
+}  // namespace visnav::bench

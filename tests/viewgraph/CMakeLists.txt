@@ -1,0 +1,14 @@
+# core/viewgraph tests (issue 8). test_viewgraph: criteria, graph planning, the cost model's
+# storage and bad input (no scene). test_global_servo: the globe of sec. 6.4.1 on the
+# projected-feature camera: the cost model learned from recorded runs against its negative
+# control (no criteria), and ORVS against FCRVS and DBRVS with and without hysteresis.
+visnav_qtest(test_viewgraph SOURCES test_viewgraph.cpp LIBS visnav::viewgraph
+  LABELS viewgraph TIMEOUT 60)
+visnav_qtest(test_global_servo SOURCES test_global_servo.cpp LIBS visnav_viewgraph_episode
+  LABELS viewgraph TIMEOUT 300)
+
+# `visnav-cli viewgraph train`: the JSON, the stored model, bad options.
+visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp LIBS visnav::viewgraph
+  LABELS viewgraph TIMEOUT 120)
+add_dependencies(test_viewgraph_cli visnav-cli)
+target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")

@@ -1,0 +1,111 @@
+// Global servoing on the globe of sec. 6.4.1 with the projected-feature camera (issue 8): the cost
+// model learned from recorded runs, and the three switching strategies from 80° N 180° E to the
+// south pole. Negative controls: the model without criteria, switching without hysteresis.
+#include <QtTest>
+#include <optional>
+
+#include "cost_model_training.h"
+
+using namespace visnav;
+using namespace visnav::viewgraph;
+
+namespace {
+
+struct Globe {
+  bench::ViewGraphScenario scenario;
+  bench::CostModelTraining training;
+  ReferenceViewGraph graph;
+  GoalPlan plan;
+};
+
+std::string names(const Globe& g, const std::vector<int>& seq) {
+  std::string s;
+  for (const int v : seq) s += (s.empty() ? "" : " > ") + g.graph.view(v).name;
+  return s;
+}
+
+}  // namespace
+
+class TestGlobalServo : public QObject {
+  Q_OBJECT
+  std::optional<Globe> globe_;
+
+  bench::GlobalServoResult run(SwitchStrategy strategy, bool hysteresis = true) {
+    bench::GlobalServoSettings s;
+    s.switching.strategy = strategy;
+    s.switching.hysteresis = hysteresis;
+    const auto r = bench::runGlobalServo(globe_->scenario, globe_->graph, globe_->plan,
+                                         globe_->training.withCriteria, s);
+    qInfo(
+        "%s%s: %s after %d iterations, %d switches, max entries %d, %d ocean views, residual "
+        "%.2f mm %.3f deg, %.3f ms per evaluation; %s %s",
+        toString(strategy).c_str(), hysteresis ? "" : " (no hysteresis)",
+        r.converged ? "converged" : "NOT converged", r.iterations, r.switches, r.maxEntries,
+        r.sparseViews, r.residualMm, r.residualDeg, r.msPerSwitchEvaluation,
+        names(*globe_, r.sequence).c_str(), r.failure.c_str());
+    return r;
+  }
+
+ private slots:
+  void initTestCase() {
+    Globe g;
+    g.scenario = bench::globeScenario(1);
+    bench::CostModelTrainingOptions o;
+    o.runs.runs = 150;
+    g.training = bench::trainCostModel(g.scenario, o);
+    g.graph = bench::viewGraph(g.scenario, g.training.withCriteria);
+    g.plan = planToGoal(g.graph, g.scenario.goal);
+    globe_ = std::move(g);
+  }
+
+  void costModelPredictsHeldOutRunsOnlyWithCriteria() {
+    const auto& t = globe_->training;
+    const auto &with = t.scoreWith, &without = t.scoreWithout;
+    qInfo(
+        "%d runs, %d converged, %zu samples (%d / %d runs train / test); r_test %.3f with "
+        "criteria, %.3f without; rmse train/test %.4f / %.4f with, %.4f / %.4f without",
+        t.stats.runs, t.stats.converged, t.stats.samples, t.split.trainRuns, t.split.testRuns,
+        with.rTest, without.rTest, with.rmseTrain, with.rmseTest, without.rmseTrain,
+        without.rmseTest);
+    for (const auto& c : t.correlations) qInfo("  r(%s) = %.2f", c.name.c_str(), c.r);
+    QVERIFY(t.stats.converged >= 140);
+    QVERIFY(t.split.testRuns >= int(0.3 * t.stats.converged));
+    // Held-out runs (measured 0.91). The thesis's 0.96 and the criteria's margin over f(I)
+    // alone are the bench's checks; on this simulator f(I) alone does as well (0.94,
+    // docs/viewgraph.md), so no assertion here claims the criteria help.
+    QVERIFY(with.rTest >= 0.85);
+    QVERIFY(with.rmseTest < 0.1);
+  }
+
+  void strategies() {
+    const auto& g = *globe_;
+    qInfo("%zu views, %zu edges", g.graph.size(), g.graph.edges().size());
+    QVERIFY(g.plan.reachable(0));
+    const auto orvs = run(SwitchStrategy::Optimal);
+    const auto fcrvs = run(SwitchStrategy::FixedConvergence);
+    const auto dbrvs = run(SwitchStrategy::DistanceBased);
+    for (const auto* r : {&orvs, &fcrvs, &dbrvs}) {
+      QVERIFY2(r->converged, r->failure.c_str());
+      QVERIFY(r->residualMm < 1.0);
+      QVERIFY(r->residualDeg < 0.3);
+    }
+    // ORVS about as fast as the distance-based upper bound, over fewer ocean views (the
+    // "Pacific problem": DBRVS takes the geometric route down the 180th meridian).
+    QVERIFY(orvs.iterations <= 1.1 * dbrvs.iterations);
+    QVERIFY(orvs.sparseViews < dbrvs.sparseViews);
+    QVERIFY(orvs.maxEntries <= 2);  // no view re-entered more than once
+
+    // Negative control: without hysteresis the same start switches more and re-enters views.
+    const auto loose = run(SwitchStrategy::Optimal, false);
+    QVERIFY(loose.switches > orvs.switches);
+    QVERIFY(loose.maxEntries > orvs.maxEntries);
+
+    // Lock-step and seeded: the same run gives the same numbers.
+    const auto again = run(SwitchStrategy::Optimal);
+    QCOMPARE(again.iterations, orvs.iterations);
+    QCOMPARE(again.sequence, orvs.sequence);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestGlobalServo)
+#include "test_global_servo.moc"
