@@ -26,39 +26,57 @@ nlohmann::json strategyJson(const viewgraph::ReferenceViewGraph& g, const Global
   return j;
 }
 
-}  // namespace
+/// One scene: its cost model, graph and the three strategies into `scene`.
+struct SceneRun {
+  CostModelTraining training;
+  viewgraph::ReferenceViewGraph graph;
+  viewgraph::GoalPlan plan;
+};
 
-nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
-  nlohmann::json out;
-  addProvenance(out);
-  out["opencv_threads"] = 1;  // the MLP's training is pinned to one thread (cost_model.cpp)
-  const auto scenario = globeScenario(o.seed);
+SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions& o,
+                  nlohmann::json& scene) {
+  SceneRun run;
   CostModelTrainingOptions t;
   t.runs.runs = o.runs;
   t.runs.seed = o.seed;
   if (o.progress)
-    t.progress = [&](int done, int total) { o.progress("training runs", done, total); };
-  const auto training = trainCostModel(scenario, t);
-  out["cost_model"] = costModelJson(training);
-  const auto graph = viewGraph(scenario, training.withCriteria);
-  const auto plan = viewgraph::planToGoal(graph, scenario.goal);
-  nlohmann::json& globe = out["scenes"]["globe"];
-  globe["views"] = graph.size();
-  globe["edges"] = graph.edges().size();
-  double evalMs = 0.0;
+    t.progress = [&](int done, int total) {
+      o.progress(scenario.name + ": training runs", done, total);
+    };
+  run.training = trainCostModel(scenario, t);
+  scene["cost_model"] = costModelJson(run.training);
+  run.graph = viewGraph(scenario, run.training.withCriteria);
+  run.plan = viewgraph::planToGoal(run.graph, scenario.goal);
+  scene["views"] = run.graph.size();
+  scene["edges"] = run.graph.edges().size();
   for (const auto strategy :
        {viewgraph::SwitchStrategy::Optimal, viewgraph::SwitchStrategy::FixedConvergence,
         viewgraph::SwitchStrategy::DistanceBased}) {
     GlobalServoSettings s;
     s.switching.strategy = strategy;
     s.seed = o.seed;
-    const auto r = runGlobalServo(scenario, graph, plan, training.withCriteria, s);
+    const auto r = runGlobalServo(scenario, run.graph, run.plan, run.training.withCriteria, s);
     const std::string key = viewgraph::toString(strategy);
-    globe[key] = r.converged ? r.iterations : -1;
-    globe["detail"][key] = strategyJson(graph, r);
-    if (strategy == viewgraph::SwitchStrategy::Optimal) evalMs = r.msPerSwitchEvaluation;
+    scene[key] = r.converged ? r.iterations : -1;
+    scene["detail"][key] = strategyJson(run.graph, r);
   }
-  out["ms_per_switch_eval"] = evalMs;
+  return run;
+}
+
+}  // namespace
+
+nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
+  nlohmann::json out;
+  addProvenance(out);
+  out["opencv_threads"] = 1;  // the MLP's training is pinned to one thread (cost_model.cpp)
+  runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
+  const auto scenario = globeScenario(o.seed);
+  const SceneRun globe = runScene(scenario, o, out["scenes"]["globe"]);
+  const auto& training = globe.training;
+  const auto& graph = globe.graph;
+  const auto& plan = globe.plan;
+  out["cost_model"] = out["scenes"]["globe"]["cost_model"];
+  out["ms_per_switch_eval"] = out["scenes"]["globe"]["detail"]["orvs"]["ms_per_switch_eval"];
   // Limit cycles: seeded starts around the start pose, with and without hysteresis.
   nlohmann::json& cycles = out["limit_cycles"];
   for (const bool hysteresis : {true, false}) {
@@ -111,9 +129,15 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     failed.push_back("limit cycles: a view re-entered more than once with hysteresis");
   if (lc.at("without_hysteresis").at("runs_reentering_a_view_twice").get<int>() == 0)
     failed.push_back("limit cycles: no cycling without hysteresis (the negative control)");
-  for (const char* scene : {"cylinder", "cuboid"})
-    if (!out.at("scenes").contains(scene))
-      failed.push_back(std::string("scene '") + scene + "' not built yet");
+  const auto& cy = out.at("scenes").at("cylinder");
+  const double cOrvs = cy.at("orvs"), cFcrvs = cy.at("fcrvs"), cDbrvs = cy.at("dbrvs");
+  if (cOrvs < 0 || cFcrvs < 0 || cDbrvs < 0)
+    failed.push_back("cylinder: a strategy did not converge");
+  else {
+    if (cOrvs > 0.75 * cDbrvs) failed.push_back("cylinder: orvs > 0.75 x dbrvs iterations");
+    if (cOrvs > 0.55 * cFcrvs) failed.push_back("cylinder: orvs > 0.55 x fcrvs iterations");
+  }
+  if (!out.at("scenes").contains("cuboid")) failed.push_back("scene 'cuboid' not built yet");
   if (!out.contains("pose")) failed.push_back("look-then-move pose estimation not built yet");
   return failed;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "visnav/servo/moments_controller.h"
+#include "visnav/sim/feature_cylinder.h"
 #include "visnav/sim/feature_globe.h"
 #include "visnav/viewgraph/view_switcher.h"
 
@@ -12,14 +13,25 @@ viewgraph::ViewImage viewImage(const sim::ProjectedView& view) {
   return {view.features, view.ids};
 }
 
+namespace {
+
+/// 640 x 480, f = 600 px: the camera of the servo scenes.
+geometry::CameraIntrinsics servoCamera() {
+  geometry::CameraIntrinsics k;
+  k.width = 640;
+  k.height = 480;
+  k.fx = k.fy = 600.0;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  return k;
+}
+
+}  // namespace
+
 ViewGraphScenario globeScenario(std::uint64_t seed) {
   ViewGraphScenario s;
   s.name = "globe";
-  s.camera.width = 640;
-  s.camera.height = 480;
-  s.camera.fx = s.camera.fy = 600.0;
-  s.camera.cx = 319.5;
-  s.camera.cy = 239.5;
+  s.camera = servoCamera();
   sim::GlobeSettings g;
   g.seed = seed;
   s.scene = sim::featureGlobe(g);
@@ -55,6 +67,38 @@ ViewGraphScenario globeScenario(std::uint64_t seed) {
 
 servo::GenericMomentsSettings momentSettings(const ViewGraphScenario& scenario) {
   return servo::MomentsController(scenario.camera).settings().moments;
+}
+
+ViewGraphScenario cylinderScenario(std::uint64_t seed) {
+  ViewGraphScenario s;
+  s.name = "cylinder";
+  s.camera = servoCamera();
+  sim::CylinderSettings c;
+  c.seed = seed;
+  s.scene = sim::featureCylinder(c);
+  sim::ProjectedFeatureCamera capture(s.camera, s.scene, s.noise, seed + 1000);
+  // Wall heights an image spans from the axis: +-radius x (half height / f).
+  const double halfSpan = c.radius * 0.5 * s.camera.height / s.camera.fy;
+  for (int row = 0; row < 6; ++row)
+    for (int col = 0; col < 15; ++col) {
+      const double h = 0.25 - 0.05 * row, azimuth = -70.0 + 10.0 * col;
+      viewgraph::ReferenceView v;
+      v.name = std::to_string(int(azimuth)) + "deg/" + std::to_string(int(100 * h + 0.5)) + "cm";
+      v.pose = sim::cylinderCamera(azimuth, h);
+      v.image = viewImage(capture.view(*v.pose));
+      s.views.push_back(std::move(v));
+      const double sky = std::max(0.0, h + halfSpan - c.skyAbove);
+      const double ground = std::max(0.0, c.groundBelow - (h - halfSpan));
+      s.sparse.push_back((sky + ground) / (2 * halfSpan) >= 0.25);
+    }
+  s.goal = 14;  // top row, 70°
+  s.start = sim::cylinderCamera(-72, 0.26, 3);
+  s.trainingStart = [](int v, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> dAz(-12, 12), dH(-0.06, 0.06), dRoll(-5, 5);
+    const double h = 0.25 - 0.05 * (v / 15), azimuth = -70.0 + 10.0 * (v % 15);
+    return sim::cylinderCamera(azimuth + dAz(rng), h + dH(rng), dRoll(rng));
+  };
+  return s;
 }
 
 viewgraph::ReferenceViewGraph viewGraph(const ViewGraphScenario& scenario,

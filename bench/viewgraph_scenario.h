@@ -25,7 +25,7 @@ struct ViewGraphScenario {
   sim::FeatureScene scene;
   sim::FeatureNoise noise;
   std::vector<viewgraph::ReferenceView> views;  ///< images and capture poses
-  std::vector<bool> sparse;  ///< per view: over a sparse region (the globe's oceans)
+  std::vector<bool> sparse;  ///< per view: over a sparse region (the globe's oceans, the sky)
   int goal = -1;
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   /// A training start near view v (within about one grid step of it).
@@ -36,6 +36,12 @@ struct ViewGraphScenario {
 /// latitude (75° N - 75° S) and 20° of longitude, one above the south pole (the goal); the start
 /// above 80° N 180° E, so the geometric route crosses the Pacific.
 ViewGraphScenario globeScenario(std::uint64_t seed = 1);
+
+/// Sec. 6.4.2: the camera on the axis of a semi-cylinder (radius 0.5 m) whose wall carries a
+/// panorama band between a sparse sky band and a ground band; 15 x 6 reference views 10° of
+/// azimuth (-70° to 70°) and 5 cm of height (0 to 0.25 m) apart. Start near the top-left view,
+/// goal the top-right one: the direct row looks at the sky for a third of its image.
+ViewGraphScenario cylinderScenario(std::uint64_t seed = 1);
 
 /// The scene's projected view as global servoing sees it (features labelled by scene point).
 viewgraph::ViewImage viewImage(const sim::ProjectedView& view);

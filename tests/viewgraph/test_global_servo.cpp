@@ -1,6 +1,7 @@
-// Global servoing on the globe of sec. 6.4.1 with the projected-feature camera (issue 8): the cost
-// model learned from recorded runs, and the three switching strategies from 80° N 180° E to the
-// south pole. Negative controls: the model without criteria, switching without hysteresis.
+// Global servoing with the projected-feature camera (issue 8): on the globe of sec. 6.4.1 the cost
+// model learned from recorded runs and the three switching strategies from 80° N 180° E to the
+// south pole (negative control: switching without hysteresis); the semi-cylinder of sec. 6.4.2
+// end to end.
 #include <QtTest>
 #include <optional>
 
@@ -11,14 +12,25 @@ using namespace visnav::viewgraph;
 
 namespace {
 
-struct Globe {
+struct Scene {
   bench::ViewGraphScenario scenario;
   bench::CostModelTraining training;
   ReferenceViewGraph graph;
   GoalPlan plan;
 };
 
-std::string names(const Globe& g, const std::vector<int>& seq) {
+Scene prepare(bench::ViewGraphScenario scenario) {
+  Scene g;
+  g.scenario = std::move(scenario);
+  bench::CostModelTrainingOptions o;
+  o.runs.runs = 150;
+  g.training = bench::trainCostModel(g.scenario, o);
+  g.graph = bench::viewGraph(g.scenario, g.training.withCriteria);
+  g.plan = planToGoal(g.graph, g.scenario.goal);
+  return g;
+}
+
+std::string names(const Scene& g, const std::vector<int>& seq) {
   std::string s;
   for (const int v : seq) s += (s.empty() ? "" : " > ") + g.graph.view(v).name;
   return s;
@@ -28,35 +40,27 @@ std::string names(const Globe& g, const std::vector<int>& seq) {
 
 class TestGlobalServo : public QObject {
   Q_OBJECT
-  std::optional<Globe> globe_;
+  std::optional<Scene> globe_;
 
-  bench::GlobalServoResult run(SwitchStrategy strategy, bool hysteresis = true) {
+  static bench::GlobalServoResult run(const Scene& scene, SwitchStrategy strategy,
+                                      bool hysteresis = true) {
     bench::GlobalServoSettings s;
     s.switching.strategy = strategy;
     s.switching.hysteresis = hysteresis;
-    const auto r = bench::runGlobalServo(globe_->scenario, globe_->graph, globe_->plan,
-                                         globe_->training.withCriteria, s);
+    const auto r = bench::runGlobalServo(scene.scenario, scene.graph, scene.plan,
+                                         scene.training.withCriteria, s);
     qInfo(
-        "%s%s: %s after %d iterations, %d switches, max entries %d, %d ocean views, residual "
+        "%s%s: %s after %d iterations, %d switches, max entries %d, %d sparse views, residual "
         "%.2f mm %.3f deg, %.3f ms per evaluation; %s %s",
         toString(strategy).c_str(), hysteresis ? "" : " (no hysteresis)",
         r.converged ? "converged" : "NOT converged", r.iterations, r.switches, r.maxEntries,
         r.sparseViews, r.residualMm, r.residualDeg, r.msPerSwitchEvaluation,
-        names(*globe_, r.sequence).c_str(), r.failure.c_str());
+        names(scene, r.sequence).c_str(), r.failure.c_str());
     return r;
   }
 
  private slots:
-  void initTestCase() {
-    Globe g;
-    g.scenario = bench::globeScenario(1);
-    bench::CostModelTrainingOptions o;
-    o.runs.runs = 150;
-    g.training = bench::trainCostModel(g.scenario, o);
-    g.graph = bench::viewGraph(g.scenario, g.training.withCriteria);
-    g.plan = planToGoal(g.graph, g.scenario.goal);
-    globe_ = std::move(g);
-  }
+  void initTestCase() { globe_ = prepare(bench::globeScenario(1)); }
 
   void costModelPredictsHeldOutRunsOnlyWithCriteria() {
     const auto& t = globe_->training;
@@ -81,9 +85,9 @@ class TestGlobalServo : public QObject {
     const auto& g = *globe_;
     qInfo("%zu views, %zu edges", g.graph.size(), g.graph.edges().size());
     QVERIFY(g.plan.reachable(0));
-    const auto orvs = run(SwitchStrategy::Optimal);
-    const auto fcrvs = run(SwitchStrategy::FixedConvergence);
-    const auto dbrvs = run(SwitchStrategy::DistanceBased);
+    const auto orvs = run(g, SwitchStrategy::Optimal);
+    const auto fcrvs = run(g, SwitchStrategy::FixedConvergence);
+    const auto dbrvs = run(g, SwitchStrategy::DistanceBased);
     for (const auto* r : {&orvs, &fcrvs, &dbrvs}) {
       QVERIFY2(r->converged, r->failure.c_str());
       QVERIFY(r->residualMm < 1.0);
@@ -96,14 +100,30 @@ class TestGlobalServo : public QObject {
     QVERIFY(orvs.maxEntries <= 2);  // no view re-entered more than once
 
     // Negative control: without hysteresis the same start switches more and re-enters views.
-    const auto loose = run(SwitchStrategy::Optimal, false);
+    const auto loose = run(g, SwitchStrategy::Optimal, false);
     QVERIFY(loose.switches > orvs.switches);
     QVERIFY(loose.maxEntries > orvs.maxEntries);
 
     // Lock-step and seeded: the same run gives the same numbers.
-    const auto again = run(SwitchStrategy::Optimal);
+    const auto again = run(g, SwitchStrategy::Optimal);
     QCOMPARE(again.iterations, orvs.iterations);
     QCOMPARE(again.sequence, orvs.sequence);
+  }
+
+  void semiCylinder() {
+    const Scene c = prepare(bench::cylinderScenario(1));
+    qInfo("%zu views, %zu edges; cost model r_test %.3f", c.graph.size(), c.graph.edges().size(),
+          c.training.scoreWith.rTest);
+    const auto orvs = run(c, SwitchStrategy::Optimal);
+    const auto fcrvs = run(c, SwitchStrategy::FixedConvergence);
+    const auto dbrvs = run(c, SwitchStrategy::DistanceBased);
+    for (const auto* r : {&orvs, &fcrvs, &dbrvs}) {
+      QVERIFY2(r->converged, r->failure.c_str());
+      QVERIFY(r->residualMm < 1.5);
+      QVERIFY(r->residualDeg < 0.3);
+    }
+    QVERIFY(orvs.iterations < fcrvs.iterations);  // measured 331 vs 459
+    QVERIFY(orvs.maxEntries <= 2);
   }
 };
 

@@ -87,7 +87,10 @@ SwitchCandidate ViewSwitcher::candidate(const ViewImage& current, int view) cons
     return c;
   }
   if (settings_.strategy == SwitchStrategy::DistanceBased) {
-    c.total = (rv.pose->translation() - graph_.view(plan_.goal).pose->translation()).norm();
+    const Eigen::Isometry3d& goal = *graph_.view(plan_.goal).pose;
+    const double angle = Eigen::AngleAxisd(rv.pose->linear().transpose() * goal.linear()).angle();
+    c.total =
+        (rv.pose->translation() - goal.translation()).norm() + settings_.distanceRadius * angle;
     return c;
   }
   if (!withinRanges(cc, model_.ranges())) {  // the model has not seen such a pair
@@ -123,6 +126,12 @@ void ViewSwitcher::take(int view) {
   invalidCycles_ = 0;
   convergence_.reset();
   if (switched_) sequence_.push_back(view);
+}
+
+double ViewSwitcher::totalOf(const std::vector<SwitchCandidate>& candidates, int view) {
+  for (const auto& c : candidates)
+    if (c.view == view) return c.total;
+  return std::numeric_limits<double>::infinity();
 }
 
 int ViewSwitcher::maxEntries() const {
@@ -181,8 +190,13 @@ int ViewSwitcher::update(const ViewImage& current) {
     return reference_;
   }
   if (cycle % std::max(1, settings_.evaluationPeriod) != 0) return reference_;
-  SwitchEvaluation ev{cycle, reference_, -1, false, evaluate(current, false)};
+  // DBRVS looks at every view (it knows where they are); the others at the graph's neighbours.
+  SwitchEvaluation ev{cycle, reference_, -1, false,
+                      evaluate(current, settings_.strategy == SwitchStrategy::DistanceBased)};
   ev.best = bestOf(ev.candidates);
+  // A tie keeps the reference (symmetric views are equally far from the goal).
+  const double bestTotal = totalOf(ev.candidates, ev.best);
+  if (ev.best >= 0 && totalOf(ev.candidates, reference_) <= bestTotal + 1e-6) ev.best = reference_;
   if (ev.best >= 0 && ev.best != reference_) {
     const bool confirmed = settings_.strategy == SwitchStrategy::DistanceBased ||
                            !settings_.hysteresis ||

@@ -8,8 +8,10 @@
 //     evaluations (the hysteresis; off = weight 0 and one evaluation, the negative control).
 //   FCRVS (fixed convergence): the static Dijkstra path from the first view; switch to the next
 //     view on it once the run to the current one meets the training convergence rule.
-//   DBRVS (distance based): every fifth cycle, the matchable view whose capture pose is closest
-//     to the goal view's (the thesis's upper bound: it uses the views' poses).
+//   DBRVS (distance based): every fifth cycle, over every view, the matchable one whose pose is
+//   closest
+//     to the goal view's, translation plus rotation (the thesis's upper bound: it uses the
+//     views' poses).
 //
 // All three start at the best view by their own rule over every view, and re-choose at once
 // when the current reference falls below the minimum matches, or when its moments have been
@@ -40,6 +42,9 @@ struct SwitchingSettings {
   double hopWeight = 0.1;  ///< cost to goal x (1 + hopWeight x hops)
   int minMatches = 5;
   double convergenceFraction = 0.1;  ///< FCRVS: training_convergence.h
+  /// DBRVS: distance between two capture poses = |translation| + radius x rotation angle (m per
+  /// rad, about the distance to the object: views that only turn are apart too).
+  double distanceRadius = 0.5;
 };
 
 struct SwitchCandidate {
@@ -80,6 +85,7 @@ class ViewSwitcher {
   SwitchCandidate candidate(const ViewImage& current, int view) const;
   std::vector<SwitchCandidate> evaluate(const ViewImage& current, bool everyView) const;
   void take(int view);
+  static double totalOf(const std::vector<SwitchCandidate>& candidates, int view);
 
   const ReferenceViewGraph& graph_;
   GoalPlan plan_;
