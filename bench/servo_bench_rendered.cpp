@@ -70,12 +70,7 @@ nlohmann::json renderedServoRun(const std::filesystem::path& textureDir,
     out["error"] = std::string("renderer: ") + e.what();
     return out;
   }
-  geometry::CameraIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 600.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
+  const auto k = geometry::CameraIntrinsics::centred(640, 480, 600.0);
   // desired camera 0.5 m in front of the poster, x right, y down (world y up), z towards it
   Eigen::Isometry3d wMcd = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d r;

@@ -157,11 +157,7 @@ class ObservedIbvs final : public servo::VisualServoController {
 
 ServoScenario defaultServoScenario() {
   ServoScenario s;
-  s.camera.width = 640;
-  s.camera.height = 480;
-  s.camera.fx = s.camera.fy = 600.0;
-  s.camera.cx = 319.5;
-  s.camera.cy = 239.5;
+  s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
   s.episode.maxIterations = 1000;
   return s;
 }

@@ -13,25 +13,10 @@ viewgraph::ViewImage viewImage(const sim::ProjectedView& view) {
   return {view.features, view.ids};
 }
 
-namespace {
-
-/// 640 x 480, f = 600 px: the camera of the servo scenes.
-geometry::CameraIntrinsics servoCamera() {
-  geometry::CameraIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 600.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
-  return k;
-}
-
-}  // namespace
-
 ViewGraphScenario globeScenario(std::uint64_t seed) {
   ViewGraphScenario s;
   s.name = "globe";
-  s.camera = servoCamera();
+  s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
   sim::GlobeSettings g;
   g.seed = seed;
   s.scene = sim::featureGlobe(g);
@@ -72,7 +57,7 @@ servo::GenericMomentsSettings momentSettings(const ViewGraphScenario& scenario) 
 ViewGraphScenario cylinderScenario(std::uint64_t seed) {
   ViewGraphScenario s;
   s.name = "cylinder";
-  s.camera = servoCamera();
+  s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
   sim::CylinderSettings c;
   c.seed = seed;
   s.scene = sim::featureCylinder(c);

@@ -17,13 +17,7 @@ namespace visnav::testing {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 inline geometry::CameraIntrinsics servoCamera() {
-  geometry::CameraIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 600.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
-  return k;
+  return geometry::CameraIntrinsics::centred(640, 480, 600.0);
 }
 
 /// The desired camera: distance d in front of the poster (poster in the world's z = 0 plane).
