@@ -203,6 +203,41 @@ class TestViewGraph : public QObject {
     QVERIFY(parseSwitchStrategy("ORVS") == SwitchStrategy::Optimal);
   }
 
+  void switcherHoldsStillWhenNothingMatchesAndPicksTheViewNearestTheGoal() {
+    // Three overlapping views in a row along x (10 shared labels between neighbours), the goal
+    // at the far end; DBRVS needs no cost model.
+    ReferenceViewGraph g;
+    for (int k = 0; k < 3; ++k) {
+      ReferenceView v = labelledView("v" + std::to_string(k), 20 * k, 30);
+      v.pose = Eigen::Isometry3d(Eigen::Translation3d(0.1 * k, 0, 0));
+      g.addView(v);
+    }
+    g.connect(labelMatcher(), [](const ReferenceView&, const ReferenceView&,
+                                 const std::vector<vision::FeatureMatch>&) { return 1.0; });
+    QCOMPARE(int(g.edges().size()), 2);
+    const CostModel untrained;
+    SwitchingSettings s;
+    s.strategy = SwitchStrategy::DistanceBased;
+    ViewSwitcher sw(g, planToGoal(g, 2), untrained,
+                    geometry::CameraIntrinsics::centred(640, 480, 600),
+                    servo::GenericMomentsSettings{}, labelMatcher(), s);
+    // The current image shows view 0 whole and 10 features of view 1: DBRVS takes view 1, the
+    // matchable one nearest the goal.
+    const ViewImage both = labelledView("", 0, 30).image;
+    QCOMPARE(sw.update(both), 1);
+    // Nothing matches: no reference (hold still), and again on the next cycle.
+    const ViewImage none = labelledView("", 5000, 30).image;
+    QCOMPARE(sw.update(none), -1);
+    QCOMPARE(sw.update(none), -1);
+    QCOMPARE(sw.update(both), 1);
+    // ORVS without a trained model is refused, naming the strategy.
+    s.strategy = SwitchStrategy::Optimal;
+    QVERIFY_THROWS_EXCEPTION(ViewGraphError,
+                             ViewSwitcher(g, planToGoal(g, 2), untrained,
+                                          geometry::CameraIntrinsics::centred(640, 480, 600),
+                                          servo::GenericMomentsSettings{}, labelMatcher(), s));
+  }
+
   void pearsonOfKnownSeries() {
     QCOMPARE(pearson({1, 2, 3}, {2, 4, 6}), 1.0);
     QCOMPARE(pearson({1, 2, 3}, {3, 2, 1}), -1.0);

@@ -167,7 +167,10 @@ int ViewSwitcher::update(const ViewImage& current) {
   if (lost) {
     SwitchEvaluation ev{cycle, reference_, -1, false, evaluate(current, true)};
     ev.best = bestOf(ev.candidates);
-    if (ev.best >= 0) take(ev.best);
+    if (ev.best >= 0)
+      take(ev.best);
+    else
+      reference_ = -1;  // nothing to servo to: hold still and look again next cycle
     ev.switched = switched_;
     evaluations_.push_back(std::move(ev));
     if (settings_.strategy == SwitchStrategy::FixedConvergence && reference_ >= 0)
