@@ -31,7 +31,9 @@ int calibrateCommand(const std::vector<std::string>& args);
 int mapCommand(const std::vector<std::string>& args);
 /// viewgraph train: record runs, train and score the cost model (docs/viewgraph.md).
 int viewgraphCommand(const std::vector<std::string>& args);
-/// Write JSON atomically (temporary file, then rename).
+/// Write a file atomically (temporary file, then rename): whole or not at all.
+void writeText(const std::string& file, const std::string& text);
+/// writeText of the JSON, indented.
 void writeJson(const std::string& file, const nlohmann::json& j);
 
 }  // namespace visnav::cli

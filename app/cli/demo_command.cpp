@@ -10,7 +10,8 @@
 namespace visnav::cli {
 
 int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
-  const CliArgs a(args, {"drive-script", "world", "seed", "json", "database", "snapshot"}, {"realtime", "no-render"});
+  const CliArgs a(args, {"drive-script", "world", "seed", "json", "database", "snapshot"},
+                  {"realtime", "no-render"});
   app::DemoOptions o;
   if (auto v = a.value("drive-script")) o.driveScript = *v;
   if (auto v = a.value("world")) o.session.world = *v;
@@ -26,15 +27,19 @@ int demoCommand(const std::vector<std::string>& args, const std::atomic<bool>& i
   return result["stop_reason"].get<std::string>().empty() ? 0 : 3;
 }
 
-void writeJson(const std::string& file, const nlohmann::json& j) {
+void writeText(const std::string& file, const std::string& text) {
   const std::string tmp = file + ".tmp";
   {
-    std::ofstream f(tmp);
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error(file + ": cannot be written");
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error(file + ": write failed");
+    f << text;
+    if (!f.flush()) throw std::runtime_error(file + ": write failed");
   }
   std::filesystem::rename(tmp, file);  // never a half-written result
+}
+
+void writeJson(const std::string& file, const nlohmann::json& j) {
+  writeText(file, j.dump(2) + "\n");
 }
 
 }  // namespace visnav::cli

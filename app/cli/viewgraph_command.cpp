@@ -3,8 +3,6 @@
 // and without the control criteria on the same split by run, print tables 6.1 and 6.2 and store
 // the model (docs/viewgraph.md). Progress on stderr.
 
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -22,17 +20,6 @@ void progressBar(const std::string& stage, int done, int total) {
   std::cerr << "\r" << stage << " [" << std::string(std::size_t(filled), '#')
             << std::string(std::size_t(kWidth - filled), '.') << "] " << done << "/" << total
             << "   " << (done >= total ? "\n" : "") << std::flush;
-}
-
-void writeText(const std::string& file, const std::string& text) {
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(file + ": cannot be written");
-    out << text;
-    if (!out.flush()) throw std::runtime_error(file + ": write failed");
-  }
-  std::filesystem::rename(tmp, file);
 }
 
 }  // namespace

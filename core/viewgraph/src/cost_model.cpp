@@ -16,16 +16,6 @@ struct CostModel::Network {
 
 CostModel::CostModel() = default;
 CostModel::~CostModel() = default;
-CostModel::CostModel(CostModel&&) noexcept = default;
-CostModel& CostModel::operator=(CostModel&&) noexcept = default;
-CostModel::CostModel(const CostModel& o)
-    : ranges_(o.ranges_), withCriteria_(o.withCriteria_), scale_(o.scale_) {
-  if (o.net_) *this = deserialize(o.serialize());
-}
-CostModel& CostModel::operator=(const CostModel& o) {
-  if (this != &o) *this = CostModel(o);
-  return *this;
-}
 
 bool CostModel::trained() const {
   return net_ && net_->mlp && net_->mlp->isTrained();
@@ -62,7 +52,6 @@ CostModel CostModel::train(const std::vector<CostSample>& samples, const ErrorRa
   m.ranges_ = ranges;
   m.withCriteria_ = s.withCriteria;
   m.scale_ = scale;
-  m.net_ = std::make_unique<Network>();
   auto mlp = cv::ml::ANN_MLP::create();
   mlp->setLayerSizes(std::vector<int>{width, s.hidden, 1});
   mlp->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM, 1.0, 1.0);
@@ -79,7 +68,7 @@ CostModel CostModel::train(const std::vector<CostSample>& samples, const ErrorRa
     } oneThread;
     mlp->train(cv::ml::TrainData::create(in, cv::ml::ROW_SAMPLE, out));
   }
-  m.net_->mlp = mlp;
+  m.net_ = std::make_shared<const Network>(Network{mlp});
   return m;
 }
 
@@ -136,10 +125,10 @@ CostModel CostModel::deserialize(const std::string& text) {
     throw ViewGraphError("cost model: field 'error_ranges' has " + std::to_string(r.size()) +
                          " values (need 6)");
   std::copy(r.begin(), r.end(), m.ranges_.max.begin());
-  m.net_ = std::make_unique<Network>();
-  m.net_->mlp = cv::ml::ANN_MLP::create();
+  const auto mlp = cv::ml::ANN_MLP::create();
+  m.net_ = std::make_shared<const Network>(Network{mlp});
   try {
-    m.net_->mlp->read(fs["network"]);
+    mlp->read(fs["network"]);
   } catch (const cv::Exception& e) {
     throw ViewGraphError(std::string("cost model: field 'network' is not readable (") + e.what() +
                          ")");

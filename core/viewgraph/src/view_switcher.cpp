@@ -156,12 +156,12 @@ int ViewSwitcher::update(const ViewImage& current) {
   // Invalid moments flicker with the matched subset: lost only after kInvalidCycles in a row.
   constexpr int kInvalidCycles = 3;
   bool lost = reference_ < 0;
+  ControlCriteria toReference;  // the live criteria of the reference (FCRVS's rule reads them)
   if (!lost) {
     const auto& ref = graph_.view(reference_).image;
     const auto m = matcher_(current, ref);
-    const bool invalid =
-        !controlCriteria(current, ref, m, camera_, moments_, model_.ranges()).valid;
-    invalidCycles_ = invalid ? invalidCycles_ + 1 : 0;
+    toReference = controlCriteria(current, ref, m, camera_, moments_, model_.ranges());
+    invalidCycles_ = toReference.valid ? 0 : invalidCycles_ + 1;
     lost = int(m.size()) < settings_.minMatches || invalidCycles_ >= kInvalidCycles;
   }
   if (lost) {
@@ -180,10 +180,7 @@ int ViewSwitcher::update(const ViewImage& current) {
   // At the goal view nothing is cheaper: stay until it is lost.
   if (reference_ == plan_.goal) return reference_;
   if (settings_.strategy == SwitchStrategy::FixedConvergence) {
-    const auto m = matcher_(current, graph_.view(reference_).image);
-    const ControlCriteria cc = controlCriteria(current, graph_.view(reference_).image, m, camera_,
-                                               moments_, model_.ranges());
-    if (cc.valid && convergence_.update(cc.errors)) {
+    if (toReference.valid && convergence_.update(toReference.errors)) {
       const auto it = std::find(staticPath_.begin(), staticPath_.end(), reference_);
       const int next = it != staticPath_.end() && it + 1 != staticPath_.end()
                            ? *(it + 1)

@@ -31,12 +31,9 @@ struct CostModelSettings {
 
 class CostModel {
  public:
+  /// Copies share the trained network: it is read-only once trained.
   CostModel();
   ~CostModel();
-  CostModel(CostModel&&) noexcept;
-  CostModel& operator=(CostModel&&) noexcept;
-  CostModel(const CostModel&);
-  CostModel& operator=(const CostModel&);
 
   /// Train on `samples` (their criteria renormalised with `ranges`). ViewGraphError when there
   /// are fewer than 2 samples or a sample is invalid or not finite.
@@ -62,7 +59,7 @@ class CostModel {
 
  private:
   struct Network;
-  std::unique_ptr<Network> net_;
+  std::shared_ptr<const Network> net_;
   ErrorRanges ranges_;
   bool withCriteria_ = true;
   double scale_ = 1.0;
