@@ -378,6 +378,9 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
 
   SimSessionOptions so = lockStep(o.session);
   so.teachDatabase.clear();
+  // Nothing in a mission reads the pan-tilt flow (only the GUI's perception panel draws it):
+  // the headless mission does not compute it (about 7 ms of every perception run).
+  so.perception.products.panTiltFlow = false;
   so.engine.stopAfter = hardware::fromSeconds(o.missionTimeLimit + 200.0);
   auto s = openSimSession(so);
   auto& eng = *s.engine;
