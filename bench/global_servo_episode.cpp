@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "visnav/servo/moments_controller.h"
-#include "visnav/sim/free_flying_camera.h"
 #include "visnav/viewgraph/training_convergence.h"
 
 namespace visnav::bench {
@@ -13,10 +12,6 @@ namespace visnav::bench {
 namespace {
 
 constexpr double kDt = 0.04;
-
-void apply(sim::FreeFlyingCamera& body, const servo::CameraTwist& t) {
-  body.apply(t.v, t.w, kDt);
-}
 
 }  // namespace
 
@@ -41,13 +36,13 @@ std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
     for (int k = 0; k < 20 && matcher(viewImage(camera.exactView(start)), reference).size() < 5;
          ++k)
       start = s.trainingStart(target, rng);
-    sim::FreeFlyingCamera body(start);
+    const auto body = carrierAt(s, start);
     controller.reset();
     viewgraph::TrainingConvergence rule;
     std::vector<viewgraph::ControlCriteria> steps;
     int convergedAt = -1;
     for (int i = 0; i < settings.maxIterations; ++i) {
-      const auto current = viewImage(camera.view(body.pose()));
+      const auto current = viewImage(camera.view(body->pose()));
       const auto m = matcher(current, reference);
       auto c = viewgraph::controlCriteria(current, reference, m, s.camera,
                                           controller.settings().moments, none);
@@ -57,7 +52,7 @@ std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
         break;
       }
       steps.push_back(std::move(c));
-      apply(body, controller.compute(current.features, reference.features, m).twist);
+      body->apply(controller.compute(current.features, reference.features, m).twist, kDt);
     }
     ++st.runs;
     if (convergedAt < 0) continue;
@@ -79,13 +74,13 @@ GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
   viewgraph::ViewSwitcher switcher(graph, plan, model, s.camera, controller.settings().moments,
                                    viewgraph::labelMatcher(), settings.switching);
   sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, settings.seed);
-  sim::FreeFlyingCamera body(s.start);
+  const auto body = carrierAt(s, s.start);
   const auto matcher = viewgraph::labelMatcher();
   double evalMs = 0.0;
   int evals = 0, idle = 0;
   for (int i = 0; i < settings.maxIterations; ++i) {
     r.iterationsRun = i + 1;
-    const auto current = viewImage(camera.view(body.pose()));
+    const auto current = viewImage(camera.view(body->pose()));
     const std::size_t before = switcher.evaluations().size();
     const auto t0 = std::chrono::steady_clock::now();
     const int ref = switcher.update(current);
@@ -111,13 +106,13 @@ GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
       r.iterations = i + 1;
       break;
     }
-    apply(body, out.twist);
+    body->apply(out.twist, kDt);
   }
   r.sequence = switcher.sequence();
   r.switches = std::max(0, int(r.sequence.size()) - 1);
   r.maxEntries = switcher.maxEntries();
   for (const int v : r.sequence) r.sparseViews += s.sparse[std::size_t(v)] ? 1 : 0;
-  const auto e = sim::taskSpaceError(*graph.view(plan.goal).pose, body.pose());
+  const auto e = sim::taskSpaceError(*graph.view(plan.goal).pose, body->pose());
   r.residualMm = 1000.0 * e.translationNorm();
   r.residualDeg = e.angle() * 180.0 / std::numbers::pi;
   r.msPerSwitchEvaluation = evals > 0 ? evalMs / evals : 0.0;

@@ -1,8 +1,9 @@
 #pragma once
 // `visnav-cli bench viewgraph [--seed S] [--runs N] [--seeds N] --json OUT [--check]`: the
 // measured acceptance of global servoing (issue 8, docs/benchmarks.md "Global servoing"):
-// the cost model on held-out runs, the three strategies per scene, and the limit-cycle check
-// over seeded starts with and without hysteresis.
+// the cost model on held-out runs, the three strategies per scene (globe, semi-cylinder, cuboid
+// on the 6-DOF arm), the limit-cycle check over seeded starts with and without hysteresis, and
+// look-then-move pose estimation (`pose`, docs/look-then-move.md).
 
 #include <cstdint>
 #include <functional>
@@ -14,7 +15,7 @@ namespace visnav::bench {
 
 struct ViewGraphBenchOptions {
   std::uint64_t seed = 1;
-  int runs = 150;        ///< recorded training runs
+  int runs = 0;          ///< recorded training runs per scene (0: the scene's trainingRuns)
   int cycleStarts = 50;  ///< seeded starts of the limit-cycle check
   /// (stage, done, total) for a progress display.
   std::function<void(const std::string&, int, int)> progress;

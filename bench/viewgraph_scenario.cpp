@@ -1,10 +1,14 @@
 #include "viewgraph_scenario.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "visnav/servo/moments_controller.h"
+#include "visnav/sim/arm_models.h"
 #include "visnav/sim/feature_cylinder.h"
 #include "visnav/sim/feature_globe.h"
+#include "visnav/sim/view_hemisphere.h"
 #include "visnav/viewgraph/view_switcher.h"
 
 namespace visnav::bench {
@@ -84,6 +88,66 @@ ViewGraphScenario cylinderScenario(std::uint64_t seed) {
     return sim::cylinderCamera(azimuth + dAz(rng), h + dH(rng), dRoll(rng));
   };
   return s;
+}
+
+ViewGraphScenario cuboidScenario(std::uint64_t seed) {
+  ViewGraphScenario s;
+  s.name = "cuboid";
+  s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
+  s.scene = sim::texturedCuboid({0.06, 0.16, 0.045}, 400, seed);
+  s.scene.maxIncidenceDeg = 60.0;  // each face is seen from a cone of views only
+  constexpr double kRadius = 0.25, kStep = 22.5;
+  sim::ProjectedFeatureCamera capture(s.camera, s.scene, s.noise, seed + 1000);
+  const auto grid = sim::hemisphereGrid(kRadius, kStep, 0.0, 0.5 * kStep);
+  std::vector<std::size_t> counts;
+  for (const auto& p : grid) {
+    viewgraph::ReferenceView v;
+    v.name = std::to_string(int(std::lround(p.azimuthDeg))) + "/" +
+             std::to_string(int(std::lround(p.elevationDeg)));
+    v.pose = sim::hemisphereCamera(p);
+    v.image = viewImage(capture.view(*v.pose));
+    counts.push_back(v.image.features.size());
+    s.views.push_back(std::move(v));
+  }
+  // Sparse: the views that see the fewest features (the box's small end faces, edge-on tops).
+  auto sorted = counts;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t median = sorted[sorted.size() / 2];
+  for (const auto c : counts) s.sparse.push_back(2 * c < median);
+  s.goal = int(s.views.size()) - 1;  // the top view
+  // The arm's runs are short (at most 66 iterations under the 10 % rule) and its views see one
+  // to three faces: 150 runs leave the model at r 0.46 on held-out runs, 400 at 0.61.
+  s.trainingRuns = 400;
+  s.start = sim::hemisphereCamera({3.0, 4.0, kRadius}, Eigen::Vector3d::Zero(), 2.0);
+  s.trainingStart = [grid, kStep](int v, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> d(-1.1 * kStep, 1.1 * kStep), dRoll(-8, 8),
+        dRadius(0.95, 1.05);
+    auto p = grid.at(std::size_t(v));
+    p.elevationDeg = std::clamp(p.elevationDeg + d(rng), 0.0, 90.0);
+    p.azimuthDeg += d(rng);
+    p.radius *= dRadius(rng);
+    return sim::hemisphereCamera(p, Eigen::Vector3d::Zero(), dRoll(rng));
+  };
+  const auto home = sim::hemisphereCamera({0.0, 45.0, kRadius});
+  s.carrier = [home](const Eigen::Isometry3d& start) -> std::unique_ptr<sim::CameraCarrier> {
+    auto arm = std::make_unique<sim::EyeInHandArm>(sim::mountedArm("arm6", home));
+    arm->moveTowards(start);
+    return arm;
+  };
+  return s;
+}
+
+ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed) {
+  if (name == "globe") return globeScenario(seed);
+  if (name == "cylinder") return cylinderScenario(seed);
+  if (name == "cuboid") return cuboidScenario(seed);
+  throw std::invalid_argument("unknown scene '" + name + "' (known: globe, cylinder, cuboid)");
+}
+
+std::unique_ptr<sim::CameraCarrier> carrierAt(const ViewGraphScenario& scenario,
+                                              const Eigen::Isometry3d& start) {
+  if (scenario.carrier) return scenario.carrier(start);
+  return std::make_unique<sim::FreeCameraCarrier>(start);
 }
 
 viewgraph::ReferenceViewGraph viewGraph(const ViewGraphScenario& scenario,

@@ -7,12 +7,14 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/servo/generic_moments.h"
+#include "visnav/sim/camera_carrier.h"
 #include "visnav/sim/projected_feature_camera.h"
 #include "visnav/viewgraph/cost_model.h"
 #include "visnav/viewgraph/reference_view_graph.h"
@@ -30,7 +32,15 @@ struct ViewGraphScenario {
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   /// A training start near view v (within about one grid step of it).
   std::function<Eigen::Isometry3d(int view, std::mt19937_64&)> trainingStart;
+  /// Recorded training runs of the bench's cost model (the issue asks for 150 or more).
+  int trainingRuns = 150;
+  /// What carries the camera, placed at a start pose (empty: the free-flying camera).
+  std::function<std::unique_ptr<sim::CameraCarrier>(const Eigen::Isometry3d& start)> carrier;
 };
+
+/// The scenario's carrier with its camera at `start`.
+std::unique_ptr<sim::CameraCarrier> carrierAt(const ViewGraphScenario& scenario,
+                                              const Eigen::Isometry3d& start);
 
 /// Sec. 6.4.1: the globe (radius 0.3 m), reference views 0.45 m from its centre every 15° of
 /// latitude (75° N - 75° S) and 20° of longitude, one above the south pole (the goal); the start
@@ -42,6 +52,16 @@ ViewGraphScenario globeScenario(std::uint64_t seed = 1);
 /// azimuth (-70° to 70°) and 5 cm of height (0 to 0.25 m) apart. Start near the top-left view,
 /// goal the top-right one: the direct row looks at the sky for a third of its image.
 ViewGraphScenario cylinderScenario(std::uint64_t seed = 1);
+
+/// Sec. 6.4.3: a product box (6 x 16 x 4.5 cm, 400 features a face) on a table and the camera
+/// on the 6-DOF arm ("arm6", its home 45° above the box); 49 reference views 0.25 m from the
+/// box's centre on the hemisphere (rings every 22.5° of elevation from 0°, staggered, and the
+/// top view). Start beside the box (elevation 4°), goal the top view: the route climbs about 90°
+/// of elevation over the box's edge.
+ViewGraphScenario cuboidScenario(std::uint64_t seed = 1);
+
+/// "globe", "cylinder" or "cuboid" (std::invalid_argument naming the known ones otherwise).
+ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed = 1);
 
 /// The scene's projected view as global servoing sees it (features labelled by scene point).
 viewgraph::ViewImage viewImage(const sim::ProjectedView& view);

@@ -182,9 +182,9 @@ int benchCommand(const std::vector<std::string>& args) {
   } else if (suite == "viewgraph") {
     bench::ViewGraphBenchOptions o;
     o.seed = a.unsignedValue("seed", 1);
-    o.runs = static_cast<int>(a.unsignedValue("runs", 150));
+    o.runs = static_cast<int>(a.unsignedValue("runs", 0));  // 0: each scene's own count
     o.cycleStarts = static_cast<int>(a.unsignedValue("seeds", 50));
-    if (o.runs < 4 || o.cycleStarts < 1)
+    if ((o.runs != 0 && o.runs < 4) || o.cycleStarts < 1)
       throw UsageError("bench viewgraph: --runs takes a number >= 4, --seeds >= 1");
     o.progress = [](const std::string& stage, int done, int total) {
       std::cerr << "\r" << stage << " " << done + 1 << "/" << total << "      " << std::flush;

@@ -1,4 +1,5 @@
-// `visnav-cli viewgraph train [--scene globe] [--runs N] [--seed S] [--held-out F] [--out MODEL]
+// `visnav-cli viewgraph train [--scene globe|cylinder|cuboid] [--runs N] [--seed S] [--held-out F]
+// [--out MODEL]
 //  [--json OUT]`: record servo runs on the scene's reference views, train the cost model with
 // and without the control criteria on the same split by run, print tables 6.1 and 6.2 and store
 // the model (docs/viewgraph.md). Progress on stderr.
@@ -29,11 +30,13 @@ int viewgraphCommand(const std::vector<std::string>& args) {
   const CliArgs a({args.begin() + 1, args.end()},
                   {"scene", "runs", "seed", "held-out", "out", "json"}, {});
   const std::string scene = a.value("scene").value_or("globe");
-  if (scene != "globe")
-    throw UsageError("viewgraph train: --scene must be globe, not '" + scene + "'");
+  if (scene != "globe" && scene != "cylinder" && scene != "cuboid")
+    throw UsageError("viewgraph train: --scene must be globe, cylinder or cuboid, not '" + scene +
+                     "'");
   bench::CostModelTrainingOptions o;
-  o.runs.runs = int(a.unsignedValue("runs", 150));
   o.runs.seed = a.unsignedValue("seed", 1);
+  const auto scenario = bench::scenarioByName(scene, o.runs.seed);
+  o.runs.runs = int(a.unsignedValue("runs", std::uint64_t(scenario.trainingRuns)));
   if (o.runs.runs < 4) throw UsageError("viewgraph train: --runs must be at least 4");
   if (const auto h = a.value("held-out")) {
     o.heldOut = std::stod(*h);
@@ -41,7 +44,6 @@ int viewgraphCommand(const std::vector<std::string>& args) {
       throw UsageError("viewgraph train: --held-out must be in [0.3, 1), not " + *h);
   }
   o.progress = [](int done, int total) { progressBar("recording runs", done + 1, total); };
-  const auto scenario = bench::globeScenario(o.runs.seed);
   const auto t = bench::trainCostModel(scenario, o);
   std::cout << "cost model on " << scene << ": " << t.stats.runs << " runs (" << t.stats.converged
             << " converged), " << t.stats.samples << " samples, " << t.split.trainRuns

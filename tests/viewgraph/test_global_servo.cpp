@@ -1,7 +1,7 @@
 // Global servoing with the projected-feature camera (issue 8): on the globe of sec. 6.4.1 the cost
 // model learned from recorded runs and the three switching strategies from 80° N 180° E to the
 // south pole (negative control: switching without hysteresis); the semi-cylinder of sec. 6.4.2
-// end to end.
+// and the cuboid of sec. 6.4.3 (the camera on the 6-DOF arm) end to end.
 #include <QtTest>
 #include <optional>
 
@@ -133,6 +133,29 @@ class TestGlobalServo : public QObject {
       QVERIFY(r->residualDeg < 0.3);
     }
     QVERIFY(orvs.iterations < fcrvs.iterations);  // measured 331 vs 459
+    QVERIFY(orvs.maxEntries <= 2);
+  }
+
+  void cuboidOnTheArm() {
+#ifdef VISNAV_SANITIZER_TREE
+    QSKIP("the arm's training runs exceed 300 s under the sanitizers; the globe covers the code");
+#endif
+    const Scene c = prepare(bench::cuboidScenario(1));
+    qInfo("%zu views, %zu edges; cost model r_test %.3f", c.graph.size(), c.graph.edges().size(),
+          c.training.scoreWith.rTest);
+    // Faces seen within 60° only: the side views and the top view share no feature, so the
+    // route needs a view that sees both.
+    const auto &side = c.scenario.views.front().image, &top = c.scenario.views.back().image;
+    QCOMPARE(int(labelMatcher()(side, top).size()), 0);
+    const auto orvs = run(c, SwitchStrategy::Optimal);
+    const auto fcrvs = run(c, SwitchStrategy::FixedConvergence);
+    const auto dbrvs = run(c, SwitchStrategy::DistanceBased);
+    for (const auto* r : {&orvs, &fcrvs, &dbrvs}) {
+      QVERIFY2(r->converged, r->failure.c_str());
+      QVERIFY(r->residualMm < 1.0);
+      QVERIFY(r->residualDeg < 0.2);
+      QVERIFY(r->switches >= 1);  // through at least one view that sees side and top
+    }
     QVERIFY(orvs.maxEntries <= 2);
   }
 };

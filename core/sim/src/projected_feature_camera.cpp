@@ -88,8 +88,12 @@ ProjectedView ProjectedFeatureCamera::project(const Eigen::Isometry3d& wMc,
   std::normal_distribution<double> n01(0.0, 1.0);
   const auto noise = [&](double sd) { return rng && sd > 0 ? sd * n01(*rng) : 0.0; };
   const double f = 0.5 * (camera_.fx + camera_.fy);
+  const bool oblique = scene_.maxIncidenceDeg < 90.0;
+  const double cosIncidence = std::cos(scene_.maxIncidenceDeg * std::numbers::pi / 180.0);
   for (const auto& sf : scene_.features) {
-    if (sf.normal.dot(eye - sf.position) <= 0) continue;  // facing away
+    const double facing = sf.normal.dot(eye - sf.position);
+    if (facing <= 0) continue;                                                    // facing away
+    if (oblique && facing < cosIncidence * (eye - sf.position).norm()) continue;  // too oblique
     const Eigen::Vector3d p = cMw * sf.position;
     if (p.z() < 0.05) continue;
     // Orientation: the image direction of a short step along the feature's direction.

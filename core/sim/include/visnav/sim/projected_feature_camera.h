@@ -29,6 +29,9 @@ struct SceneFeature {
 struct FeatureScene {
   std::vector<SceneFeature> features;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< for distance measurements
+  /// A feature seen more obliquely than this from its surface normal is not detected (a SIFT
+  /// detector loses a patch to foreshortening near 60°); 90 = every feature facing the camera.
+  double maxIncidenceDeg = 90.0;
 };
 
 /// A width x height poster in the x-y plane of wMo (centred on its origin), facing -z of O (a
