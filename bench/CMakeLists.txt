@@ -18,7 +18,8 @@ target_include_directories(visnav_homing_episode PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(visnav_homing_episode PUBLIC visnav::navigation visnav::sim)
 # Global servoing over reference views on the projected-feature camera (tests/viewgraph, bench).
 add_library(visnav_viewgraph_episode STATIC viewgraph_scenario.cpp global_servo_episode.cpp
-            cost_model_training.cpp)
+            cost_model_training.cpp
+            look_then_move.cpp affine_recognition.cpp)
 target_include_directories(visnav_viewgraph_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_viewgraph_episode PUBLIC visnav::viewgraph visnav::sim
                       nlohmann_json::nlohmann_json)

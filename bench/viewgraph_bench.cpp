@@ -5,6 +5,7 @@
 
 #include "bench_machine.h"
 #include "cost_model_training.h"
+#include "look_then_move.h"
 #include "visnav/sim/feature_globe.h"
 
 namespace visnav::bench {
@@ -37,7 +38,7 @@ SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions
                   nlohmann::json& scene) {
   SceneRun run;
   CostModelTrainingOptions t;
-  t.runs.runs = o.runs;
+  t.runs.runs = o.runs > 0 ? o.runs : scenario.trainingRuns;
   t.runs.seed = o.seed;
   if (o.progress)
     t.progress = [&](int done, int total) {
@@ -70,6 +71,7 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
   addProvenance(out);
   out["opencv_threads"] = 1;  // the MLP's training is pinned to one thread (cost_model.cpp)
   runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
+  runScene(cuboidScenario(o.seed), o, out["scenes"]["cuboid"]);
   const auto scenario = globeScenario(o.seed);
   const SceneRun globe = runScene(scenario, o, out["scenes"]["globe"]);
   const auto& training = globe.training;
@@ -102,6 +104,10 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     c["max_entries"] = worst;
     c["runs_reentering_a_view_twice"] = cycling;
   }
+  PoseBenchOptions pose;
+  pose.seed = o.seed;
+  pose.progress = o.progress;
+  out["pose"] = runPoseEstimationBench(pose);
   return out;
 }
 
@@ -137,8 +143,13 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     if (cOrvs > 0.75 * cDbrvs) failed.push_back("cylinder: orvs > 0.75 x dbrvs iterations");
     if (cOrvs > 0.55 * cFcrvs) failed.push_back("cylinder: orvs > 0.55 x fcrvs iterations");
   }
-  if (!out.at("scenes").contains("cuboid")) failed.push_back("scene 'cuboid' not built yet");
-  if (!out.contains("pose")) failed.push_back("look-then-move pose estimation not built yet");
+  const auto& cu = out.at("scenes").at("cuboid");
+  const double uOrvs = cu.at("orvs"), uFcrvs = cu.at("fcrvs");
+  if (uOrvs < 0 || uFcrvs < 0)
+    failed.push_back("cuboid: orvs or fcrvs did not converge");
+  else if (uOrvs > 0.85 * uFcrvs)
+    failed.push_back("cuboid: orvs > 0.85 x fcrvs iterations");
+  for (const auto& miss : checkPose(out.at("pose"))) failed.push_back("pose: " + miss);
   return failed;
 }
 

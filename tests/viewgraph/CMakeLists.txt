@@ -12,3 +12,8 @@ visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp LIBS visnav::view
   LABELS viewgraph TIMEOUT 120)
 add_dependencies(test_viewgraph_cli visnav-cli)
 target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
+
+# Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
+# bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
+visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
+  LABELS viewgraph TIMEOUT 120)

@@ -1,0 +1,111 @@
+#pragma once
+// Model-free pose estimation from reference views (sec. 6.5): the viewpoint (azimuth, elevation,
+// radius) of the current image relative to an object, from reference views of known viewpoint
+// matched to it. The look stage of look-then-move; local servoing on one reference view is the
+// move stage. Methods (table 6.3):
+// - SNN: the reference view most similar to the current one, C_r = matches / reference features;
+// - WANN: the C_r-weighted mean of the three most similar view directions (eq. 6.8);
+// - FSI: interpolation between three neighbouring views on one hemisphere by the interior angles
+//   of feature triangles (eq. 6.9), aggregated by the M-estimator (eq. 6.10, 6.11);
+// - SII: the same over the reference hemispheres of every radius, each interior angle a function
+//   m exp(b r) of the radius, fitted jointly over all triangles (eq. 6.12 with eq. 6.10).
+// The false-neighbour correction (table 6.3, experiment 3) moves to the triangle of reference
+// directions that encloses an estimate falling outside its neighbours' region.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "visnav/viewgraph/interior_angles.h"
+#include "visnav/viewgraph/m_estimator.h"
+#include "visnav/viewgraph/reference_view_graph.h"
+#include "visnav/viewgraph/view_image.h"
+#include "visnav/viewgraph/view_triangle.h"
+
+namespace visnav::viewgraph {
+
+enum class PoseMethod { Snn, Wann, Fsi, Sii };
+std::string toString(PoseMethod method);  ///< "snn", "wann", "fsi", "sii"
+
+struct PoseEstimationSettings {
+  TriangleSettings triangles;
+  MEstimatorSettings mEstimator;
+  /// false: a plain mean of the triangles' FSI estimates and a plain least-squares SII fit (the
+  /// negative control of the M-estimator).
+  bool robust = true;
+  bool falseNeighbourCorrection = true;
+  int maxCorrections = 3;
+  /// An estimate is inside its neighbours' region when every barycentric coordinate is at least
+  /// -insideTolerance.
+  double insideTolerance = 0.05;
+  /// FSI: a triangle whose estimate has a barycentric coordinate below -maxExtrapolation, or whose
+  /// angles change by less than minAngleChangeDeg across the neighbours, gives no estimate.
+  double maxExtrapolation = 1.0;
+  double minAngleChangeDeg = 0.02;
+  /// SII: the radius is searched over the reference radii in this many steps, then refined.
+  int radiusSteps = 110;
+  int minTriangles = 3;
+  /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
+  double minNeighbourAngleDeg = 15.0;
+};
+
+/// The current image matched against every reference view.
+struct CurrentMatches {
+  std::vector<std::vector<vision::FeatureMatch>> matches;  ///< per reference view
+  std::vector<double> similarity;                          ///< C_r per reference view
+};
+
+struct PoseEstimate {
+  Viewpoint viewpoint;
+  PoseMethod method = PoseMethod::Snn;
+  /// FSI/SII: false when no interpolation was possible (too few common features or triangles);
+  /// the estimate is then WANN's and `failure` says why.
+  bool interpolated = false;
+  std::array<int, 3> neighbours{-1, -1, -1};  ///< the final neighbour directions' views
+  int triangles = 0;                          ///< feature triangles in the final fit
+  int corrections = 0;                        ///< false-neighbour corrections taken
+  bool clamped = false;  ///< the estimate fell outside its region and was moved onto it
+  std::string failure;
+};
+
+class PoseEstimator {
+ public:
+  /// `views` need capture poses (object frame, centre at the origin, z up) on hemispheres that
+  /// share one grid of directions: every direction has one view on every radius. ViewGraphError
+  /// otherwise (fewer than three views or directions, a view without pose, an incomplete grid).
+  PoseEstimator(std::vector<ReferenceView> views, FeatureMatcher matcher,
+                PoseEstimationSettings settings = {});
+
+  CurrentMatches match(const ViewImage& current) const;
+  PoseEstimate estimate(const ViewImage& current, PoseMethod method) const;
+  /// With matches from match(current) and other settings (the bench's variants).
+  PoseEstimate estimate(const ViewImage& current, const CurrentMatches& matches, PoseMethod method,
+                        const PoseEstimationSettings& settings) const;
+
+  const std::vector<ReferenceView>& views() const { return views_; }
+  const std::vector<Viewpoint>& viewpoints() const { return viewpoints_; }
+  const std::vector<double>& radii() const { return radii_; }
+  const PoseEstimationSettings& settings() const { return settings_; }
+
+ private:
+  struct Neighbours {
+    std::array<int, 3> directions{-1, -1, -1};
+    ViewTriangle triangle;
+  };
+  Neighbours neighboursOf(const std::array<int, 3>& directions) const;
+  std::vector<int> rankedDirections(const CurrentMatches& m) const;
+  PoseEstimate nearest(const CurrentMatches& m, PoseMethod method) const;
+  PoseEstimate interpolate(const ViewImage& current, const CurrentMatches& m, PoseMethod method,
+                           const PoseEstimationSettings& s) const;
+
+  std::vector<ReferenceView> views_;
+  std::vector<Viewpoint> viewpoints_;
+  FeatureMatcher matcher_;
+  PoseEstimationSettings settings_;
+  std::vector<double> radii_;                     ///< ascending
+  std::vector<Eigen::Vector3d> directions_;       ///< unit
+  std::vector<std::vector<int>> directionViews_;  ///< [direction][radius] -> view
+  std::vector<int> viewDirection_, viewRadius_;
+};
+
+}  // namespace visnav::viewgraph

@@ -1,0 +1,212 @@
+#include "visnav/viewgraph/view_interpolation.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace visnav::viewgraph {
+
+namespace {
+
+/// min over x of sum_t w_t |A_q,t - (B1 + x_0 (B2 - B1) + x_1 (B3 - B1))|^2 (eq. 6.9 / 6.12 with
+/// lambda = (1 - x_0 - x_1, x_0, x_1)); `model(t, j)` gives neighbour j's angles of triangle t.
+template <class Model>
+std::pair<Eigen::Vector2d, double> solveLambda(const std::vector<Eigen::Vector3d>& current,
+                                               const std::vector<double>& w, const Model& model) {
+  Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d g = Eigen::Vector2d::Zero();
+  for (std::size_t t = 0; t < current.size(); ++t) {
+    const Eigen::Vector3d b1 = model(t, 0);
+    Eigen::Matrix<double, 3, 2> m;
+    m << model(t, 1) - b1, model(t, 2) - b1;
+    n += w[t] * m.transpose() * m;
+    g += w[t] * m.transpose() * (current[t] - b1);
+  }
+  const Eigen::Vector2d x = n.ldlt().solve(g);
+  double cost = 0.0;
+  for (std::size_t t = 0; t < current.size(); ++t) {
+    const Eigen::Vector3d b1 = model(t, 0);
+    const Eigen::Vector3d r =
+        current[t] - b1 - x(0) * (model(t, 1) - b1) - x(1) * (model(t, 2) - b1);
+    cost += w[t] * r.squaredNorm();
+  }
+  return {x, x.allFinite() ? cost : std::numeric_limits<double>::infinity()};
+}
+
+Eigen::Vector3d lambdaOf(const Eigen::Vector2d& x) {
+  return {1.0 - x(0) - x(1), x(0), x(1)};
+}
+
+}  // namespace
+
+TriangleAngles triangleAngles(const ViewImage& current, const std::vector<const ViewImage*>& refs,
+                              const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
+                              const TriangleSettings& settings) {
+  const int n = int(current.features.size());
+  std::vector<std::vector<int>> train(refs.size(), std::vector<int>(std::size_t(n), -1));
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    for (const auto& m : *matches[r])
+      if (m.query >= 0 && m.query < n && m.train >= 0 && m.train < int(refs[r]->features.size()))
+        train[r][std::size_t(m.query)] = m.train;
+  std::vector<int> common;
+  for (int q = 0; q < n; ++q)
+    if (std::all_of(train.begin(), train.end(),
+                    [q](const auto& t) { return t[std::size_t(q)] >= 0; }))
+      common.push_back(q);
+  std::vector<cv::Point2f> points;
+  for (const int q : common) points.push_back(current.features.features[std::size_t(q)].point());
+  TriangleAngles out;
+  out.reference.resize(refs.size());
+  for (const auto& tri : equilateralTriangles(points, settings)) {
+    const Eigen::Vector3d aq = interiorAngles(
+        points[std::size_t(tri[0])], points[std::size_t(tri[1])], points[std::size_t(tri[2])]);
+    std::vector<Eigen::Vector3d> ar(refs.size());
+    bool finite = aq.allFinite();
+    for (std::size_t r = 0; r < refs.size() && finite; ++r) {
+      const auto p = [&](int k) {
+        const int q = common[std::size_t(tri[std::size_t(k)])];
+        return refs[r]->features.features[std::size_t(train[r][std::size_t(q)])].point();
+      };
+      ar[r] = interiorAngles(p(0), p(1), p(2));
+      finite = ar[r].allFinite() && ar[r].minCoeff() > 0;
+    }
+    if (!finite) continue;
+    out.current.push_back(aq);
+    for (std::size_t r = 0; r < refs.size(); ++r) out.reference[r].push_back(ar[r]);
+  }
+  return out;
+}
+
+InterpolationFit fixedScaleInterpolation(const TriangleAngles& a, const PoseEstimationSettings& s) {
+  InterpolationFit fit;
+  std::vector<Eigen::VectorXd> samples;
+  const std::vector<double> one{1.0};
+  for (std::size_t t = 0; t < a.current.size(); ++t) {
+    const std::vector<Eigen::Vector3d> current{a.current[t]};
+    const auto model = [&](std::size_t, int j) { return a.reference[std::size_t(j)][t]; };
+    Eigen::Matrix<double, 3, 2> m;
+    m << model(0, 1) - model(0, 0), model(0, 2) - model(0, 0);
+    const double change = std::sqrt(std::max(
+        0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m.transpose() * m).eigenvalues()(0)));
+    if (!(change >= s.minAngleChangeDeg)) continue;
+    const auto [x, cost] = solveLambda(current, one, model);  // eq. 6.9 over three neighbours
+    if (!std::isfinite(cost) || lambdaOf(x).minCoeff() < -s.maxExtrapolation) continue;
+    samples.emplace_back(x);
+  }
+  fit.triangles = int(samples.size());
+  if (fit.triangles < s.minTriangles) {
+    fit.failure = std::to_string(fit.triangles) + " usable feature triangles (need " +
+                  std::to_string(s.minTriangles) + ")";
+    return fit;
+  }
+  Eigen::Vector2d x = Eigen::Vector2d::Zero();
+  if (s.robust) {
+    x = mEstimateLocation(samples, s.mEstimator).value;  // eq. 6.10, 6.11
+  } else {
+    for (const auto& v : samples) x += v;
+    x /= double(samples.size());
+  }
+  fit.lambda = lambdaOf(x);
+  fit.ok = true;
+  return fit;
+}
+
+InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
+                                             const std::vector<double>& radii,
+                                             const PoseEstimationSettings& s) {
+  InterpolationFit fit;
+  const std::size_t nr = radii.size(), nt = a.current.size();
+  fit.triangles = int(nt);
+  if (nr < 2) {
+    fit.failure = "scale-invariant interpolation needs reference views on at least two radii";
+    return fit;
+  }
+  if (int(nt) < s.minTriangles) {
+    fit.failure = std::to_string(nt) + " usable feature triangles (need " +
+                  std::to_string(s.minTriangles) + ")";
+    return fit;
+  }
+  // alpha_ia(r) = m exp(b r) per triangle, neighbour and angle: log-linear least squares.
+  double mr = 0.0, vr = 0.0;
+  for (const double r : radii) mr += r / double(nr);
+  for (const double r : radii) vr += (r - mr) * (r - mr);
+  std::vector<std::array<Eigen::Vector3d, 3>> logM(nt), b(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (std::size_t j = 0; j < 3; ++j) {
+      Eigen::Vector3d my = Eigen::Vector3d::Zero(), cov = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < nr; ++k) my += a.reference[j * nr + k][t].array().log().matrix();
+      my /= double(nr);
+      for (std::size_t k = 0; k < nr; ++k)
+        cov += (radii[k] - mr) * (a.reference[j * nr + k][t].array().log().matrix() - my);
+      b[t][j] = cov / vr;
+      logM[t][j] = my - mr * b[t][j];
+    }
+  const auto modelAt = [&](double r) {
+    return [&, r](std::size_t t, int j) -> Eigen::Vector3d {
+      return (logM[t][std::size_t(j)] + r * b[t][std::size_t(j)]).array().exp().matrix();
+    };
+  };
+  // The radius grid's model angles, computed once for every reweighting.
+  const int steps = std::max(2, s.radiusSteps);
+  const double r0 = radii.front(), r1 = radii.back(), dr = (r1 - r0) / steps;
+  std::vector<std::vector<std::array<Eigen::Vector3d, 3>>> table(std::size_t(steps + 1));
+  for (int k = 0; k <= steps; ++k) {
+    const auto model = modelAt(r0 + k * dr);
+    table[std::size_t(k)].resize(nt);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int j = 0; j < 3; ++j) table[std::size_t(k)][t][std::size_t(j)] = model(t, j);
+  }
+  std::vector<double> w(nt, 1.0), e(nt);
+  Eigen::Vector2d x = Eigen::Vector2d::Zero();
+  double r = 0.5 * (r0 + r1);
+  const int iterations = s.robust ? s.mEstimator.maxIterations : 1;
+  for (int it = 0; it < iterations; ++it) {
+    // eq. 6.12 summed over the triangles with weights w: a scan of r, lambda in closed form.
+    int bestK = 0;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps; ++k) {
+      const auto& tab = table[std::size_t(k)];
+      const auto cost = solveLambda(a.current, w, [&](std::size_t t, int j) {
+                          return tab[t][std::size_t(j)];
+                        }).second;
+      if (cost < bestCost) bestCost = cost, bestK = k;
+    }
+    // Golden-section refinement between the neighbouring grid radii.
+    double lo = r0 + std::max(0, bestK - 1) * dr, hi = r0 + std::min(steps, bestK + 1) * dr;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    const auto costAt = [&](double rr) { return solveLambda(a.current, w, modelAt(rr)).second; };
+    double c = hi - g * (hi - lo), d = lo + g * (hi - lo), fc = costAt(c), fd = costAt(d);
+    for (int i = 0; i < 30; ++i) {
+      if (fc < fd) {
+        hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = costAt(c);
+      } else {
+        lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = costAt(d);
+      }
+    }
+    double rNext = 0.5 * (lo + hi);
+    if (bestCost < std::min(fc, fd)) rNext = r0 + bestK * dr;
+    const auto model = modelAt(rNext);
+    const Eigen::Vector2d xNext = solveLambda(a.current, w, model).first;
+    if (!xNext.allFinite()) {
+      fit.failure = "the triangles' angles do not change across the neighbours";
+      return fit;
+    }
+    const double step = (xNext - x).norm() + std::abs(rNext - r);
+    x = xNext, r = rNext;
+    if (!s.robust) break;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const Eigen::Vector3d b1 = model(t, 0);
+      e[t] = (a.current[t] - b1 - x(0) * (model(t, 1) - b1) - x(1) * (model(t, 2) - b1)).norm();
+    }
+    const double sigma = s.mEstimator.scale * robustSigma(e, s.mEstimator.minSigma);  // sigma_e
+    for (std::size_t t = 0; t < nt; ++t) w[t] = gemanMcClureWeight(e[t], sigma);      // eq. 6.11
+    if (it > 0 && step < s.mEstimator.tolerance) break;
+  }
+  fit.lambda = lambdaOf(x);
+  fit.radius = r;
+  fit.ok = true;
+  return fit;
+}
+
+}  // namespace visnav::viewgraph
