@@ -84,7 +84,7 @@ commands:
         [--parent-frame tool0] [--child-frame camera_link]
                             camera-to-tool extrinsics from pose pairs (docs/calibration.md);
                             exits 3 on degenerate motions
-  viewgraph train [--scene globe|cylinder|cuboid] [--runs N] [--seed S] [--held-out F] [--out MODEL] [--json OUT]
+  viewgraph train [--scene globe|cylinder|cuboid] [--runs N] [--seed S] [--held-out F] [--out MODEL] [--json OUT] [--database DB]
                             record servo runs over the scene's reference views, train the cost
                             model with and without the control criteria, print tables 6.1 and
                             6.2 (docs/viewgraph.md); progress on stderr

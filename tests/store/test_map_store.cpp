@@ -14,6 +14,7 @@
 
 #include "map_fixtures.h"
 #include "visnav/store/map_exchange.h"
+#include "visnav/store/view_graph_repository.h"
 
 using namespace visnav::store;
 using fixtures::Counts;
@@ -225,6 +226,90 @@ class TestMapStore : public QObject {
     QCOMPARE(views.objectSets(0).front().id, shared);
     views.deleteObjectSet(set);
     QCOMPARE(rows(db, "views"), 1);
+  }
+
+  void viewGraphOfAnObjectSetIsStoredWithTheMap() {
+    auto db = Database::open(p(file("viewgraph.db")));
+    const auto map = MapRepository(db).createMap("bench");
+    ViewRepository views(db);
+    ViewGraphRepository graphs(db);
+    const auto set = views.createObjectSet(map, "globe");
+    const auto other = views.createObjectSet(map, "cuboid");
+    std::vector<std::int64_t> ids;
+    for (int i = 0; i < 3; ++i) {
+      ViewRecord v;
+      v.objectSetId = set;
+      v.camera = CameraKind::Mono;
+      v.intrinsics = fixtures::intrinsics(640, 480);
+      ids.push_back(views.addView(v));
+    }
+    ViewRecord stranger;
+    stranger.objectSetId = other;
+    stranger.camera = CameraKind::Mono;
+    stranger.intrinsics = fixtures::intrinsics(640, 480);
+    const auto strangerId = views.addView(stranger);
+    QVERIFY(!graphs.load(set));  // nothing saved yet
+
+    ViewGraphRecord g;
+    g.objectSetId = set;
+    for (int i = 0; i < 3; ++i) {
+      ObjectViewRecord v;
+      v.viewId = ids[std::size_t(i)];
+      v.pose = {1, 0, 0, 0.1 * i, 0, 1, 0, 0, 0, 0, 1, 0.45};
+      v.labels = {i, i + 7, 1000 + i};
+      v.name = "view " + std::to_string(i);
+      g.views.push_back(v);
+    }
+    g.edges = {{ids[0], ids[1], 40, 12.5}, {ids[1], ids[0], 40, 11.0}, {ids[1], ids[2], 9, 30.25}};
+    g.costModel = "%YAML:1.0\nmodel: text";
+    g.goalView = ids[2];
+    graphs.save(g);
+    const auto back = graphs.load(set).value();
+    QCOMPARE(back.views.size(), std::size_t(3));
+    QCOMPARE(back.views[1].pose, g.views[1].pose);
+    QCOMPARE(back.views[2].labels, g.views[2].labels);
+    QCOMPARE(back.views[1].name, std::string("view 1"));
+    QVERIFY(back.edges == g.edges);
+    QCOMPARE(back.costModel, g.costModel);
+    QCOMPARE(back.goalView, g.goalView);
+
+    // Saving replaces the whole graph; bad input names the field and writes nothing.
+    g.edges.pop_back();
+    graphs.save(g);
+    QCOMPARE(rows(db, "view_graph_edges"), 2);
+    auto bad = g;
+    bad.edges.push_back({ids[0], strangerId, 5, 1.0});
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("outside the set"));
+    bad = g;
+    bad.edges[0].cost = -1.0;
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("cost must be finite"));
+    bad = g;
+    bad.views[0].pose[3] = std::nan("");
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("pose is not finite"));
+    bad = g;
+    bad.goalView = strangerId;
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("goal view"));
+    bad = g;
+    bad.objectSetId = 999;
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("object set 999"));
+    QCOMPARE(rows(db, "view_graph_edges"), 2);
+    QCOMPARE(rows(db, "object_views"), 3);
+    QCOMPARE(graphs.load(set)->costModel, g.costModel);
+
+    // A damaged pose is refused on loading, naming the view.
+    db.prepare(
+          "UPDATE object_views SET pose = '[1,2,3,4,5,6,7,8,9,10,11,\"x\"]' WHERE view_id = ?1")
+        .bind(1, ids[0])
+        .run();
+    QVERIFY(storeErrorOf([&] {
+              graphs.load(set);
+            }).contains(QString("view %1: object_views.pose").arg(ids[0])));
+
+    // Deleting the set deletes its graph.
+    views.deleteObjectSet(set);
+    QCOMPARE(rows(db, "object_views"), 0);
+    QCOMPARE(rows(db, "view_graph_edges"), 0);
+    QCOMPARE(rows(db, "cost_models"), 0);
   }
 
   void corruptFeatureBlobIsReportedAndNodeMarkedDamaged() {

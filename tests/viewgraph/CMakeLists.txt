@@ -9,6 +9,7 @@ visnav_qtest(test_global_servo SOURCES test_global_servo.cpp LIBS visnav_viewgra
 
 # `visnav-cli viewgraph train`: the JSON, the stored model, bad options.
 visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp LIBS visnav::viewgraph
+  visnav_viewgraph_episode visnav_appcommon
   LABELS viewgraph TIMEOUT 120)
 add_dependencies(test_viewgraph_cli visnav-cli)
 target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
@@ -16,4 +17,4 @@ target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:
 # Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
 # bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
 visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
-  LABELS viewgraph TIMEOUT 120)
+  LABELS viewgraph TIMEOUT 300)  # about 3 s; under ASan + UBSan much longer

@@ -1,5 +1,7 @@
 // `visnav-cli viewgraph train` end to end: the tables' numbers in its JSON, the stored model
-// read back by core/viewgraph, and bad options refused with nothing written.
+// read back by core/viewgraph, the view graph stored with the map and read back (global servoing
+// on it gives the numbers of the graph it came from), and bad options refused with nothing
+// written.
 
 #include <QFile>
 #include <QJsonDocument>
@@ -8,6 +10,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "global_servo_episode.h"
+#include "view_graph_storage.h"
+#include "visnav/store/statement.h"
 #include "visnav/viewgraph/cost_model.h"
 
 namespace {
@@ -56,6 +61,64 @@ class TestViewGraphCli : public QObject {
     QVERIFY(m.trained());
     QVERIFY(m.withCriteria());
     QCOMPARE(m.scale(), j["scale_iterations"].toDouble());
+  }
+
+  void viewGraphIsStoredWithTheMapAndReadBack() {
+    QTemporaryDir dir;
+    const QString model = dir.filePath("globe.yml"), db = dir.filePath("visnav.db");
+    const auto r = runCli(
+        {"viewgraph", "train", "--runs", "150", "--seed", "1", "--out", model, "--database", db});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("as object set"), qPrintable(r.out));
+    auto database =
+        visnav::store::Database::open(db.toStdString(), visnav::store::OpenMode::MustExist);
+    const auto count = [&](const char* sql) {
+      auto q = database.prepare(sql);
+      return q.step() ? q.columnInt64(0) : -1;
+    };
+    QCOMPARE(count("SELECT count(*) FROM views WHERE object_set_id IS NOT NULL"), 199);
+    QCOMPARE(count("SELECT count(*) FROM object_views"), 199);
+    QCOMPARE(count("SELECT count(*) FROM cost_models WHERE goal_view IS NOT NULL"), 1);
+    const auto edges = count("SELECT count(*) FROM view_graph_edges");
+    QVERIFY(edges > 0 && edges % 2 == 0);  // both directions of every edge
+
+    // The stored graph against the one computed from the scene and the stored model.
+    const auto stored = visnav::app::loadViewGraph(
+        database, count("SELECT id FROM object_sets ORDER BY id DESC LIMIT 1"));
+    QFile f(model);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto trained = visnav::viewgraph::CostModel::deserialize(f.readAll().toStdString());
+    const auto scenario = visnav::bench::globeScenario(1);
+    const auto fresh = visnav::bench::viewGraph(scenario, trained);
+    QCOMPARE(stored.graph.size(), fresh.size());
+    QCOMPARE(2 * fresh.edges().size(), std::size_t(edges));
+    QCOMPARE(stored.goal, scenario.goal);
+    QCOMPARE(stored.graph.view(7).name, fresh.view(7).name);
+    QCOMPARE(stored.camera.fx, scenario.camera.fx);
+    const auto planStored = visnav::viewgraph::planToGoal(stored.graph, stored.goal);
+    const auto planFresh = visnav::viewgraph::planToGoal(fresh, scenario.goal);
+    QVERIFY(planStored.costToGoal == planFresh.costToGoal);
+    visnav::bench::GlobalServoSettings s;
+    s.maxIterations = 1500;
+    const auto onStored =
+        visnav::bench::runGlobalServo(scenario, stored.graph, planStored, stored.model, s);
+    const auto onFresh = visnav::bench::runGlobalServo(scenario, fresh, planFresh, trained, s);
+    qInfo("on the stored graph: %s, %d iterations, %d switches; on the fresh one: %d, %d",
+          onStored.converged ? "converged" : onStored.failure.c_str(), onStored.iterations,
+          onStored.switches, onFresh.iterations, onFresh.switches);
+    QVERIFY2(onStored.converged, onStored.failure.c_str());
+    QCOMPARE(onStored.iterations, onFresh.iterations);
+    QCOMPARE(onStored.sequence, onFresh.sequence);
+
+    // A database that cannot be opened: a clear error naming it.
+    const QString bad = dir.filePath("not-a-db.db");
+    QFile junk(bad);
+    QVERIFY(junk.open(QIODevice::WriteOnly));
+    junk.write(QByteArray(4096, 'x'));
+    junk.close();
+    const auto refused = runCli({"viewgraph", "train", "--runs", "4", "--database", bad});
+    QCOMPARE(refused.exitCode, 1);
+    QVERIFY2(refused.err.contains("not-a-db.db"), qPrintable(refused.err));
   }
 
   void badOptionsAreRefusedAndWriteNothing() {

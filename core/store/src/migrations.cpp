@@ -144,7 +144,31 @@ ALTER TABLE mission_runs ADD COLUMN final_lateral_error_m REAL;
 ALTER TABLE mission_runs ADD COLUMN final_heading_error_deg REAL;
 ALTER TABLE mission_runs ADD COLUMN collisions INTEGER CHECK(collisions IS NULL OR collisions >= 0);
 )sql"},
-      // {5, "...", R"sql( ... )sql"},
+      {5, "view graphs of object sets (global servoing)", R"sql(
+CREATE TABLE object_views(
+  view_id INTEGER PRIMARY KEY REFERENCES views(id) ON DELETE CASCADE,
+  name    TEXT NOT NULL DEFAULT '',
+  pose    TEXT NOT NULL
+          CHECK(json_valid(pose) AND json_type(pose) = 'array' AND json_array_length(pose) = 12),
+  labels  BLOB
+);
+CREATE TABLE view_graph_edges(
+  from_view INTEGER NOT NULL REFERENCES views(id) ON DELETE CASCADE,
+  to_view   INTEGER NOT NULL REFERENCES views(id) ON DELETE CASCADE,
+  shared    INTEGER NOT NULL CHECK(shared >= 0),
+  cost      REAL NOT NULL CHECK(cost >= 0),
+  PRIMARY KEY(from_view, to_view),
+  CHECK(from_view <> to_view)
+);
+CREATE INDEX view_graph_edges_by_to_view ON view_graph_edges(to_view);
+CREATE TABLE cost_models(
+  object_set_id INTEGER PRIMARY KEY REFERENCES object_sets(id) ON DELETE CASCADE,
+  model         TEXT NOT NULL CHECK(length(model) > 0),
+  goal_view     INTEGER REFERENCES views(id) ON DELETE SET NULL,
+  created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+)sql"},
+      // {6, "...", R"sql( ... )sql"},
   };
 }
 

@@ -51,6 +51,21 @@ void ReferenceViewGraph::connect(const FeatureMatcher& matcher, const EdgeCost& 
     }
 }
 
+void ReferenceViewGraph::addEdge(const ViewEdge& e) {
+  const int n = int(views_.size());
+  if (e.a < 0 || e.b < 0 || e.a >= n || e.b >= n || e.a == e.b)
+    throw ViewGraphError("view graph: an edge joins views " + std::to_string(e.a) + " and " +
+                         std::to_string(e.b) + " of " + std::to_string(n));
+  for (const double c : {e.costAB, e.costBA})
+    if (!(c >= 0) || !std::isfinite(c))
+      throw ViewGraphError("view graph: the edge between '" + views_[e.a].name + "' and '" +
+                           views_[e.b].name + "' has cost " + std::to_string(c) +
+                           " (must be finite and >= 0)");
+  incident_[std::size_t(e.a)].push_back(int(edges_.size()));
+  incident_[std::size_t(e.b)].push_back(int(edges_.size()));
+  edges_.push_back(e);
+}
+
 std::vector<ReferenceViewGraph::Neighbour> ReferenceViewGraph::neighbours(int i) const {
   std::vector<Neighbour> out;
   for (const int k : incident_.at(std::size_t(i))) {

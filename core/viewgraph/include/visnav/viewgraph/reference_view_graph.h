@@ -41,6 +41,9 @@ class ReferenceViewGraph {
   /// with an infinite cost either way gets no edge. ViewGraphError when a cost is negative or
   /// NaN (naming both views).
   void connect(const FeatureMatcher& matcher, const EdgeCost& cost, int minShared = 5);
+  /// One edge as computed before (a stored graph). ViewGraphError when an end is not a view,
+  /// the ends are equal, or a cost is negative or not finite.
+  void addEdge(const ViewEdge& edge);
 
   const std::vector<ReferenceView>& views() const { return views_; }
   const ReferenceView& view(int i) const;
