@@ -169,7 +169,7 @@ class TestMissionStore : public QObject {
       QCOMPARE(old.schemaVersion(), 3);
     }
     auto db = store::Database::open(path, store::OpenMode::MustExist);
-    QCOMPARE(db.schemaVersion(), 4);
+    QCOMPARE(db.schemaVersion(), store::currentSchemaVersion());  // 3 -> 4 -> ... the newest
     QVERIFY(std::filesystem::exists(path.string() + ".v3.bak"));
     store::MissionRepository m(db);
     const auto runs = m.runs(m.missions(1).at(0).id);
