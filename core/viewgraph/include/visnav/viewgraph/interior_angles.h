@@ -17,10 +17,10 @@ Eigen::Vector3d interiorAngles(const cv::Point2f& a, const cv::Point2f& b, const
 struct TriangleSettings {
   /// The points' bounding box is cut into square cells, n along its longer side, for each n in
   /// gridCells (triangles of several sizes); the point nearest each cell's centre represents it.
-  std::vector<int> gridCells{4, 5, 6, 7};
+  std::vector<int> gridCells{3, 4, 5, 6, 7, 8};
   double minAngleDeg = 30.0;  ///< every interior angle in [min, max] (approximately equilateral)
   double maxAngleDeg = 90.0;
-  int maxTriangles = 200;  ///< the first ones, grid by grid in row-major cell order
+  int maxTriangles = 400;  ///< the first ones, grid by grid in row-major cell order
 };
 
 /// Triangles over `points` (indices into it): per grid, each 2 x 2 block of cells with
