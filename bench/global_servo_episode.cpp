@@ -89,6 +89,20 @@ GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ++evals;
     }
+    if (settings.observer) {
+      GlobalServoStep step;
+      step.iteration = i + 1;
+      step.reference = ref;
+      step.switched = switcher.switchedLastUpdate();
+      step.evaluated = switcher.evaluations().size() > before;
+      step.lastEvaluation =
+          switcher.evaluations().empty() ? nullptr : &switcher.evaluations().back();
+      step.pose = body->pose();
+      if (!settings.observer(step)) {
+        r.failure = "stopped";
+        break;
+      }
+    }
     if (ref < 0) {
       if (++idle > 50) {
         r.failure = "no reference view matchable for 50 iterations";

@@ -3,7 +3,9 @@
 // the projected-feature camera carried by the free-flying camera, with Local servoing's
 // iteration protocol (one image and one twist per iteration, 40 ms, 0.2 m/s and 30°/s).
 
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,10 +33,24 @@ std::vector<viewgraph::CostSample> recordCostRuns(
     const ViewGraphScenario& scenario, const CostRunSettings& settings,
     CostRunStats* stats = nullptr, const std::function<void(int, int)>& progress = {});
 
+/// One iteration of a global servo run, as an observer sees it (displays, the GUI's panel).
+struct GlobalServoStep {
+  int iteration = 0;       ///< 1-based (iterationsRun after this one)
+  int reference = -1;      ///< the reference view servoed to now, -1 when none is matchable
+  bool switched = false;   ///< the reference was taken this iteration (the first one too)
+  bool evaluated = false;  ///< a switching evaluation ran this iteration
+  /// The last switching evaluation so far (null before the first); valid during the call only.
+  const viewgraph::SwitchEvaluation* lastEvaluation = nullptr;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< the camera's (oracle), this image's
+};
+
 struct GlobalServoSettings {
   viewgraph::SwitchingSettings switching;
   int maxIterations = 3000;
   std::uint64_t seed = 1;  ///< the camera's noise stream
+  /// Called once per iteration after the switching step; returning false stops the run
+  /// (failure "stopped"). Empty: the run is the same, number for number.
+  std::function<bool(const GlobalServoStep&)> observer;
 };
 
 struct GlobalServoResult {

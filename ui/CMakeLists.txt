@@ -46,6 +46,11 @@ add_library(visnav_ui STATIC
   teach_thresholds_page.cpp
   teleop_panel.cpp
   themed_icon.cpp
+  view_graph_view.cpp
+  view_map_projection.cpp
+  viewgraph_panel.cpp
+  viewgraph_session.cpp
+  viewgraph_timeline.cpp
   window_layout_store.cpp
   ${CMAKE_SOURCE_DIR}/resources/icons/icons.qrc)
 set_target_properties(visnav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
@@ -53,6 +58,8 @@ target_include_directories(visnav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
 # The servo panel: Qt Charts plots, the servo scenario files, Perception's features and selection.
 target_link_libraries(visnav_ui PUBLIC Qt6::Charts visnav_servo_scenario visnav::vision)
+# The global-servoing panel: the scenes, the cost model's training and one global servo run.
+target_link_libraries(visnav_ui PUBLIC visnav_viewgraph_episode)
 # Gamepad teleoperation: SDL2's game-controller API (Qt 6 has no gamepad module).
 find_package(SDL2 REQUIRED)
 target_link_libraries(visnav_ui PRIVATE SDL2::SDL2)

@@ -36,6 +36,7 @@
 #include "teach_panel.h"
 #include "teleop_panel.h"
 #include "themed_icon.h"
+#include "viewgraph_panel.h"
 
 // Resources of a static library are registered explicitly (outside any namespace).
 static void initVisNavIcons() {
@@ -146,7 +147,10 @@ void MainWindow::buildToolBars() {
           .arg(h / 3)
           .arg(h / 2));
   connect(estop_, &QToolButton::clicked, &bridge_, &EngineBridge::emergencyStop);
-  connect(estop_, &QToolButton::clicked, this, [this] { servo_->stop(); });
+  connect(estop_, &QToolButton::clicked, this, [this] {
+    servo_->stop();
+    viewgraph_->stop();
+  });
   operatorBar_->addWidget(estop_);
   operatorBar_->addSeparator();
 
@@ -217,6 +221,10 @@ void MainWindow::buildPanels(std::shared_ptr<sim::RenderBackend> renderer) {
   servo_ = new ServoPanel(settings_, this);
   addPanel(servo_, tr("Visual servoing"), "servoDock", Qt::LeftDockWidgetArea,
            ":/icons/camera.svg");
+  // Global servoing over reference views (issue 8), a tab beside the servo panel.
+  viewgraph_ = new ViewGraphPanel(settings_, this);
+  addPanel(viewgraph_, tr("Global servoing"), "viewgraphDock", Qt::LeftDockWidgetArea,
+           ":/icons/camera.svg", dock("servoDock"));
   // Replay a recording with two controllers side by side, a tab in the large left area.
   replay_ = new ReplayPanel(this);
   addPanel(replay_, tr("Replay"), "replayDock", Qt::LeftDockWidgetArea, ":/icons/replay.svg",
@@ -368,6 +376,7 @@ void MainWindow::wireInput() {
   keyFilter_ = std::make_unique<OperatorKeyFilter>(this, keys_, [this] {
     bridge_.emergencyStop();
     servo_->stop();  // the servo camera stops with everything else
+    viewgraph_->stop();
   });
   qApp->installEventFilter(keyFilter_.get());
 
@@ -442,6 +451,8 @@ void MainWindow::applyDefaultLayout() {
     dock("teleopDock")->raise();
   }
   tabifyDockWidget(dock("sceneDock"), dock("servoDock"));  // servo shares the large left area
+  // global servoing beside it
+  tabifyDockWidget(dock("servoDock"), dock("viewgraphDock"));
   dock("sceneDock")->raise();
   if (mission_) dock("perceptionDock")->raise();  // the mission console is the tab behind it
   operatorBar_->show();

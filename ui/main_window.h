@@ -48,6 +48,7 @@ class SceneView3D;
 class TeachPanel;
 class MissionPanel;
 class ServoPanel;
+class ViewGraphPanel;
 class TeleopPanel;
 
 class MainWindow : public QMainWindow {
@@ -83,6 +84,8 @@ class MainWindow : public QMainWindow {
   void launchMission(qint64 nodeId);
   /// The visual-servoing panel; app/gui gives it the renderer factory and the map database.
   ServoPanel* servoPanel() const { return servo_; }
+  /// The global-servoing panel (scenes, cost model, view graph, runs).
+  ViewGraphPanel* viewgraphPanel() const { return viewgraph_; }
   /// Replay a recording with two controllers (app/gui gives it the run factory).
   ReplayPanel* replayPanel() const { return replay_; }
   OperatorStatusBar* operatorStatusBar() const { return status_; }
@@ -159,6 +162,7 @@ class MainWindow : public QMainWindow {
   TeachPanel* teach_ = nullptr;
   MissionPanel* mission_ = nullptr;
   ServoPanel* servo_ = nullptr;
+  ViewGraphPanel* viewgraph_ = nullptr;
   ReplayPanel* replay_ = nullptr;
   OperatorStatusBar* status_ = nullptr;
   QAction* connectAction_ = nullptr;

@@ -25,6 +25,8 @@ QList<QPair<QString, QString>> ShortcutSheet::rows() {
       {tr("Ctrl+Shift+R"), tr("Reset the window layout")},
       {tr("Ctrl+R"), tr("Record the running session / stop recording")},
       {tr("Ctrl+O"), tr("Open a recording in the Replay panel")},
+      {tr("Ctrl+T / Ctrl+Return / Esc"),
+       tr("Global servoing panel (when it has focus): train the cost model / run / stop")},
       {tr("Ctrl+Shift+H"), tr("Connect to hardware (pick or edit a profile)")},
       {tr("Ctrl+Q"), tr("Quit")},
   };

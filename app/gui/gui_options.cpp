@@ -33,6 +33,15 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                                  "(resources/scenarios) and start it; with --screenshot the "
                                  "panel is floated and grabbed alone.",
                                  "FILE");
+  const QCommandLineOption viewgraph(
+      "viewgraph",
+      "Show the global-servoing panel, train this scene's cost model (globe, cylinder, cuboid) "
+      "and run global servoing (--viewgraph-strategy); with --screenshot the panel is floated "
+      "and grabbed alone, --screenshot-delay seconds after the run ended.",
+      "SCENE");
+  const QCommandLineOption viewgraphStrategy(
+      "viewgraph-strategy", "The --viewgraph run's strategy: orvs (default), fcrvs or dbrvs.",
+      "NAME", "orvs");
   const QCommandLineOption missionGoal(
       "mission-goal",
       "Show the mission console and launch a mission to this node of the map shown in the map "
@@ -53,8 +62,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
       "Open the connection dialog at start; with --screenshot it is grabbed alone.");
   const QCommandLineOption record(
       "record", "Start recording the session at once (as File > Record does; Ctrl+R stops).");
-  p.addOptions({world, profile, database, seed, screenshot, delay, servo, missionGoal, replay,
-                replayGain, connectDialog, record});
+  p.addOptions({world, profile, database, seed, screenshot, delay, servo, viewgraph,
+                viewgraphStrategy, missionGoal, replay, replayGain, connectDialog, record});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
@@ -68,6 +77,19 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
   }
   o.screenshot = p.value(screenshot);
   o.servoScenario = p.value(servo);
+  o.viewgraphScene = p.value(viewgraph);
+  if (!o.viewgraphScene.isEmpty() &&
+      !QStringList{"globe", "cylinder", "cuboid"}.contains(o.viewgraphScene)) {
+    error = QStringLiteral("--viewgraph wants globe, cylinder or cuboid, not \"%1\"")
+                .arg(o.viewgraphScene);
+    return std::nullopt;
+  }
+  o.viewgraphStrategy = p.value(viewgraphStrategy);
+  if (!QStringList{"orvs", "fcrvs", "dbrvs"}.contains(o.viewgraphStrategy)) {
+    error = QStringLiteral("--viewgraph-strategy wants orvs, fcrvs or dbrvs, not \"%1\"")
+                .arg(o.viewgraphStrategy);
+    return std::nullopt;
+  }
   bool ok = false;
   if (p.isSet(missionGoal)) {
     o.missionGoal = p.value(missionGoal).toLongLong(&ok);

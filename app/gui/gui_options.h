@@ -21,6 +21,9 @@ struct GuiOptions {
   double replayLateralGain = 0;  ///< > 0: controller B's k_y in that replay
   bool connectDialog = false;    ///< open File > Connect to hardware… at start
   bool record = false;           ///< start recording at start (as Record does)
+  /// Open the global-servoing panel, train this scene and run global servoing.
+  QString viewgraphScene;
+  QString viewgraphStrategy = QStringLiteral("orvs");  ///< the strategy of that run
 };
 
 /// Parses QCoreApplication's arguments; prints help/version and exits for --help/--version.

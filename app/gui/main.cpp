@@ -21,6 +21,7 @@
 #include "recording_control.h"
 #include "replay_panel.h"
 #include "servo_panel.h"
+#include "viewgraph_panel.h"
 #include "visnav/hardware/plugin_registry.h"
 #include "visnav/store/database.h"
 
@@ -117,6 +118,30 @@ int main(int argc, char** argv) {
     }
     if (window.servoPanel()->loadScenarioFile(options->servoScenario)) window.servoPanel()->start();
   }
+  if (!options->viewgraphScene.isEmpty()) {  // train the scene, then run; grabbed at the end
+    auto* dock = window.dock("viewgraphDock");
+    dock->raise();
+    if (!options->screenshot.isEmpty()) {
+      dock->setFloating(true);
+      dock->resize(1600, 1000);
+    }
+    auto* panel = window.viewgraphPanel();
+    panel->setScene(options->viewgraphScene);
+    panel->setStrategy(viewgraph::parseSwitchStrategy(options->viewgraphStrategy.toStdString()));
+    QObject::connect(panel, &ui::ViewGraphPanel::trainingFinished, panel, &ui::ViewGraphPanel::run,
+                     Qt::SingleShotConnection);
+    QObject::connect(panel, &ui::ViewGraphPanel::sceneLoaded, panel, &ui::ViewGraphPanel::train,
+                     Qt::SingleShotConnection);
+    if (!options->screenshot.isEmpty())
+      QObject::connect(
+          panel, &ui::ViewGraphPanel::runFinished, dock,
+          [dock, file = options->screenshot, delayMs = int(options->screenshotDelayS * 1000)] {
+            QTimer::singleShot(delayMs, dock, [dock, file] {
+              QCoreApplication::exit(dock->grab().save(file, "PNG") ? 0 : 1);
+            });
+          },
+          Qt::SingleShotConnection);
+  }
   if (options->missionGoal > 0 && window.missionPanel()) {
     servoDock = window.dock("missionDock");  // grabbed alone like the servo panel
     servoDock->raise();
@@ -159,6 +184,8 @@ int main(int argc, char** argv) {
   }
   if (options->connectDialog) {
     // the dialog's own screenshot above
+  } else if (!options->viewgraphScene.isEmpty()) {
+    // grabbed when the run has ended, above
   } else if (!options->screenshot.isEmpty() && servoDock) {
     QTimer::singleShot(static_cast<int>(options->screenshotDelayS * 1000), servoDock,
                        [servoDock, file = options->screenshot] {

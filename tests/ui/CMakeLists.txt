@@ -18,6 +18,10 @@ add_dependencies(test_teach_ui visnav-plugin-sim-osg)
 # reference view into a temporary map database and servoing to it (rendered poster).
 visnav_qtest(test_servo_panel SOURCES test_servo_panel.cpp
   LIBS visnav_ui visnav_osg_render Qt6::Widgets LABELS ui servo TIMEOUT 180)
+# The global-servoing panel on the globe: training, an ORVS run equal to bench::runGlobalServo,
+# the switching timeline, Stop mid-run (issue 8).
+visnav_qtest(test_viewgraph_panel SOURCES test_viewgraph_panel.cpp
+  LIBS visnav_ui Qt6::Widgets LABELS ui viewgraph TIMEOUT 60)
 
 # Gamepad teleoperation on an SDL virtual game controller (no hardware): dead-man, e-stop,
 # no restart after a resume while held, unplugged mid-drive.
