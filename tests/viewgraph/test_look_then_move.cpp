@@ -251,8 +251,12 @@ class TestLookThenMove : public QObject {
     QVERIFY(far.lookThenMove.converged);
     QVERIFY(far.lookThenMove.afterMoveMm < 30.0);
     QVERIFY(far.lookThenMove.iterations < 100);
-    QVERIFY(far.lookThenMove.residualMm < 1.0 && far.lookThenMove.residualDeg < 0.3);
-    QVERIFY(!far.direct.converged);
+    // The moments controller's convergence test leaves up to about 1.5 mm (another compiler, the
+    // sanitizer tree's clang, ends elsewhere inside it).
+    QVERIFY(far.lookThenMove.residualMm < 2.0 && far.lookThenMove.residualDeg < 0.5);
+    // Servoing from the start either never gets there (this tree: the matched features are
+    // nearly collinear) or takes far longer (clang: 189 iterations against 19).
+    QVERIFY(!far.direct.converged || 2 * far.lookThenMove.iterations < far.direct.iterations);
     // 60 deg away both converge; the move saves most of the iterations.
     const auto near = run({60, 40, 0.20});
     QVERIFY(near.lookThenMove.converged && near.direct.converged);
