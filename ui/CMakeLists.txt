@@ -31,6 +31,8 @@ add_library(visnav_ui STATIC
   replay_run.h
   scene_render_worker.cpp
   scene_view_3d.cpp
+  iteration_chart.cpp
+  panel_layout.cpp
   servo_error_chart.cpp
   servo_loop.cpp
   servo_match_view.cpp

@@ -1,5 +1,7 @@
 #include "servo_error_chart.h"
 
+#include "iteration_chart.h"
+
 #include <QChart>
 #include <QLegend>
 #include <QLineSeries>
@@ -11,17 +13,10 @@ namespace visnav::ui {
 
 ServoErrorChart::ServoErrorChart(const QString& title, const QString& unit, QWidget* parent)
     : QChartView(parent) {
-  auto* c = new QChart;
-  c->setTitle(title);
-  c->legend()->setAlignment(Qt::AlignTop);
-  c->setMargins(QMargins(2, 2, 2, 2));
-  x_ = new QValueAxis;
-  x_->setTitleText(tr("iteration"));
-  x_->setLabelFormat("%d");
-  y_ = new QValueAxis;
-  y_->setTitleText(unit);
-  c->addAxis(x_, Qt::AlignBottom);
-  c->addAxis(y_, Qt::AlignLeft);
+  IterationAxes axes;
+  auto* c = iterationChart(title, unit, axes);
+  x_ = axes.x;
+  y_ = axes.y;
   setChart(c);
   setRenderHint(QPainter::Antialiasing);
   setMinimumHeight(220);

@@ -1,5 +1,7 @@
 #include "servo_panel.h"
 
+#include "panel_layout.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -52,12 +54,7 @@ ServoPanel::ServoPanel(QSettings& settings, QWidget* parent)
     : QWidget(parent), settings_(settings) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(buildControls());
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(scroll->widget()->sizeHint().width() + 20);
-  layout->addWidget(scroll);
+  addControlsColumn(layout, buildControls(), this);
 
   auto* right = new QSplitter(Qt::Vertical, this);
   auto* top = new QWidget(right);

@@ -1,5 +1,7 @@
 #include "viewgraph_panel.h"
 
+#include "panel_layout.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -69,12 +71,7 @@ ViewGraphPanel::ViewGraphPanel(QSettings& settings, QWidget* parent)
     : QWidget(parent), settings_(settings), session_(std::make_unique<ViewGraphSession>()) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidget(buildControls());
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(scroll->widget()->sizeHint().width() + 20);
-  layout->addWidget(scroll);
+  addControlsColumn(layout, buildControls(), this);
 
   auto* right = new QSplitter(Qt::Vertical, this);
   auto* top = new QWidget(right);

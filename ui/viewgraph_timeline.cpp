@@ -1,5 +1,7 @@
 #include "viewgraph_timeline.h"
 
+#include "iteration_chart.h"
+
 #include <QChart>
 #include <QLegend>
 #include <QLineSeries>
@@ -11,24 +13,17 @@
 namespace visnav::ui {
 
 ViewGraphTimeline::ViewGraphTimeline(QWidget* parent) : QChartView(parent) {
-  auto* c = new QChart;
-  c->setTitle(tr("Switching timeline"));
+  IterationAxes axes;
+  auto* c = iterationChart(tr("Switching timeline"), tr("cost to goal"), axes);
   QFont titleFont = c->titleFont();
   titleFont.setBold(true);
   c->setTitleFont(titleFont);
-  c->legend()->setAlignment(Qt::AlignTop);
-  c->setMargins(QMargins(2, 2, 2, 2));
-  x_ = new QValueAxis;
-  x_->setTitleText(tr("iteration"));
-  x_->setLabelFormat("%d");
-  y_ = new QValueAxis;
-  y_->setTitleText(tr("cost to goal"));
+  x_ = axes.x;
+  y_ = axes.y;
   y_->setLabelFormat("%d");
   y_->setTickType(QValueAxis::TicksDynamic);
   y_->setTickAnchor(0.0);
   y_->setTickInterval(1.0);
-  c->addAxis(x_, Qt::AlignBottom);
-  c->addAxis(y_, Qt::AlignLeft);
   cost_ = new QLineSeries;
   cost_->setName(tr("reference's cost to goal (predicted iterations)"));
   cost_->setPen(QPen(QColor(31, 119, 180), 2.0));
