@@ -16,6 +16,13 @@ namespace {
 constexpr double kRadiusTolerance = 1e-3;           // m: views within 1 mm lie on one hemisphere
 const double kDirectionTolerance = std::cos(1e-4);  // 0.006 deg: one direction of the grid
 
+/// The same three directions, in any order.
+bool sameTriple(std::array<int, 3> a, std::array<int, 3> b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
 std::string describe(const Viewpoint& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(azimuth %.2f deg, elevation %.2f deg, radius %.1f mm)",
@@ -232,10 +239,8 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
           directions_,
           viewDirection(fallback.viewpoint.azimuthDeg, fallback.viewpoint.elevationDeg), 8,
           s.minNeighbourAngleDeg);
-      if (!s.falseNeighbourCorrection || !around) return out;  // WANN's estimate
-      std::array<int, 3> a = *around, b = n.directions;
-      std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
-      if (a == b) return out;
+      if (!s.falseNeighbourCorrection || !around || sameTriple(*around, n.directions))
+        return out;  // WANN's estimate
       n = neighboursOf(*around);
       continue;
     }
@@ -261,10 +266,7 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
     // estimate is not the one assumed. Interpolate again over it.
     const Eigen::Vector3d extrapolated = interpolateDirection(n.triangle, fit.lambda);
     const auto next = enclosingTriangle(directions_, extrapolated, 8, s.minNeighbourAngleDeg);
-    if (!next) break;
-    std::array<int, 3> a = *next, b = n.directions;
-    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
-    if (a == b) break;
+    if (!next || sameTriple(*next, n.directions)) break;
     n = neighboursOf(*next);
   }
   return out;

@@ -9,6 +9,14 @@ namespace visnav::viewgraph {
 
 namespace {
 
+/// Triangle t's angles in the current view less the model's at x (eq. 6.9 / 6.12).
+template <class Model>
+Eigen::Vector3d residual(const Eigen::Vector3d& current, const Model& model, std::size_t t,
+                         const Eigen::Vector2d& x) {
+  const Eigen::Vector3d b1 = model(t, 0);
+  return current - b1 - x(0) * (model(t, 1) - b1) - x(1) * (model(t, 2) - b1);
+}
+
 /// min over x of sum_t w_t |A_q,t - (B1 + x_0 (B2 - B1) + x_1 (B3 - B1))|^2 (eq. 6.9 / 6.12 with
 /// lambda = (1 - x_0 - x_1, x_0, x_1)); `model(t, j)` gives neighbour j's angles of triangle t.
 template <class Model>
@@ -25,12 +33,8 @@ std::pair<Eigen::Vector2d, double> solveLambda(const std::vector<Eigen::Vector3d
   }
   const Eigen::Vector2d x = n.ldlt().solve(g);
   double cost = 0.0;
-  for (std::size_t t = 0; t < current.size(); ++t) {
-    const Eigen::Vector3d b1 = model(t, 0);
-    const Eigen::Vector3d r =
-        current[t] - b1 - x(0) * (model(t, 1) - b1) - x(1) * (model(t, 2) - b1);
-    cost += w[t] * r.squaredNorm();
-  }
+  for (std::size_t t = 0; t < current.size(); ++t)
+    cost += w[t] * residual(current[t], model, t, x).squaredNorm();
   return {x, x.allFinite() ? cost : std::numeric_limits<double>::infinity()};
 }
 
@@ -195,10 +199,7 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
     const double step = (xNext - x).norm() + std::abs(rNext - r);
     x = xNext, r = rNext;
     if (!s.robust) break;
-    for (std::size_t t = 0; t < nt; ++t) {
-      const Eigen::Vector3d b1 = model(t, 0);
-      e[t] = (a.current[t] - b1 - x(0) * (model(t, 1) - b1) - x(1) * (model(t, 2) - b1)).norm();
-    }
+    for (std::size_t t = 0; t < nt; ++t) e[t] = residual(a.current[t], model, t, x).norm();
     const double sigma = s.mEstimator.scale * robustSigma(e, s.mEstimator.minSigma);  // sigma_e
     for (std::size_t t = 0; t < nt; ++t) w[t] = gemanMcClureWeight(e[t], sigma);      // eq. 6.11
     if (it > 0 && step < s.mEstimator.tolerance) break;
