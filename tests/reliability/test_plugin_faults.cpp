@@ -56,7 +56,10 @@ Injection inject(Rig& rig, Mode mode) {
   rig.panTilt->setMode(mode);
   const auto at = rig.panTilt->waitMisbehaved();
   if (!waitFor([&] { return rig.engine->telemetry()->safeStop; })) return r;
-  r.rateHz = cyclesPerSecond(*rig.engine, 300ms);
+  // One second, not a few cycles: a single stall of the test process (ASan, a loaded CI
+  // machine) must not read as the engine slowing down. An engine that waited for the plugin
+  // would run at most 1 / (33 ms + deadline) = 12 Hz, far below the bar.
+  r.rateHz = cyclesPerSecond(*rig.engine, 1000ms);
   r.reason = QString::fromStdString(rig.engine->telemetry()->stopReason);
   if (const auto zero = rig.base->firstZeroAfter(at)) r.stopMs = MsD(zero->wall - at).count();
   return r;
@@ -94,7 +97,7 @@ class TestPluginFaults : public QObject {
       QVERIFY2(r.stopMs >= 0 && r.stopMs <= 34.0, qPrintable(QString::number(r.stopMs)));
       QVERIFY2(r.reason.contains("pantilt-head:") && r.reason.contains("threw: injected failure"),
                qPrintable(r.reason));
-      QVERIFY2(r.rateHz > 25.0, qPrintable(QString::number(r.rateHz)));  // 30 Hz nominal
+      QVERIFY2(r.rateHz > 22.0, qPrintable(QString::number(r.rateHz)));  // 30 Hz nominal
       QVERIFY(!moving(*rig.base));
       QVERIFY(recover(rig));
     }
@@ -124,7 +127,7 @@ class TestPluginFaults : public QObject {
       QVERIFY2(r.stopMs >= 0 && r.stopMs <= 100.0, qPrintable(QString::number(r.stopMs)));
       QVERIFY2(r.reason.contains("pantilt-head:") && r.reason.contains("missed its deadline"),
                qPrintable(r.reason));
-      QVERIFY2(r.rateHz > 25.0, qPrintable(QString::number(r.rateHz)));
+      QVERIFY2(r.rateHz > 22.0, qPrintable(QString::number(r.rateHz)));
       // Responsive: a Resume while the call is still blocked is refused, not hung.
       rig.engine->post(engine::Resume{});
       QVERIFY(waitFor([&] {
