@@ -5,10 +5,11 @@ add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp comm
   common/navigation_schedule.cpp
   common/mission_task.cpp common/mission_demo.cpp
   common/mission_host.cpp common/mission_behaviours.cpp common/replay_session.cpp
-  common/view_graph_storage.cpp)
+  common/view_graph_storage.cpp common/gripper_alignment.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(visnav_appcommon PUBLIC visnav::engine visnav::vision visnav::store visnav::navigation
-  visnav::mission visnav::teach visnav::recording visnav::viewgraph nlohmann_json::nlohmann_json
+  visnav::mission visnav::teach visnav::recording visnav::viewgraph visnav_viewgraph_episode
+  nlohmann_json::nlohmann_json
   PRIVATE opencv_imgcodecs)
 target_compile_definitions(visnav_appcommon PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
 

@@ -19,9 +19,10 @@ target_link_libraries(visnav_homing_episode PUBLIC visnav::navigation visnav::si
 # Global servoing over reference views on the projected-feature camera (tests/viewgraph, bench).
 add_library(visnav_viewgraph_episode STATIC viewgraph_scenario.cpp global_servo_episode.cpp
             cost_model_training.cpp
-            look_then_move.cpp affine_recognition.cpp)
+            look_then_move.cpp affine_recognition.cpp object_alignment.cpp)
 target_include_directories(visnav_viewgraph_episode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_viewgraph_episode PUBLIC visnav::viewgraph visnav::sim
+                      visnav::navigation
                       nlohmann_json::nlohmann_json)
 add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_bench.cpp
             perception_bench_scenes.cpp map_bench.cpp map_corridor_replay.cpp map_global_scale.cpp servo_bench.cpp
@@ -32,7 +33,7 @@ add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_be
             navigation_bench_doors.cpp door_layouts.cpp door_visibility.cpp door_matching.cpp
             door_set.cpp door_dump.cpp door_dataset_failures.cpp faults_bench.cpp
             faults_bench_mission.cpp
-            hardware_bench.cpp viewgraph_bench.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
+            hardware_bench.cpp viewgraph_bench.cpp manipulation_bench.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
 target_sources(visnav_bench PRIVATE ${_visnav_commit_source})
 add_dependencies(visnav_bench visnav_git_commit)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

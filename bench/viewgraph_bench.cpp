@@ -1,11 +1,13 @@
 #include "viewgraph_bench.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "bench_machine.h"
 #include "cost_model_training.h"
 #include "look_then_move.h"
+#include "manipulation_bench.h"
 #include "visnav/sim/feature_globe.h"
 
 namespace visnav::bench {
@@ -70,6 +72,23 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
   nlohmann::json out;
   addProvenance(out);
   out["opencv_threads"] = 1;  // the MLP's training is pinned to one thread (cost_model.cpp)
+  const auto has = [&o](const char* part) {
+    return std::find(o.parts.begin(), o.parts.end(), part) != o.parts.end();
+  };
+  if (has("manipulation")) {
+    ManipulationBenchOptions m;
+    m.seed = o.seed;
+    m.starts = o.manipulationStarts;
+    m.progress = o.progress;
+    out["mobile_manipulation"] = runMobileManipulationBench(m);
+  }
+  if (has("pose")) {
+    PoseBenchOptions pose;
+    pose.seed = o.seed;
+    pose.progress = o.progress;
+    out["pose"] = runPoseEstimationBench(pose);
+  }
+  if (!has("scenes")) return out;
   runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
   runScene(cuboidScenario(o.seed), o, out["scenes"]["cuboid"]);
   const auto scenario = globeScenario(o.seed);
@@ -104,15 +123,17 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     c["max_entries"] = worst;
     c["runs_reentering_a_view_twice"] = cycling;
   }
-  PoseBenchOptions pose;
-  pose.seed = o.seed;
-  pose.progress = o.progress;
-  out["pose"] = runPoseEstimationBench(pose);
   return out;
 }
 
 std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
   std::vector<std::string> failed;
+  if (out.contains("mobile_manipulation"))
+    for (const auto& miss : checkMobileManipulation(out.at("mobile_manipulation")))
+      failed.push_back(miss);
+  if (out.contains("pose"))
+    for (const auto& miss : checkPose(out.at("pose"))) failed.push_back("pose: " + miss);
+  if (!out.contains("scenes")) return failed;
   const auto& g = out.at("scenes").at("globe");
   const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
   if (orvs < 0 || fcrvs < 0 || dbrvs < 0)
@@ -149,7 +170,6 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     failed.push_back("cuboid: orvs or fcrvs did not converge");
   else if (uOrvs > 0.85 * uFcrvs)
     failed.push_back("cuboid: orvs > 0.85 x fcrvs iterations");
-  for (const auto& miss : checkPose(out.at("pose"))) failed.push_back("pose: " + miss);
   return failed;
 }
 

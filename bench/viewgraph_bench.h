@@ -1,9 +1,11 @@
 #pragma once
-// `visnav-cli bench viewgraph [--seed S] [--runs N] [--seeds N] --json OUT [--check]`: the
-// measured acceptance of global servoing (issue 8, docs/benchmarks.md "Global servoing"):
-// the cost model on held-out runs, the three strategies per scene (globe, semi-cylinder, cuboid
-// on the 6-DOF arm), the limit-cycle check over seeded starts with and without hysteresis, and
-// look-then-move pose estimation (`pose`, docs/look-then-move.md).
+// `visnav-cli bench viewgraph [--seed S] [--runs N] [--seeds N] [--starts N]
+// [--parts scenes,pose,manipulation] --json OUT [--check]`: the measured acceptance of global
+// servoing (issue 8, docs/benchmarks.md "Global servoing"): part "scenes", the cost model on
+// held-out runs, the three strategies per scene (globe, semi-cylinder, cuboid on the 6-DOF
+// arm) and the limit-cycle check over seeded starts with and without hysteresis; part "pose",
+// look-then-move pose estimation (docs/look-then-move.md); part "manipulation", dock + align
+// missions (`mobile_manipulation`, bench/manipulation_bench.h; the long one: ~2 min a run).
 
 #include <cstdint>
 #include <functional>
@@ -17,6 +19,8 @@ struct ViewGraphBenchOptions {
   std::uint64_t seed = 1;
   int runs = 0;          ///< recorded training runs per scene (0: the scene's trainingRuns)
   int cycleStarts = 50;  ///< seeded starts of the limit-cycle check
+  int manipulationStarts = 10;  ///< dock + align missions
+  std::vector<std::string> parts = {"scenes", "pose", "manipulation"};
   /// (stage, done, total) for a progress display.
   std::function<void(const std::string&, int, int)> progress;
 };

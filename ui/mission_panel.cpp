@@ -69,6 +69,15 @@ QString fmt(const std::optional<double>& v, int decimals) {
   return v ? QString::number(*v, 'f', decimals) : QStringLiteral("—");
 }
 
+/// Mobile manipulation: "cereal box 0.15 mm 0.04°", the object alone when it was not aligned.
+QString gripperCell(const store::MissionRunNumbers& n) {
+  if (!n.alignmentObject) return QStringLiteral("—");
+  QString text = QString::fromStdString(*n.alignmentObject);
+  if (n.alignmentErrorMm && n.alignmentErrorDeg)
+    text += QStringLiteral(" %1 mm %2°").arg(*n.alignmentErrorMm, 0, 'f', 2).arg(*n.alignmentErrorDeg, 0, 'f', 2);
+  return text;
+}
+
 QString outcomeLabel(const std::optional<store::MissionOutcome>& o) {
   if (!o) return QObject::tr("running / no end");
   switch (*o) {
@@ -218,11 +227,11 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(2000);
   log_->setPlaceholderText(tr("Run log"));
-  runs_ = new QTableWidget(0, 8, split);
+  runs_ = new QTableWidget(0, 9, split);
   runs_->setObjectName("missionRuns");
   runs_->setHorizontalHeaderLabels({tr("Started"), tr("Goal"), tr("Outcome"), tr("Duration s"),
                                     tr("Distance m"), tr("Min ttc s"), tr("Lateral m"),
-                                    tr("Heading °")});
+                                    tr("Heading °"), tr("Gripper")});
   runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   runs_->horizontalHeader()->setStretchLastSection(true);
   runs_->verticalHeader()->hide();
@@ -415,8 +424,17 @@ void MissionPanel::reloadRuns() {
                               fmt(n.distanceMetres, 2),
                               fmt(n.minTtcSeconds, 1),
                               fmt(n.finalLateralErrorMetres, 3),
-                              fmt(n.finalHeadingErrorDegrees, 1)};
-      for (int c = 0; c < cells.size(); ++c) runs_->setItem(row, c, new QTableWidgetItem(cells[c]));
+                              fmt(n.finalHeadingErrorDegrees, 1),
+                              gripperCell(n)};
+      // The run's last log lines (the step that ended it) on hover.
+      const QStringList lines =
+          QString::fromStdString(r.log).split('\n', Qt::SkipEmptyParts);
+      const QString tail = lines.mid(std::max<qsizetype>(0, lines.size() - 6)).join('\n');
+      for (int c = 0; c < cells.size(); ++c) {
+        auto* item = new QTableWidgetItem(cells[c]);
+        item->setToolTip(tail);
+        runs_->setItem(row, c, item);
+      }
     }
   } catch (const store::StoreError& e) {
     logLine(tr("past runs: %1").arg(e.what()));

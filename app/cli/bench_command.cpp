@@ -184,8 +184,17 @@ int benchCommand(const std::vector<std::string>& args) {
     o.seed = a.unsignedValue("seed", 1);
     o.runs = static_cast<int>(a.unsignedValue("runs", 0));  // 0: each scene's own count
     o.cycleStarts = static_cast<int>(a.unsignedValue("seeds", 50));
-    if ((o.runs != 0 && o.runs < 4) || o.cycleStarts < 1)
-      throw UsageError("bench viewgraph: --runs takes a number >= 4, --seeds >= 1");
+    o.manipulationStarts = static_cast<int>(a.unsignedValue("starts", 10));
+    if ((o.runs != 0 && o.runs < 4) || o.cycleStarts < 1 || o.manipulationStarts < 1)
+      throw UsageError("bench viewgraph: --runs takes a number >= 4, --seeds and --starts >= 1");
+    if (const auto p = a.value("parts")) {
+      o.parts = splitList(*p);
+      for (const auto& part : o.parts)
+        if (part != "scenes" && part != "pose" && part != "manipulation")
+          throw UsageError("bench viewgraph: --parts takes scenes, pose, manipulation, not '" +
+                           part + "'");
+      if (o.parts.empty()) throw UsageError("bench viewgraph: --parts names no part");
+    }
     o.progress = [](const std::string& stage, int done, int total) {
       std::cerr << "\r" << stage << " " << done + 1 << "/" << total << "      " << std::flush;
     };

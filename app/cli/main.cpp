@@ -30,9 +30,12 @@ commands:
   mission --world office --demo docking [--seed S] [--json OUT] [--database FILE] [--time-limit S]
           [--from NODE] [--to NODE] [--without B1,B2] [--homing moments|polar] [--no-behaviours]
           [--trace] [--engage-matches N] [--engage-percent P]
+          [--align "cereal box"|"tea box" [--on-table OBJECT|none]]
                             teach the docking route by a scripted drive, then run the mission with
                             the executor from the seed's start offset (docs/cli.md, docs/missions.md);
-                            exits 3 when the robot does not arrive
+                            --align: then align the arm's gripper with the object on the table
+                            (docs/mobile-manipulation.md); exits 3 when the robot does not arrive
+                            or the gripper is not aligned
   bench engine [--json OUT] [--check] [--cycles N]
                             render and engine-cycle benchmark; --check exits 4 below target
   bench servo [--json OUT] [--check]
@@ -47,9 +50,11 @@ commands:
                             written after every generation (docs/cli.md)
   bench navigation [--parts LIST] [--seed S] [--starts N] [--json OUT] [--check]
                             visual navigation and missions: docking, homing, obstacles, doors, cycle
-  bench viewgraph [--seed S] [--runs N] [--seeds N] [--json OUT] [--check]
+  bench viewgraph [--parts scenes,pose,manipulation] [--seed S] [--runs N] [--seeds N]
+          [--starts N] [--json OUT] [--check]
                             global servoing: cost model, ORVS / FCRVS / DBRVS per scene,
-                            limit cycles with and without hysteresis (docs/benchmarks.md)
+                            limit cycles with and without hysteresis, look-then-move pose,
+                            dock + align missions (--starts, default 10) (docs/benchmarks.md)
   bench tune [--json OUT] [--check] [--budget N]
                             hand-tuned vs tuned gains, plain vs model-assisted CMA-ES
   bench faults [--json OUT] [--check] [--injections N] [--only WORDS]

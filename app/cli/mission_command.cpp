@@ -5,13 +5,14 @@
 #include "app_paths.h"
 #include "commands.h"
 #include "mission_demo.h"
+#include "object_alignment.h"
 
 namespace visnav::cli {
 
 int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>& interrupted) {
   const CliArgs a(args,
                   {"world", "demo", "seed", "json", "database", "time-limit", "from", "to",
-                   "without", "homing", "engage-matches", "engage-percent"},
+                   "without", "homing", "engage-matches", "engage-percent", "align", "on-table"},
                   {"no-behaviours", "trace"});
   app::MissionDemoOptions o;
   const auto world = a.value("world").value_or("office");
@@ -42,6 +43,23 @@ int missionCommand(const std::vector<std::string>& args, const std::atomic<bool>
     o.engageMatches = static_cast<int>(a.unsignedValue("engage-matches", 15));
   if (a.value("engage-percent"))
     o.engageFraction = static_cast<double>(a.unsignedValue("engage-percent", 25)) / 100.0;
+  // Mobile manipulation: the demo teaches the workcell's products; refuse others before the
+  // route is taught.
+  const auto product = [](const std::string& option, const std::string& name, bool orNone) {
+    std::string known;
+    for (const char* k : bench::kWorkcellObjects) {
+      if (name == k) return name;
+      known += (known.empty() ? "'" : ", '") + std::string(k) + "'";
+    }
+    if (orNone && name == "none") return name;
+    throw UsageError("mission: --" + option + " '" + name + "': unknown object (known: " + known +
+                     (orNone ? ", or 'none'" : "") + ")");
+  };
+  if (auto v = a.value("align")) o.alignObject = product("align", *v, false);
+  if (auto v = a.value("on-table")) {
+    if (o.alignObject.empty()) throw UsageError("mission: --on-table needs --align OBJECT");
+    o.onTable = product("on-table", *v, true);
+  }
   o.navigationBehaviours = !a.flag("no-behaviours");
   o.traceLayers = a.flag("trace");
   o.interrupted = &interrupted;

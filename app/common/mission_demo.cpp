@@ -16,6 +16,7 @@
 
 #include "app_paths.h"
 #include "behaviour_task.h"
+#include "gripper_alignment.h"
 #include "mission_behaviours.h"
 #include "mission_host.h"
 #include "mission_task.h"
@@ -27,6 +28,7 @@
 #include "visnav/sim/simulator_oracle.h"
 #include "visnav/sim/world_loader.h"
 #include "visnav/store/map_repository.h"
+#include "visnav/store/mission_repository.h"
 
 namespace visnav::app {
 namespace {
@@ -302,6 +304,14 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
     out.nodes.push_back(c.nodeId);
     out.names.push_back(c.name);
   }
+  if (!o.alignObject.empty()) {
+    const auto w0 = std::chrono::steady_clock::now();
+    for (const auto& t : teachWorkcellObjects(db, out.mapId))
+      std::cerr << "teach: object '" << t.name << "': " << t.views
+                << " reference views with the arm, cost model r " << std::setprecision(3)
+                << t.rWithCriteria << " on held-out runs, object set " << t.objectSetId << "\n";
+    out.wallSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  }
   return out;
 }
 
@@ -547,14 +557,40 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   measured.finalLateralErrorMetres = lateralError;
   measured.finalHeadingErrorDegrees = headingError;
   measured.collisions = static_cast<std::int64_t>(collisions);
+  // Mobile manipulation: the arm's step once the robot has docked; its failure fails the run.
+  std::string outcome = outcomeName(status->state), reason = status->reason;
+  nlohmann::json alignment = nullptr;
+  if (!o.alignObject.empty() && status->state == mission::MissionState::Done) {
+    GripperAlignmentOptions a;
+    a.object = o.alignObject;
+    a.onTable = o.onTable;
+    a.seed = o.session.seed;
+    auto& db = recorderPtr->database();
+    alignment = alignGripperStep(db, taught.mapId, a, residual);
+    const std::string line = gripperAlignmentLine(alignment);
+    std::cerr << "mission: " << line << "\n";
+    store::MissionRepository runs(db);
+    runs.appendLog(runId, line);
+    measured.alignmentObject = o.alignObject;
+    if (alignment["final_error_mm"].is_number()) {
+      measured.alignmentErrorMm = alignment["final_error_mm"].get<double>();
+      measured.alignmentErrorDeg = alignment["final_error_deg"].get<double>();
+    }
+    if (alignment["outcome"] != "aligned") {
+      runs.finishRun(runId, store::MissionOutcome::Failed);
+      outcome = "failed";
+      reason = line;
+    }
+  }
   recorderPtr->addMeasuredNumbers(runId, measured);
 
   nlohmann::json out;
   out["demo"] = o.demo;
   out["world"] = o.session.world.empty() ? "office" : o.session.world.filename().string();
   out["seed"] = o.session.seed;
-  out["outcome"] = outcomeName(status->state);
-  out["reason"] = status->reason;
+  out["outcome"] = outcome;
+  out["reason"] = reason;
+  out["alignment"] = alignment;
   out["duration_s"] = status->numbers.durationSeconds;
   out["distance_m"] = status->numbers.distanceMetres;
   out["distance_true_m"] = final.distanceDriven - trueDistance0;
@@ -635,6 +671,14 @@ std::string missionDemoSummary(const nlohmann::json& r) {
     s << "\n";
   }
   s << "  behaviours       " << (avail.empty() ? "none in this build" : avail) << "\n";
+  if (r.contains("alignment") && r["alignment"].is_object()) {
+    const auto& a = r["alignment"];
+    s << "  gripper          " << gripperAlignmentLine(a) << "\n";
+    s << "  recognition      ";
+    for (const auto& [name, share] : a["similarity"].items())
+      s << name << " " << std::setprecision(2) << share.get<double>() << "  ";
+    s << "(share of the arm camera's features matched)\n";
+  }
   return s.str();
 }
 

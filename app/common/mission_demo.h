@@ -47,6 +47,11 @@ struct MissionDemoOptions {
   /// Node names of the route to start from / go to (empty = its first / last node): e.g.
   /// from "corridor z 2" to "corridor z 16" runs the corridor legs only.
   std::string from, to;
+  /// Mobile manipulation (docs/mobile-manipulation.md): teach the workcell's products with the
+  /// route, and once the robot has docked, align the gripper with this object (empty: no step).
+  std::string alignObject;
+  /// What stands on the table for the step ("" = alignObject; "none" = nothing).
+  std::string onTable;
   /// Print the per-second layer trace (the result's "layer_trace") to stderr while it runs.
   bool traceLayers = false;
   const std::atomic<bool>* interrupted = nullptr;
@@ -67,7 +72,8 @@ struct TaughtDemoRoute {
   double wallSeconds = 0.0;
 };
 
-/// Teaches the demo route into `database` (the same route for every seed).
+/// Teaches the demo route into `database` (the same route for every seed), with alignObject the
+/// workcell's products too (app::teachWorkcellObjects, with the arm at the docking pose).
 TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& options,
                                  const std::filesystem::path& database);
 

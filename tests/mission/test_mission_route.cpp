@@ -8,10 +8,19 @@
 // with controller (a). Each piece has its negative control where it is tested alone:
 // test_corridor_centering (the frame left alone stays 0.86 m / 8.8 deg off), test_docking (a
 // short start without the back-off loses the template), test_taught_course, test_arrival_gate.
+//
+// Mobile manipulation (issue 8 item 7) rides on the same run: the workcell's products are taught
+// with the route, and after docking the arm aligns its gripper with the cereal box (<= 1 mm,
+// 0.2 deg against the pre-grasp view, ground truth), stored with the run. On the same docked
+// pose the step fails, by name, with the tea box or nothing on the table (the negative controls;
+// test_object_alignment has the rest).
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
+#include "gripper_alignment.h"
 #include "mission_demo.h"
+#include "visnav/geometry/robot_pose.h"
+#include "visnav/store/mission_repository.h"
 
 using namespace visnav;
 
@@ -25,6 +34,7 @@ class TestMissionRoute : public QObject {
     app::MissionDemoOptions o;
     o.missionTimeLimit = 300.0;
     o.session.seed = 1;
+    o.alignObject = "cereal box";
     const auto taught = app::teachMissionDemo(o, dir_.filePath("route.db").toStdString());
     QCOMPARE(taught.names.size(), std::size_t(7));
     const auto r = app::runMissionDemo(o, taught);
@@ -40,6 +50,39 @@ class TestMissionRoute : public QObject {
     for (const char* layer : {"door passing", "corridor centering", "docking"})
       QVERIFY2(held.value(layer, 0.0) > 2.0, (std::string(layer) + ": " + held.dump()).c_str());
     QVERIFY2(r.at("distance_true_m").get<double>() > 20.0, r.dump().c_str());
+
+    // The gripper, after docking.
+    const auto& a = r.at("alignment");
+    QCOMPARE(a.at("outcome").get<std::string>(), std::string("aligned"));
+    QCOMPARE(a.at("recognised").get<std::string>(), std::string("cereal box"));
+    QVERIFY2(a.at("final_error_mm").get<double>() <= 1.0, a.dump().c_str());
+    QVERIFY2(a.at("final_error_deg").get<double>() <= 0.2, a.dump().c_str());
+    QVERIFY2(a.at("views").size() >= 2 && a.at("views").back() == "pre-grasp", a.dump().c_str());
+    auto db = store::Database::open(taught.database, store::OpenMode::MustExist);
+    store::MissionRepository missions(db);
+    const auto runs = missions.runs(missions.missions(taught.mapId).at(0).id);
+    QCOMPARE(runs.size(), std::size_t(1));
+    QCOMPARE(runs[0].numbers.alignmentObject.value_or(""), std::string("cereal box"));
+    QVERIFY(std::abs(runs[0].numbers.alignmentErrorMm.value_or(-1) -
+                     a.at("final_error_mm").get<double>()) < 1e-9);
+    QVERIFY(runs[0].outcome == store::MissionOutcome::Succeeded);
+    QVERIFY(QString::fromStdString(runs[0].log).contains("aligned the gripper with 'cereal box'"));
+
+    // Negative controls on the same docked pose: the other product, and nothing, on the table.
+    const auto& offset = a.at("docked_offset");
+    const geometry::RobotPose docked{offset.at("lateral_m").get<double>(),
+                                     offset.at("forward_m").get<double>(),
+                                     offset.at("heading_deg").get<double>() * M_PI / 180.0};
+    for (const char* table : {"tea box", "none"}) {
+      const auto wrong = app::alignGripperStep(db, taught.mapId, {"cereal box", table, 1}, docked);
+      qInfo("%s on the table: %s", table, app::gripperAlignmentLine(wrong).c_str());
+      QCOMPARE(wrong.at("outcome").get<std::string>(), std::string("failed"));
+      QVERIFY(wrong.at("final_error_mm").is_null());  // the arm never moved
+      const auto reason = QString::fromStdString(wrong.at("reason").get<std::string>());
+      QVERIFY2(reason.contains("'cereal box' not recognised") &&
+                   reason.contains(table == std::string("none") ? "no known object" : "'tea box'"),
+               qPrintable(reason));
+    }
   }
 };
 

@@ -126,7 +126,19 @@ class TestMissionStore : public QObject {
     QCOMPARE(after.finalLateralErrorMetres.value(), 0.012);
     QCOMPARE(after.finalHeadingErrorDegrees.value(), 1.5);
     QCOMPARE(after.collisions.value(), std::int64_t(0));
-    QCOMPARE(after.distanceMetres, r.numbers.distanceMetres);  // kept
+    QCOMPARE(after.distanceMetres, r.numbers.distanceMetres);    // kept
+    QVERIFY(!after.alignmentObject && !after.alignmentErrorMm);  // no arm on this run
+    // The gripper's alignment after arriving (schema 6), overlaid the same way.
+    store::MissionRunNumbers aligned;
+    aligned.alignmentObject = "cereal box";
+    aligned.alignmentErrorMm = 0.25;
+    aligned.alignmentErrorDeg = 0.05;
+    rec.addMeasuredNumbers(run1, aligned);
+    const auto withArm = missions.runs(mission.id)[0].numbers;
+    QCOMPARE(withArm.alignmentObject.value(), std::string("cereal box"));
+    QCOMPARE(withArm.alignmentErrorMm.value(), 0.25);
+    QCOMPARE(withArm.alignmentErrorDeg.value(), 0.05);
+    QCOMPARE(withArm.finalLateralErrorMetres.value(), 0.012);  // kept
 
     // Negative control: an aborted run is stored as aborted, shorter, under the same mission.
     const auto run2 = runMission(db, map, n[0], n[2], 5, rec);

@@ -18,3 +18,9 @@ target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:
 # bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
 visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
   LABELS viewgraph TIMEOUT 300)  # about 3 s; under ASan + UBSan much longer
+
+# Mobile manipulation's align step (item 7) on the projected-feature camera: the katana5 on the
+# docked robot, recognition of the stored objects, ORVS to the pre-grasp view from docking
+# errors, against joint replay (the negative control) and the wrong or no object on the table.
+visnav_qtest(test_object_alignment SOURCES test_object_alignment.cpp LIBS visnav_viewgraph_episode
+  LABELS viewgraph TIMEOUT 300)

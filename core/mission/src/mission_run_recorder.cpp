@@ -63,6 +63,9 @@ void MissionRunRecorder::addMeasuredNumbers(std::int64_t runId,
   over(n.finalLateralErrorMetres, measured.finalLateralErrorMetres);
   over(n.finalHeadingErrorDegrees, measured.finalHeadingErrorDegrees);
   over(n.collisions, measured.collisions);
+  over(n.alignmentObject, measured.alignmentObject);
+  over(n.alignmentErrorMm, measured.alignmentErrorMm);
+  over(n.alignmentErrorDeg, measured.alignmentErrorDeg);
   repo.setRunNumbers(runId, n);
   tx.commit();
 }

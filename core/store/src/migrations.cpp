@@ -168,7 +168,15 @@ CREATE TABLE cost_models(
   created_at    TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
 );
 )sql"},
-      // {6, "...", R"sql( ... )sql"},
+      {6, "the gripper alignment of a mission run (mobile manipulation)", R"sql(
+ALTER TABLE mission_runs ADD COLUMN alignment_object TEXT
+  CHECK(alignment_object IS NULL OR length(alignment_object) > 0);
+ALTER TABLE mission_runs ADD COLUMN alignment_error_mm REAL
+  CHECK(alignment_error_mm IS NULL OR alignment_error_mm >= 0);
+ALTER TABLE mission_runs ADD COLUMN alignment_error_deg REAL
+  CHECK(alignment_error_deg IS NULL OR alignment_error_deg >= 0);
+)sql"},
+      // {7, "...", R"sql( ... )sql"},
   };
 }
 

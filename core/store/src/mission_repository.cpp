@@ -129,7 +129,8 @@ void MissionRepository::setRunNumbers(std::int64_t runId, const MissionRunNumber
   detail::WriteScope scope(db_.handle());
   auto st = db_.prepare(
       "UPDATE mission_runs SET duration_s = ?2, distance_m = ?3, min_ttc_s = ?4, "
-      "final_lateral_error_m = ?5, final_heading_error_deg = ?6, collisions = ?7 WHERE id = ?1");
+      "final_lateral_error_m = ?5, final_heading_error_deg = ?6, collisions = ?7, "
+      "alignment_object = ?8, alignment_error_mm = ?9, alignment_error_deg = ?10 WHERE id = ?1");
   st.bind(1, runId);
   auto real = [&st](int i, const std::optional<double>& v) {
     if (v)
@@ -146,6 +147,12 @@ void MissionRepository::setRunNumbers(std::int64_t runId, const MissionRunNumber
     st.bind(7, *n.collisions);
   else
     st.bindNull(7);
+  if (n.alignmentObject)
+    st.bind(8, std::string_view(*n.alignmentObject));
+  else
+    st.bindNull(8);
+  real(9, n.alignmentErrorMm);
+  real(10, n.alignmentErrorDeg);
   st.run();
   if (sqlite3_changes(db_.handle()) == 0) detail::throwMissing(db_, "mission run", runId);
   scope.commit();
@@ -164,13 +171,14 @@ std::int64_t MissionRepository::findOrCreateMission(std::int64_t mapId, std::str
 std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) const {
   auto st = db_.prepare(
       "SELECT id, mission_id, started_at, ended_at, outcome, log, duration_s, distance_m, "
-      "min_ttc_s, final_lateral_error_m, final_heading_error_deg, collisions FROM mission_runs "
+      "min_ttc_s, final_lateral_error_m, final_heading_error_deg, collisions, alignment_object, "
+      "alignment_error_mm, alignment_error_deg FROM mission_runs "
       "WHERE mission_id = ?1 ORDER BY id");
   st.bind(1, missionId);
   std::vector<MissionRunRecord> out;
   while (st.step()) {
-    MissionRunRecord r{st.columnInt64(0), st.columnInt64(1), st.columnText(2), {}, {},
-                       st.columnText(5), {}};
+    MissionRunRecord r{
+        st.columnInt64(0), st.columnInt64(1), st.columnText(2), {}, {}, st.columnText(5), {}};
     if (!st.columnIsNull(3)) r.endedAt = st.columnText(3);
     if (!st.columnIsNull(4)) r.outcome = missionOutcomeFromName(st.columnText(4));
     auto real = [&st](int i) -> std::optional<double> {
@@ -183,6 +191,9 @@ std::vector<MissionRunRecord> MissionRepository::runs(std::int64_t missionId) co
     r.numbers.finalLateralErrorMetres = real(9);
     r.numbers.finalHeadingErrorDegrees = real(10);
     if (!st.columnIsNull(11)) r.numbers.collisions = st.columnInt64(11);
+    if (!st.columnIsNull(12)) r.numbers.alignmentObject = st.columnText(12);
+    r.numbers.alignmentErrorMm = real(13);
+    r.numbers.alignmentErrorDeg = real(14);
     out.push_back(std::move(r));
   }
   return out;

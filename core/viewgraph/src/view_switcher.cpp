@@ -189,6 +189,9 @@ int ViewSwitcher::update(const ViewImage& current) {
     }
     return reference_;
   }
+  // ORVS: has the run to the reference met the training rule (the view is reached)?
+  const bool reached = settings_.strategy == SwitchStrategy::Optimal && toReference.valid &&
+                       convergence_.update(toReference.errors);
   if (cycle % std::max(1, settings_.evaluationPeriod) != 0) return reference_;
   // DBRVS looks at every view (it knows where they are); the others at the graph's neighbours.
   SwitchEvaluation ev{cycle, reference_, -1, false,
@@ -210,6 +213,10 @@ int ViewSwitcher::update(const ViewImage& current) {
   } else {
     pending_ = -1;
     pendingCount_ = 0;
+    // A reached view that no candidate beats (e.g. none lies within the cost model's ranges)
+    // hands over to its planned successor: else the camera would hold at an intermediate view.
+    if (reached && plan_.next[std::size_t(reference_)] >= 0)
+      take(plan_.next[std::size_t(reference_)]);
   }
   ev.switched = switched_;
   evaluations_.push_back(std::move(ev));

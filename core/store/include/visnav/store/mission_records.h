@@ -22,8 +22,9 @@ struct MissionRecord {
   std::string createdAt;
 };
 
-/// The numbers of a finished run (schema 4); nullopt where nobody measured them (the final
-/// errors and collisions come from ground truth, known only in simulation).
+/// The numbers of a finished run (schema 4; the alignment schema 6); nullopt where nobody
+/// measured them (the final errors and collisions come from ground truth, known only in
+/// simulation).
 struct MissionRunNumbers {
   std::optional<double> durationSeconds;
   std::optional<double> distanceMetres;  ///< odometric path length
@@ -31,6 +32,11 @@ struct MissionRunNumbers {
   std::optional<double> finalLateralErrorMetres;
   std::optional<double> finalHeadingErrorDegrees;
   std::optional<std::int64_t> collisions;
+  /// Mobile manipulation: the object the gripper was aligned with after arriving, and the final
+  /// alignment of the camera against the object's pre-grasp view (simulator ground truth).
+  std::optional<std::string> alignmentObject;
+  std::optional<double> alignmentErrorMm;
+  std::optional<double> alignmentErrorDeg;
   bool operator==(const MissionRunNumbers&) const = default;
 };
 
