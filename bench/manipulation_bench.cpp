@@ -94,8 +94,8 @@ std::vector<std::string> checkMobileManipulation(const nlohmann::json& p) {
   const int starts = p.at("starts").get<int>();
   const int need = starts - starts / 10;
   if (p.at("aligned").get<int>() < need)
-    failed.push_back("mobile manipulation: " + std::to_string(p.at("aligned").get<int>()) +
-                     " of " + std::to_string(starts) +
+    failed.push_back("mobile manipulation: " + std::to_string(p.at("aligned").get<int>()) + " of " +
+                     std::to_string(starts) +
                      " runs docked and aligned within 1 mm and 0.2 deg (need " +
                      std::to_string(need) + ")");
   return failed;

@@ -15,20 +15,20 @@ namespace visnav::bench {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-// The table top 0.28 m above the floor; the products (5 x 9 x 4 cm) lie flat on it, 0.38 m
-// ahead of the robot (0.28 m ahead of the arm's base), centred on its axis: the pre-grasp view
-// stays within reach (elbow bent 60°-90°) for docking errors of several centimetres.
 const Eigen::Vector3d kBoxSize(0.05, 0.09, 0.04);
-const Eigen::Vector3d kObjectCentre(0.38, 0.0, 0.28 + 0.5 * 0.04);
 constexpr double kPreGraspDistance = 0.15, kLookElevation = 60.0, kLookDistance = 0.22;
 constexpr int kFeaturesPerFace = 400;
 constexpr int kLogoPerFace = 80;  // the tea box's features that are the cereal box's logo
 // The arm reaches a view when it gets this close (else the view is not captured).
 constexpr double kReachMm = 5.0, kReachDeg = 2.0;
 
-Eigen::Isometry3d onTable() {
+Eigen::Vector3d objectCentre(const WorkcellPlacement& p) {
+  return {p.ahead, 0.0, p.tableTop + 0.5 * kBoxSize.z()};
+}
+
+Eigen::Isometry3d onTable(const WorkcellPlacement& p) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  m.translation() = kObjectCentre;
+  m.translation() = objectCentre(p);
   return m;
 }
 
@@ -38,25 +38,25 @@ sim::EyeInHandArm armAt(const Eigen::Isometry3d& wMb, const Eigen::VectorXd& q) 
 
 /// The camera looking at the object's centre from `distance`, `elevationDeg` above the table,
 /// from the arm's side in the vertical plane through the arm's base axis and the object.
-Eigen::Isometry3d inPlaneView(double elevationDeg, double distance) {
-  return sim::hemisphereCamera({180.0, elevationDeg, distance}, kObjectCentre);
+Eigen::Isometry3d inPlaneView(const WorkcellPlacement& p, double elevationDeg, double distance) {
+  return sim::hemisphereCamera({180.0, elevationDeg, distance}, objectCentre(p));
 }
 
 /// The joints of the look pose: 60° above the object, 0.22 m from it.
-Eigen::VectorXd lookJoints() {
+Eigen::VectorXd lookJoints(const WorkcellPlacement& p) {
   auto arm = armAt(armMount(), sim::homeJoints(sim::katana5Chain()));
-  arm.moveTowards(inPlaneView(kLookElevation, kLookDistance));
+  arm.moveTowards(inPlaneView(p, kLookElevation, kLookDistance));
   return arm.joints();
 }
 
 }  // namespace
 
-sim::FeatureScene workcellObject(const std::string& name) {
-  auto cereal = sim::texturedCuboid(kBoxSize, kFeaturesPerFace, 11, onTable());
+sim::FeatureScene workcellObject(const std::string& name, const WorkcellPlacement& placement) {
+  auto cereal = sim::texturedCuboid(kBoxSize, kFeaturesPerFace, 11, onTable(placement));
   cereal.maxIncidenceDeg = 60.0;
   if (name == "cereal box") return cereal;
   if (name == "tea box") {
-    auto tea = sim::texturedCuboid(kBoxSize, kFeaturesPerFace, 12, onTable());
+    auto tea = sim::texturedCuboid(kBoxSize, kFeaturesPerFace, 12, onTable(placement));
     tea.maxIncidenceDeg = 60.0;
     for (std::size_t i = 0; i < tea.features.size(); ++i) {
       if (int(i) % kFeaturesPerFace < kLogoPerFace)
@@ -83,19 +83,20 @@ Eigen::Isometry3d armBaseInWorkcell(const geometry::RobotPose& robot) {
   return dMr * armMount();
 }
 
-ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed) {
+ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed,
+                                   const WorkcellPlacement& placement) {
   ViewGraphScenario s;
   s.name = object;
   s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
-  s.scene = workcellObject(object);
+  s.scene = workcellObject(object, placement);
   sim::ProjectedFeatureCamera capture(s.camera, s.scene, s.noise, seed + 1000);
-  const Eigen::VectorXd look = lookJoints();
+  const Eigen::VectorXd look = lookJoints(placement);
   // A 5-DOF arm reaches a view of the object's centre only from the vertical plane through its
   // base axis and the object: views there (elevation, distance), then the base turned and the
   // wrist rolled from each (the object off-centre, the image rotated), as an operator would jog.
   const auto sweep = [&](int e, double r, int yaw, int roll) {
     auto arm = armAt(armMount(), look);
-    const auto err = arm.moveTowards(inPlaneView(e, r));
+    const auto err = arm.moveTowards(inPlaneView(placement, e, r));
     if (1000.0 * err.translationNorm() > kReachMm || err.angle() / kDeg > kReachDeg) return;
     Eigen::VectorXd q = arm.joints();
     q[0] += yaw * kDeg;
@@ -152,14 +153,15 @@ ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed
 }
 
 ViewGraphScenario dockedScenario(const geometry::CameraIntrinsics& camera,
-                                 const geometry::RobotPose& robot, const std::string& onTableNow) {
+                                 const geometry::RobotPose& robot, const std::string& onTableNow,
+                                 const WorkcellPlacement& placement) {
   ViewGraphScenario s;
   s.name = onTableNow.empty() ? "empty table" : onTableNow;
   s.camera = camera;
-  s.scene = onTableNow.empty() ? sim::FeatureScene{} : workcellObject(onTableNow);
-  s.scene.centre = kObjectCentre;
+  s.scene = onTableNow.empty() ? sim::FeatureScene{} : workcellObject(onTableNow, placement);
+  s.scene.centre = objectCentre(placement);
   const Eigen::Isometry3d wMb = armBaseInWorkcell(robot);
-  const Eigen::VectorXd look = lookJoints();
+  const Eigen::VectorXd look = lookJoints(placement);
   s.start = armAt(wMb, look).pose();
   s.carrier = [wMb, look](const Eigen::Isometry3d&) -> std::unique_ptr<sim::CameraCarrier> {
     return std::make_unique<sim::EyeInHandArm>(armAt(wMb, look));
@@ -167,9 +169,10 @@ ViewGraphScenario dockedScenario(const geometry::CameraIntrinsics& camera,
   return s;
 }
 
-sim::TaskSpaceError preGraspJointReplay(const geometry::RobotPose& robot) {
-  auto taught = armAt(armMount(), lookJoints());
-  taught.moveTowards(inPlaneView(90.0, kPreGraspDistance));
+sim::TaskSpaceError preGraspJointReplay(const geometry::RobotPose& robot,
+                                        const WorkcellPlacement& placement) {
+  auto taught = armAt(armMount(), lookJoints(placement));
+  taught.moveTowards(inPlaneView(placement, 90.0, kPreGraspDistance));
   const auto replay = armAt(armBaseInWorkcell(robot), taught.joints());
   return sim::taskSpaceError(taught.pose(), replay.pose());
 }

@@ -28,9 +28,18 @@ namespace visnav::bench {
 /// features, the same points) with "cereal box".
 inline constexpr const char* kWorkcellObjects[] = {"cereal box", "tea box"};
 
+/// Where the table and the product stand. The default: the table top 0.28 m above the floor,
+/// the product (5 x 9 x 4 cm, lying flat) 0.38 m ahead of the robot (0.28 m ahead of the arm's
+/// base) on its axis, so that the pre-grasp view stays within reach (elbow bent 60°-90°) for
+/// docking errors of several centimetres.
+struct WorkcellPlacement {
+  double ahead = 0.38;     ///< m, the product's centre ahead of the robot's origin
+  double tableTop = 0.28;  ///< m above the floor
+};
+
 /// The object `name` standing on the table (world frame D); std::invalid_argument naming the
 /// known ones otherwise.
-sim::FeatureScene workcellObject(const std::string& name);
+sim::FeatureScene workcellObject(const std::string& name, const WorkcellPlacement& placement = {});
 
 /// The arm's base on the robot, robot frame in the D axes (x forward, y left, z up).
 Eigen::Isometry3d armMount();
@@ -46,18 +55,21 @@ Eigen::Isometry3d armBaseInWorkcell(const geometry::RobotPose& robot);
 /// rolled by +-20°, and the look view. The goal is the pre-grasp view 15 cm straight above the
 /// object. trainingStart and carrier drive the same arm on the same base; `start` is the arm's
 /// look pose (60°, 22 cm).
-ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed = 1);
+ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed = 1,
+                                   const WorkcellPlacement& placement = {});
 
 /// What the arm's camera sees after the robot docked at `robot` (relative to the taught docking
 /// pose) with `onTable` on the table (empty: nothing): the camera on the arm's look joints on
 /// the displaced base. No views (they come from the map).
 ViewGraphScenario dockedScenario(const geometry::CameraIntrinsics& camera,
-                                 const geometry::RobotPose& robot, const std::string& onTable);
+                                 const geometry::RobotPose& robot, const std::string& onTable,
+                                 const WorkcellPlacement& placement = {});
 
 /// The negative control of the step: no vision, the arm replays the joints the pre-grasp view
 /// was captured at, on the base where the robot docked. Its error against the pre-grasp view is
 /// the docking error carried to the camera (the step's servoing has to remove it).
-sim::TaskSpaceError preGraspJointReplay(const geometry::RobotPose& robot);
+sim::TaskSpaceError preGraspJointReplay(const geometry::RobotPose& robot,
+                                        const WorkcellPlacement& placement = {});
 
 /// A stored object: its name and its reference views (from the map's object sets).
 struct KnownObject {

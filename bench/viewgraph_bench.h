@@ -17,8 +17,8 @@ namespace visnav::bench {
 
 struct ViewGraphBenchOptions {
   std::uint64_t seed = 1;
-  int runs = 0;          ///< recorded training runs per scene (0: the scene's trainingRuns)
-  int cycleStarts = 50;  ///< seeded starts of the limit-cycle check
+  int runs = 0;                 ///< recorded training runs per scene (0: the scene's trainingRuns)
+  int cycleStarts = 50;         ///< seeded starts of the limit-cycle check
   int manipulationStarts = 10;  ///< dock + align missions
   std::vector<std::string> parts = {"scenes", "pose", "manipulation"};
   /// (stage, done, total) for a progress display.

@@ -74,7 +74,9 @@ QString gripperCell(const store::MissionRunNumbers& n) {
   if (!n.alignmentObject) return QStringLiteral("—");
   QString text = QString::fromStdString(*n.alignmentObject);
   if (n.alignmentErrorMm && n.alignmentErrorDeg)
-    text += QStringLiteral(" %1 mm %2°").arg(*n.alignmentErrorMm, 0, 'f', 2).arg(*n.alignmentErrorDeg, 0, 'f', 2);
+    text += QStringLiteral(" %1 mm %2°")
+                .arg(*n.alignmentErrorMm, 0, 'f', 2)
+                .arg(*n.alignmentErrorDeg, 0, 'f', 2);
   return text;
 }
 
@@ -234,7 +236,11 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
                                     tr("Heading °"), tr("Gripper")});
   runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   runs_->horizontalHeader()->setStretchLastSection(true);
+  // The goal's name can be long: a fixed width, elided (the whole text in the tooltip).
+  runs_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Interactive);
+  runs_->horizontalHeader()->resizeSection(1, 150);
   runs_->verticalHeader()->hide();
+  runs_->setWordWrap(false);
   runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
   split->addWidget(log_);
@@ -427,12 +433,11 @@ void MissionPanel::reloadRuns() {
                               fmt(n.finalHeadingErrorDegrees, 1),
                               gripperCell(n)};
       // The run's last log lines (the step that ended it) on hover.
-      const QStringList lines =
-          QString::fromStdString(r.log).split('\n', Qt::SkipEmptyParts);
+      const QStringList lines = QString::fromStdString(r.log).split('\n', Qt::SkipEmptyParts);
       const QString tail = lines.mid(std::max<qsizetype>(0, lines.size() - 6)).join('\n');
       for (int c = 0; c < cells.size(); ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
-        item->setToolTip(tail);
+        item->setToolTip(c == 1 ? cells[c] + QStringLiteral("\n\n") + tail : tail);
         runs_->setItem(row, c, item);
       }
     }

@@ -201,6 +201,18 @@ class TestMissionConsole : public QObject {
     QCOMPARE(runs[0].outcome.value(), store::MissionOutcome::Succeeded);
     QVERIFY(*runs[0].numbers.distanceMetres > 0.5);
     QVERIFY(*runs[0].numbers.durationSeconds > 2.0);  // includes the pause
+
+    // No arm on this run: the Gripper column says so; once an alignment is stored with the run
+    // (mobile manipulation, schema 6), the past runs show the object and the final errors.
+    QCOMPARE(panel.runsTable()->horizontalHeaderItem(8)->text(), QString("Gripper"));
+    QCOMPARE(panel.runsTable()->item(0, 8)->text(), QString("—"));
+    store::MissionRunNumbers aligned = runs[0].numbers;
+    aligned.alignmentObject = "cereal box";
+    aligned.alignmentErrorMm = 0.147;
+    aligned.alignmentErrorDeg = 0.031;
+    repo.setRunNumbers(runs[0].id, aligned);
+    panel.reloadRuns();
+    QCOMPARE(panel.runsTable()->item(0, 8)->text(), QString("cereal box 0.15 mm 0.03°"));
   }
 };
 

@@ -132,6 +132,37 @@ class TestObjectAlignment : public QObject {
     }
   }
 
+  void reachedViewHandsOverToThePlan() {
+    // The product 4 cm farther from the robot: ORVS reaches the view 5 cm above the
+    // pre-grasp view, whose other neighbours lie outside the cost model's ranges. Handing the
+    // reached view over to the plan's next one finishes; without it (the negative control) the
+    // camera holds there, 5 cm off.
+    const bench::WorkcellPlacement far{0.42, 0.28};
+    const auto s = bench::workcellScenario("cereal box", 1, far);
+    bench::CostModelTrainingOptions o;
+    o.runs.runs = 120;
+    const auto t = bench::trainCostModel(s, o);
+    const auto graph = bench::viewGraph(s, t.withCriteria);
+    const geometry::RobotPose docked{0.0007, 0.0, 0.75 * kDeg};
+    for (const bool handOver : {true, false}) {
+      bench::GlobalServoSettings settings;
+      settings.switching.handOverReached = handOver;
+      settings.maxIterations = 1500;
+      const auto r = bench::alignGripper("cereal box",
+                                         bench::dockedScenario(s.camera, docked, "cereal box", far),
+                                         w_->known, graph, t.withCriteria, s.goal, settings);
+      qInfo("hand-over %s: %s after %d iterations, %.2f mm %.3f deg, views %zu %s",
+            handOver ? "on" : "off", r.aligned ? "aligned" : "NOT aligned", r.servo.iterationsRun,
+            r.finalErrorMm, r.finalErrorDeg, r.servo.sequence.size(), r.failure.c_str());
+      if (handOver) {
+        QVERIFY2(r.aligned && r.finalErrorMm <= 1.0 && r.finalErrorDeg <= 0.2, r.failure.c_str());
+      } else {
+        QVERIFY(!r.aligned);
+        QVERIFY2(r.finalErrorMm > 20.0, qPrintable(QString::number(r.finalErrorMm)));
+      }
+    }
+  }
+
   void wrongOrNoProductIsRefused() {
     for (const std::string table : {"tea box", ""}) {
       const auto r = align(dockingError(1), table);

@@ -190,8 +190,8 @@ int ViewSwitcher::update(const ViewImage& current) {
     return reference_;
   }
   // ORVS: has the run to the reference met the training rule (the view is reached)?
-  const bool reached = settings_.strategy == SwitchStrategy::Optimal && toReference.valid &&
-                       convergence_.update(toReference.errors);
+  const bool reached = settings_.strategy == SwitchStrategy::Optimal && settings_.handOverReached &&
+                       toReference.valid && convergence_.update(toReference.errors);
   if (cycle % std::max(1, settings_.evaluationPeriod) != 0) return reference_;
   // DBRVS looks at every view (it knows where they are); the others at the graph's neighbours.
   SwitchEvaluation ev{cycle, reference_, -1, false,

@@ -45,6 +45,9 @@ struct SwitchingSettings {
   double hopWeight = 0.1;  ///< cost to goal x (1 + hopWeight x hops)
   int minMatches = 5;
   double convergenceFraction = 0.1;  ///< FCRVS: training_convergence.h
+  /// ORVS: a reached reference that no candidate beats hands over to its planned successor
+  /// (false: the negative control, it may hold there).
+  bool handOverReached = true;
   /// DBRVS: distance between two capture poses = |translation| + radius x rotation angle (m per
   /// rad, about the distance to the object: views that only turn are apart too).
   double distanceRadius = 0.5;
