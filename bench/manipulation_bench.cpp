@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "mission_demo.h"
 #include "object_alignment.h"
@@ -12,7 +13,7 @@ namespace visnav::bench {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;

@@ -131,12 +131,28 @@ ViewGraphScenario workcellScenario(const std::string& object, std::uint64_t seed
   if (s.goal < 0) throw std::logic_error("workcell: the arm does not reach the pre-grasp view");
   s.start = armAt(armMount(), look).pose();
   s.trainingRuns = 200;
+  // Each view's neighbours: the views one jog step away (<= 5.5 cm and 25°), the moves global
+  // servoing makes between references.
+  std::vector<std::vector<int>> near(s.views.size());
+  for (std::size_t i = 0; i < s.views.size(); ++i)
+    for (std::size_t j = 0; j < s.views.size(); ++j) {
+      const auto e = sim::taskSpaceError(*s.views[i].pose, *s.views[j].pose);
+      if (i != j && e.translationNorm() <= 0.055 && e.angle() <= 25.0 * kDeg)
+        near[i].push_back(int(j));
+    }
   const auto views = s.views;
-  s.trainingStart = [views](int v, std::mt19937_64& rng) {
-    // Near view v: its pose moved a few cm and turned a few degrees (the arm gets as near as it
-    // can).
-    std::uniform_real_distribution<double> d(-0.05, 0.05), a(-16.0, 16.0);
-    Eigen::Isometry3d m = *views.at(std::size_t(v)).pose;
+  s.trainingStart = [views, near](int v, std::mt19937_64& rng) {
+    // Half the runs start at a neighbour of view v (within 1 cm and 4°), so that the cost
+    // model's ranges cover the moves between neighbouring references however the runs come
+    // out; the others anywhere within 5 cm and 16° of v. The arm gets as near as it can.
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto& around = near.at(std::size_t(v));
+    const bool fromNeighbour = !around.empty() && u(rng) < 0.5;
+    const double dMax = fromNeighbour ? 0.01 : 0.05, aMax = fromNeighbour ? 4.0 : 16.0;
+    std::uniform_real_distribution<double> d(-dMax, dMax), a(-aMax, aMax);
+    const int from =
+        fromNeighbour ? around[std::size_t(u(rng) * double(around.size())) % around.size()] : v;
+    Eigen::Isometry3d m = *views.at(std::size_t(from)).pose;
     m.translation() += Eigen::Vector3d(d(rng), d(rng), d(rng));
     m.linear() = m.linear() * (Eigen::AngleAxisd(a(rng) * kDeg, Eigen::Vector3d::UnitX()) *
                                Eigen::AngleAxisd(a(rng) * kDeg, Eigen::Vector3d::UnitY()) *

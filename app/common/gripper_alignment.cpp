@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "cost_model_training.h"
@@ -81,7 +83,7 @@ nlohmann::json alignGripperStep(store::Database& db, std::int64_t mapId,
       {"docked_offset",
        {{"lateral_m", docked.x},
         {"forward_m", docked.z},
-        {"heading_deg", docked.theta * 57.29577951308232}}}};
+        {"heading_deg", docked.theta * 180.0 / std::numbers::pi}}}};
   if (!r.servo.sequence.empty()) {
     out["final_error_mm"] = r.finalErrorMm;
     out["final_error_deg"] = r.finalErrorDeg;

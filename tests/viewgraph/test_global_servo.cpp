@@ -115,6 +115,47 @@ class TestGlobalServo : public QObject {
     QCOMPARE(again.sequence, orvs.sequence);
   }
 
+  void reachedViewHandsOverToThePlan() {
+    // ORVS with a cost model that knows only small moves (its error ranges a quarter of the
+    // trained ones; the graph keeps the trained model's edges): once a reference is reached,
+    // no neighbour 15-20° away is a candidate. Handing the reached view over to the plan's next
+    // one still gets to the south pole; without it (the negative control) the camera holds at
+    // the first view it reached.
+    const auto& g = *globe_;
+    // A quarter of the trained ranges, but wide enough for the start's errors to the view above
+    // it (1.5 x), so that the run can begin.
+    int above = -1;
+    for (int v = 0; v < int(g.graph.size()); ++v)
+      if (g.graph.view(v).name == "75/-180") above = v;
+    QVERIFY(above >= 0);
+    sim::ProjectedFeatureCamera camera(g.scenario.camera, g.scenario.scene, {}, 1);
+    const auto start = bench::viewImage(camera.exactView(g.scenario.start));
+    const auto& view = g.graph.view(above).image;
+    const auto e = controlCriteria(start, view, labelMatcher()(start, view), g.scenario.camera,
+                                   bench::momentSettings(g.scenario), {});
+    QVERIFY(e.valid);
+    viewgraph::ErrorRanges narrow = g.training.withCriteria.ranges();
+    for (std::size_t i = 0; i < narrow.max.size(); ++i)
+      narrow.max[i] = std::max(0.25 * narrow.max[i], 1.5 * std::abs(e.errors[i]));
+    const auto shortSighted = CostModel::train(g.training.split.train, narrow);
+    for (const bool handOver : {true, false}) {
+      bench::GlobalServoSettings s;
+      s.switching.handOverReached = handOver;
+      s.maxIterations = 1500;
+      const auto r = bench::runGlobalServo(g.scenario, g.graph, g.plan, shortSighted, s);
+      qInfo("hand-over %s: %s after %d iterations, %d switches, residual %.1f mm; %s",
+            handOver ? "on" : "off", r.converged ? "converged" : "NOT converged", r.iterationsRun,
+            r.switches, r.residualMm, r.failure.c_str());
+      if (handOver) {
+        QVERIFY2(r.converged, r.failure.c_str());
+        QVERIFY(r.switches >= 5);
+      } else {
+        QVERIFY(!r.converged);
+        QVERIFY2(r.switches <= 1, qPrintable(QString::number(r.switches)));
+      }
+    }
+  }
+
   void semiCylinder() {
 #ifdef VISNAV_SANITIZER_TREE
     // About 640 features per view: more than QtTest's 300 s per function under ASan + UBSan.

@@ -138,6 +138,26 @@ class TestViewGraphCli : public QObject {
     QVERIFY(r.err.contains(missing));
     QVERIFY(!QFile::exists(missing));
   }
+
+  void badAlignmentOptionsAreRefusedBeforeTeaching() {
+    // Mobile manipulation's options: an unknown product, or --on-table alone, is refused at
+    // once (no route taught, no database written), naming the known products.
+    QTemporaryDir dir;
+    const QString db = dir.filePath("lab.db");
+    auto r = runCli({"mission", "--demo", "docking", "--align", "coffee tin", "--database", db});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("'coffee tin'") && r.err.contains("'cereal box'") &&
+                 r.err.contains("'tea box'"),
+             qPrintable(r.err));
+    r = runCli({"mission", "--demo", "docking", "--on-table", "tea box", "--database", db});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--on-table needs --align"), qPrintable(r.err));
+    r = runCli({"mission", "--demo", "docking", "--align", "cereal box", "--on-table", "vase",
+                "--database", db});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("'vase'") && r.err.contains("'none'"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(db));
+  }
 };
 
 QTEST_MAIN(TestViewGraphCli)

@@ -196,6 +196,13 @@ int ViewSwitcher::update(const ViewImage& current) {
   // DBRVS looks at every view (it knows where they are); the others at the graph's neighbours.
   SwitchEvaluation ev{cycle, reference_, -1, false,
                       evaluate(current, settings_.strategy == SwitchStrategy::DistanceBased)};
+  // ORVS with hysteresis does not go back to a view it has left: two views of equal cost to the
+  // goal (mirror images about the arm's plane) could otherwise take turns being the cheaper.
+  if (settings_.strategy == SwitchStrategy::Optimal && settings_.hysteresis)
+    for (auto& c : ev.candidates)
+      if (c.view != reference_ &&
+          std::find(sequence_.begin(), sequence_.end(), c.view) != sequence_.end())
+        c.total = std::numeric_limits<double>::infinity();
   ev.best = bestOf(ev.candidates);
   // A tie keeps the reference (symmetric views are equally far from the goal).
   const double bestTotal = totalOf(ev.candidates, ev.best);

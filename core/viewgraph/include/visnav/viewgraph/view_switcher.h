@@ -6,9 +6,11 @@
 //     model on the live criteria) + its offline cost to the goal weighted by (1 + w x hops to
 //     the goal); switch to the cheapest once it was the cheapest in two consecutive
 //     evaluations (the hysteresis; off = weight 0 and one evaluation, the negative control).
-//     A reference the run has reached (the training convergence rule holds) that no candidate
-//     beats hands over to its successor on the offline plan: a view whose neighbours all lie
-//     outside the cost model's ranges would otherwise hold the camera there (docs/viewgraph.md).
+//     With hysteresis a view it has left is no candidate again (mirror-image views of equal
+//     cost could take turns). A reference the run has reached (the training convergence rule
+//     holds) that no candidate beats hands over to its successor on the offline plan: a view
+//     whose neighbours all lie outside the cost model's ranges would otherwise hold the camera
+//     there (docs/viewgraph.md).
 //   FCRVS (fixed convergence): the static Dijkstra path from the first view; switch to the next
 //     view on it once the run to the current one meets the training convergence rule.
 //   DBRVS (distance based): every fifth cycle, over every view, the matchable one whose pose is
