@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "bench_statistics.h"
 #include "mission_demo.h"
 #include "object_alignment.h"
 
@@ -14,12 +15,6 @@ namespace visnav::bench {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 
