@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/wall_clock_attempts.h"
 #include "visnav/engine/engine.h"
 
 using namespace visnav;
@@ -327,28 +328,33 @@ class TestEngine : public QObject {
     // 20 ms of synthetic work in every 33.3 ms cycle; the period's p99 error stays <= 5 ms.
     // 10 s = 300 cycles, so that p99 is a percentile: over 90 cycles (3 s) it was the single
     // worst period, and one 7.9 ms hiccup beside a rendering test failed a CI rehearsal.
-    engine::EngineConfig cfg;
-    cfg.stopAfter = 10s;
-    Rig rig(cfg, std::make_shared<hardware::WallClock>());
-    auto& eng = *rig.engine;
-    eng.addTask("load", 0ns, [](const engine::CycleContext&) {
-      const auto until = std::chrono::steady_clock::now() + 20ms;
-      volatile double x = 0;
-      while (std::chrono::steady_clock::now() < until) x = x + 1.0;
+    // Up to three attempts: a CI run alone on the machine (RUN_SERIAL) once read 10.1 ms with
+    // a cycle lost to a stall of the machine, where this machine reads 0.02-2 ms. An engine
+    // that slept a period after its work (53 ms) or drifted would miss every attempt.
+    const QString miss = testing::holdsInOneOf(3, [] {
+      engine::EngineConfig cfg;
+      cfg.stopAfter = 10s;
+      Rig rig(cfg, std::make_shared<hardware::WallClock>());
+      auto& eng = *rig.engine;
+      eng.addTask("load", 0ns, [](const engine::CycleContext&) {
+        const auto until = std::chrono::steady_clock::now() + 20ms;
+        volatile double x = 0;
+        while (std::chrono::steady_clock::now() < until) x = x + 1.0;
+      });
+      eng.start();
+      eng.waitUntilStopped();
+      const auto r = eng.report();
+      const QString line = QString::asprintf(
+          "%llu cycles, mean period %.3f ms, p99 period error %.3f ms, mean "
+          "cycle %.2f ms, SCHED_FIFO %s",
+          static_cast<unsigned long long>(r.cycles), r.meanPeriodMs, r.p99PeriodErrorMs,
+          r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
+      qInfo("wall clock: %s", qPrintable(line));
+      const bool holds = r.cycles >= 295 && r.cycles <= 301 && r.meanCycleMs >= 19.5 &&
+                         r.p99PeriodErrorMs <= 5.0 && std::abs(r.meanPeriodMs - 33.333) < 1.0;
+      return holds ? QString() : line;
     });
-    eng.start();
-    eng.waitUntilStopped();
-    const auto r = eng.report();
-    qInfo(
-        "wall clock: %llu cycles, mean period %.3f ms, p99 period error %.3f ms, mean cycle %.2f "
-        "ms, "
-        "SCHED_FIFO %s",
-        static_cast<unsigned long long>(r.cycles), r.meanPeriodMs, r.p99PeriodErrorMs,
-        r.meanCycleMs, r.realtimeScheduling ? "yes" : "no");
-    QVERIFY(r.cycles >= 295 && r.cycles <= 301);
-    QVERIFY(r.meanCycleMs >= 19.5);
-    QVERIFY2(r.p99PeriodErrorMs <= 5.0, qPrintable(QString::number(r.p99PeriodErrorMs)));
-    QVERIFY(std::abs(r.meanPeriodMs - 33.333) < 1.0);
+    QVERIFY2(miss.isEmpty(), qPrintable(miss));
   }
 
   void taskTimeIsTheTasksShareOfTheCycle() {
