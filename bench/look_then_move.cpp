@@ -99,25 +99,32 @@ viewgraph::ViewImage poseImage(const PoseScene& s, sim::ProjectedFeatureCamera& 
   return recognitionImage(camera.view(wMc), s.scene, s.recognition, s.camera, wMc);
 }
 
-std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int radii,
-                                        std::uint64_t seed) {
-  std::vector<PoseTestView> out;
+std::vector<sim::HemispherePose> poseTestPoses(const PoseSceneSettings& settings, int perRadius,
+                                               int radii, std::uint64_t seed) {
+  std::vector<sim::HemispherePose> out;
   std::mt19937_64 rng(seed);
-  const double sinMin = std::sin(s.settings.minElevationDeg * std::numbers::pi / 180.0);
+  const double sinMin = std::sin(settings.minElevationDeg * std::numbers::pi / 180.0);
   std::uniform_real_distribution<double> az(-180.0, 180.0), sinEl(sinMin, 1.0);
-  sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, seed + 77);
-  const double r0 = s.settings.radii.front(), r1 = s.settings.radii.back();
+  const double r0 = settings.radii.front(), r1 = settings.radii.back();
   for (int k = 0; k < radii; ++k) {
     const double r = radii > 1 ? r0 + (r1 - r0) * k / (radii - 1) : 0.5 * (r0 + r1);
     for (int i = 0; i < perRadius; ++i) {
-      PoseTestView v;
-      v.truth.azimuthDeg = az(rng);
-      v.truth.elevationDeg = std::asin(sinEl(rng)) * 180.0 / std::numbers::pi;
-      v.truth.radius = r;
-      v.image = poseImage(s, camera, sim::hemisphereCamera(v.truth));
-      out.push_back(std::move(v));
+      sim::HemispherePose p;
+      p.azimuthDeg = az(rng);
+      p.elevationDeg = std::asin(sinEl(rng)) * 180.0 / std::numbers::pi;
+      p.radius = r;
+      out.push_back(p);
     }
   }
+  return out;
+}
+
+std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int radii,
+                                        std::uint64_t seed) {
+  std::vector<PoseTestView> out;
+  sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, seed + 77);
+  for (const auto& p : poseTestPoses(s.settings, perRadius, radii, seed))
+    out.push_back({p, poseImage(s, camera, sim::hemisphereCamera(p))});
   return out;
 }
 
@@ -173,6 +180,44 @@ std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& e
     }
   }
   return out;
+}
+
+nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
+                              const std::vector<PoseTestView>& views,
+                              const std::function<void(const std::string&, int, int)>& progress) {
+  nlohmann::json pose = nlohmann::json::object();
+  std::vector<PoseTestView> chunk;
+  // Evaluate in chunks for the progress display; the means are weighted back together.
+  std::map<std::string, PoseErrors> sum;
+  for (std::size_t i = 0; i < views.size(); i += 56) {
+    if (progress) progress("pose estimation", int(i), int(views.size()));
+    chunk.assign(views.begin() + std::ptrdiff_t(i),
+                 views.begin() + std::ptrdiff_t(std::min(views.size(), i + 56)));
+    for (const auto& [name, e] : evaluatePose(estimator, chunk)) {
+      auto& t = sum[name];
+      t.azimuthDeg += e.azimuthDeg * e.azimuthViews;
+      t.elevationDeg += e.elevationDeg * e.views, t.radiusMm += e.radiusMm * e.views;
+      t.greatCircleDeg += e.greatCircleDeg * e.views, t.msPerView += e.msPerView * e.views;
+      t.views += e.views, t.azimuthViews += e.azimuthViews;
+      t.interpolated += e.interpolated, t.corrected += e.corrected;
+    }
+  }
+  for (auto& [name, t] : sum) {
+    if (t.azimuthViews > 0) t.azimuthDeg /= t.azimuthViews;
+    if (t.views > 0)
+      t.elevationDeg /= t.views, t.radiusMm /= t.views, t.greatCircleDeg /= t.views,
+          t.msPerView /= t.views;
+    pose[name] = {{"azimuth_deg", t.azimuthDeg},
+                  {"elevation_deg", t.elevationDeg},
+                  {"radius_mm", t.radiusMm},
+                  {"great_circle_deg", t.greatCircleDeg},
+                  {"views", t.views},
+                  {"azimuth_views", t.azimuthViews},
+                  {"interpolated", t.interpolated},
+                  {"corrected", t.corrected},
+                  {"ms_per_view", t.msPerView}};
+  }
+  return pose;
 }
 
 int lookThenMoveGoal(const PoseScene& scene) {
@@ -237,38 +282,7 @@ nlohmann::json runPoseEstimationBench(const PoseBenchOptions& o) {
   const viewgraph::PoseEstimator estimator(scene.references, scene.matcher);
   progress("test views", 0, 1);
   const auto views = poseTestViews(scene, o.viewsPerRadius, o.testRadii, o.seed + 100);
-  nlohmann::json pose;
-  std::vector<PoseTestView> chunk;
-  // Evaluate in chunks for the progress display; the means are weighted back together.
-  std::map<std::string, PoseErrors> sum;
-  for (std::size_t i = 0; i < views.size(); i += 56) {
-    progress("pose estimation", int(i), int(views.size()));
-    chunk.assign(views.begin() + std::ptrdiff_t(i),
-                 views.begin() + std::ptrdiff_t(std::min(views.size(), i + 56)));
-    for (const auto& [name, e] : evaluatePose(estimator, chunk)) {
-      auto& t = sum[name];
-      t.azimuthDeg += e.azimuthDeg * e.azimuthViews;
-      t.elevationDeg += e.elevationDeg * e.views, t.radiusMm += e.radiusMm * e.views;
-      t.greatCircleDeg += e.greatCircleDeg * e.views, t.msPerView += e.msPerView * e.views;
-      t.views += e.views, t.azimuthViews += e.azimuthViews;
-      t.interpolated += e.interpolated, t.corrected += e.corrected;
-    }
-  }
-  for (auto& [name, t] : sum) {
-    if (t.azimuthViews > 0) t.azimuthDeg /= t.azimuthViews;
-    if (t.views > 0)
-      t.elevationDeg /= t.views, t.radiusMm /= t.views, t.greatCircleDeg /= t.views,
-          t.msPerView /= t.views;
-    pose[name] = {{"azimuth_deg", t.azimuthDeg},
-                  {"elevation_deg", t.elevationDeg},
-                  {"radius_mm", t.radiusMm},
-                  {"great_circle_deg", t.greatCircleDeg},
-                  {"views", t.views},
-                  {"azimuth_views", t.azimuthViews},
-                  {"interpolated", t.interpolated},
-                  {"corrected", t.corrected},
-                  {"ms_per_view", t.msPerView}};
-  }
+  nlohmann::json pose = poseErrorsJson(estimator, views, progress);
   pose["scene"] = {{"reference_views", scene.references.size()},
                    {"test_views", views.size()},
                    {"grid_step_deg", ss.gridStepDeg},

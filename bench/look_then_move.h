@@ -51,8 +51,11 @@ struct PoseTestView {
   viewgraph::ViewImage image;
 };
 
-/// `perRadius` seeded views at each of `radii` radii evenly from the smallest to the largest
+/// `perRadius` seeded viewpoints at each of `radii` radii evenly from the smallest to the largest
 /// reference radius; azimuth uniform, elevation uniform on the sphere within the grid's range.
+std::vector<sim::HemispherePose> poseTestPoses(const PoseSceneSettings& settings, int perRadius,
+                                               int radii, std::uint64_t seed);
+/// The scene's images from poseTestPoses(scene.settings, perRadius, radii, seed).
 std::vector<PoseTestView> poseTestViews(const PoseScene& scene, int perRadius, int radii,
                                         std::uint64_t seed);
 
@@ -79,6 +82,13 @@ struct PoseErrors {
 std::map<std::string, PoseErrors> evaluatePose(
     const viewgraph::PoseEstimator& estimator, const std::vector<PoseTestView>& views,
     const std::vector<PoseVariant>& variants = poseVariants());
+
+/// Every variant on every test view, as JSON keyed by variant name (azimuth_deg, elevation_deg,
+/// radius_mm, great_circle_deg, views, azimuth_views, interpolated, corrected, ms_per_view);
+/// evaluated in chunks of 56 views, each announced to `progress` ("pose estimation", done, total).
+nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
+                              const std::vector<PoseTestView>& views,
+                              const std::function<void(const std::string&, int, int)>& progress);
 
 struct LookThenMoveRun {
   sim::HemispherePose start, estimate;

@@ -8,6 +8,7 @@
 #include "cost_model_training.h"
 #include "look_then_move.h"
 #include "manipulation_bench.h"
+#include "pose_rendered.h"
 #include "visnav/sim/feature_globe.h"
 
 namespace visnav::bench {
@@ -88,6 +89,13 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     pose.progress = o.progress;
     out["pose"] = runPoseEstimationBench(pose);
   }
+  if (has("pose_rendered")) {
+    RenderedPoseSettings rendered;
+    rendered.seed = o.seed;
+    rendered.kind = o.poseFeatures;
+    rendered.progress = o.progress;
+    out["pose_rendered"] = runRenderedPoseBench(o.textureDir, rendered);
+  }
   if (!has("scenes")) return out;
   runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
   runScene(cuboidScenario(o.seed), o, out["scenes"]["cuboid"]);
@@ -133,6 +141,8 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
       failed.push_back(miss);
   if (out.contains("pose"))
     for (const auto& miss : checkPose(out.at("pose"))) failed.push_back("pose: " + miss);
+  if (out.contains("pose_rendered"))
+    for (const auto& miss : checkRenderedPose(out.at("pose_rendered"))) failed.push_back(miss);
   if (!out.contains("scenes")) return failed;
   const auto& g = out.at("scenes").at("globe");
   const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");

@@ -190,11 +190,16 @@ int benchCommand(const std::vector<std::string>& args) {
     if (const auto p = a.value("parts")) {
       o.parts = splitList(*p);
       for (const auto& part : o.parts)
-        if (part != "scenes" && part != "pose" && part != "manipulation")
-          throw UsageError("bench viewgraph: --parts takes scenes, pose, manipulation, not '" +
-                           part + "'");
+        if (part != "scenes" && part != "pose" && part != "pose_rendered" && part != "manipulation")
+          throw UsageError(
+              "bench viewgraph: --parts takes scenes, pose, pose_rendered, manipulation, not '" +
+              part + "'");
       if (o.parts.empty()) throw UsageError("bench viewgraph: --parts names no part");
     }
+    o.textureDir = app::resourceDir() / "textures";
+    o.poseFeatures = a.value("kinds").value_or("orb");
+    if (o.poseFeatures != "orb" && o.poseFeatures != "sift")
+      throw UsageError("bench viewgraph: --kinds takes orb or sift, not '" + o.poseFeatures + "'");
     o.progress = [](const std::string& stage, int done, int total) {
       std::cerr << "\r" << stage << " " << done + 1 << "/" << total << "      " << std::flush;
     };

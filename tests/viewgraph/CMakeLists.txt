@@ -8,7 +8,7 @@ visnav_qtest(test_global_servo SOURCES test_global_servo.cpp LIBS visnav_viewgra
   LABELS viewgraph TIMEOUT 300)
 
 # `visnav-cli viewgraph train`: the JSON, the stored model, bad options.
-visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp LIBS visnav::viewgraph
+visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp ../support/cli_run.h LIBS visnav::viewgraph
   visnav_viewgraph_episode visnav_appcommon
   LABELS viewgraph TIMEOUT 120)
 add_dependencies(test_viewgraph_cli visnav-cli)
@@ -24,3 +24,10 @@ visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_vie
 # errors, against joint replay (the negative control) and the wrong or no object on the table.
 visnav_qtest(test_object_alignment SOURCES test_object_alignment.cpp LIBS visnav_viewgraph_episode
   LABELS viewgraph TIMEOUT 300)
+
+# Look-then-move on rendered images (bench/pose_rendered.h): 576 rendered reference views of a
+# textured can, ORB matched by descriptor, 24 test views; FSI against SNN (about 20 s).
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  visnav_qtest(test_pose_rendered SOURCES test_pose_rendered.cpp LIBS visnav_bench
+    LABELS viewgraph render TIMEOUT 300)
+endif()

@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/cli_run.h"
 #include "global_servo_episode.h"
 #include "view_graph_storage.h"
 #include "visnav/store/statement.h"
@@ -17,21 +18,7 @@
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QString out, err;
-};
-
-CliRun runCli(const QStringList& args) {
-  QProcess p;
-  p.start(VISNAV_CLI, args);
-  CliRun r;
-  if (!p.waitForFinished(120000)) return r;
-  r.exitCode = p.exitCode();
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
+using visnav::testing::runCli;
 
 }  // namespace
 
@@ -157,6 +144,20 @@ class TestViewGraphCli : public QObject {
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("'vase'") && r.err.contains("'none'"), qPrintable(r.err));
     QVERIFY(!QFile::exists(db));
+  }
+
+  void badBenchPartsAndFeaturesAreRefused() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("b.json");
+    auto r = runCli({"bench", "viewgraph", "--parts", "pose_rendred", "--json", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("'pose_rendred'") && r.err.contains("pose_rendered"),
+             qPrintable(r.err));
+    r = runCli(
+        {"bench", "viewgraph", "--parts", "pose_rendered", "--kinds", "surf", "--json", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("'surf'") && r.err.contains("orb or sift"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
   }
 };
 
