@@ -130,15 +130,17 @@ std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int r
 
 std::vector<PoseVariant> poseVariants() {
   using viewgraph::PoseMethod;
-  viewgraph::PoseEstimationSettings plain, noCorrection, noM;
+  viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone;
   noCorrection.falseNeighbourCorrection = false;
   noM.robust = false;
+  siiAlone.fixedScaleFallback = false;
   return {{"snn", PoseMethod::Snn, plain},
           {"wann", PoseMethod::Wann, plain},
           {"fsi", PoseMethod::Fsi, plain},
           {"sii", PoseMethod::Sii, plain},
           {"sii_no_correction", PoseMethod::Sii, noCorrection},
-          {"sii_no_m_estimator", PoseMethod::Sii, noM}};
+          {"sii_no_m_estimator", PoseMethod::Sii, noM},
+          {"sii_no_fsi_fallback", PoseMethod::Sii, siiAlone}};
 }
 
 std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& estimator,
@@ -170,6 +172,7 @@ std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& e
       r.greatCircleDeg += sim::hemisphereAngleDeg(est, v.truth);
       r.interpolated += e.interpolated ? 1 : 0;
       r.corrected += e.corrections > 0 ? 1 : 0;
+      r.fixedScale += e.fixedScale ? 1 : 0;
     }
   }
   for (auto& [name, r] : out) {
@@ -199,7 +202,7 @@ nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
       t.elevationDeg += e.elevationDeg * e.views, t.radiusMm += e.radiusMm * e.views;
       t.greatCircleDeg += e.greatCircleDeg * e.views, t.msPerView += e.msPerView * e.views;
       t.views += e.views, t.azimuthViews += e.azimuthViews;
-      t.interpolated += e.interpolated, t.corrected += e.corrected;
+      t.interpolated += e.interpolated, t.corrected += e.corrected, t.fixedScale += e.fixedScale;
     }
   }
   for (auto& [name, t] : sum) {
@@ -215,6 +218,7 @@ nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
                   {"azimuth_views", t.azimuthViews},
                   {"interpolated", t.interpolated},
                   {"corrected", t.corrected},
+                  {"fixed_scale", t.fixedScale},
                   {"ms_per_view", t.msPerView}};
   }
   return pose;

@@ -75,6 +75,7 @@ struct PoseErrors {
   int views = 0, azimuthViews = 0;
   int interpolated = 0;  ///< views where FSI/SII interpolated (else WANN's estimate)
   int corrected = 0;     ///< views with at least one false-neighbour correction
+  int fixedScale = 0;    ///< SII views that took FSI's estimate (too few features on 9 views)
   double msPerView = 0.0;
 };
 
@@ -122,7 +123,8 @@ struct PoseBenchOptions {
   std::function<void(const std::string&, int, int)> progress;
 };
 
-/// The `pose` object: per variant (snn, wann, fsi, sii, sii_no_correction, sii_no_m_estimator)
+/// The `pose` object: per variant (snn, wann, fsi, sii, sii_no_correction, sii_no_m_estimator,
+/// sii_no_fsi_fallback)
 /// azimuth_deg, elevation_deg, radius_mm, great_circle_deg, ...; the scene; look_then_move.
 nlohmann::json runPoseEstimationBench(const PoseBenchOptions& options);
 /// Misses against issue 8's bar (SII with correction <= 0.82 deg azimuth, 0.26 deg elevation,

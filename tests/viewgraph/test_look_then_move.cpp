@@ -229,6 +229,42 @@ class TestLookThenMove : public QObject {
     QVERIFY(plain.azimuthDeg > 0.82);
   }
 
+  void siiFallsBackToFsiWhenTheHemispheresShareNothing() {
+    // Real features across a scale change: the views on the other hemispheres share nothing
+    // with the current view (their labels moved away), so SII's nine views have no common
+    // feature. SII then takes FSI's estimate on the most similar hemisphere; the control, the
+    // thesis's SII alone, can only give WANN's.
+    auto refs = scene_->references;
+    for (std::size_t v = 0; v < refs.size(); ++v)
+      if (std::abs(scene_->referencePoses[v].radius - 0.235) > 1e-9)
+        for (auto& label : refs[v].image.labels) label += 1000000;
+    const PoseEstimator estimator(refs, scene_->matcher);
+    const auto views = bench::poseTestViews(*scene_, 6, 1, 202);  // all at 235 mm
+    PoseEstimationSettings alone;
+    alone.fixedScaleFallback = false;
+    int fellBack = 0;
+    double fallbackDeg = 0.0, wannDeg = 0.0;
+    for (const auto& v : views) {
+      const auto m = estimator.match(v.image);
+      const auto e = estimator.estimate(v.image, m, PoseMethod::Sii, estimator.settings());
+      const auto w = estimator.estimate(v.image, m, PoseMethod::Sii, alone);
+      QVERIFY(!w.interpolated && !w.fixedScale);
+      if (e.fixedScale) {
+        QVERIFY(e.interpolated && e.method == PoseMethod::Sii);
+        QVERIFY2(e.failure.find("scale-invariant") == 0, e.failure.c_str());
+        ++fellBack;
+      }
+      const sim::HemispherePose est{e.viewpoint.azimuthDeg, e.viewpoint.elevationDeg, 0.235},
+          wann{w.viewpoint.azimuthDeg, w.viewpoint.elevationDeg, 0.235};
+      fallbackDeg += sim::hemisphereAngleDeg(est, v.truth) / double(views.size());
+      wannDeg += sim::hemisphereAngleDeg(wann, v.truth) / double(views.size());
+    }
+    qInfo("SII on one shared hemisphere: %d of %zu by FSI, %.2f deg (WANN %.2f deg)", fellBack,
+          views.size(), fallbackDeg, wannDeg);
+    QCOMPARE(fellBack, int(views.size()));
+    QVERIFY(fallbackDeg < 0.5 * wannDeg);
+  }
+
   void lookThenMoveBeatsServoingFromTheStart() {
     const int goal = bench::lookThenMoveGoal(*scene_);
     QVERIFY(goal >= 0);

@@ -181,7 +181,17 @@ PoseEstimate PoseEstimator::estimate(const ViewImage& current, const CurrentMatc
     throw ViewGraphError("pose estimation: matches for " + std::to_string(m.matches.size()) +
                          " views, the estimator has " + std::to_string(views_.size()));
   if (method == PoseMethod::Snn || method == PoseMethod::Wann) return nearest(m, method);
-  return interpolate(current, m, method, s);
+  PoseEstimate e = interpolate(current, m, method, s);
+  if (method != PoseMethod::Sii || e.interpolated || !s.fixedScaleFallback) return e;
+  // Real features: the nine views of SII may share too few features for a triangle (the scale
+  // changes by the hemispheres' ratio) while the most similar hemisphere's three share enough.
+  // FSI's estimate there beats WANN's (docs/look-then-move.md "Rendered").
+  PoseEstimate f = interpolate(current, m, PoseMethod::Fsi, s);
+  if (!f.interpolated) return e;
+  f.method = PoseMethod::Sii;
+  f.fixedScale = true;
+  f.failure = "scale-invariant: " + e.failure;
+  return f;
 }
 
 PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentMatches& m,

@@ -47,6 +47,9 @@ struct PoseEstimationSettings {
   int minTriangles = 3;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
+  /// SII: when its nine views share too few features for any triangle, take FSI's estimate on
+  /// the most similar hemisphere rather than WANN's (false: WANN's, the thesis's SII alone).
+  bool fixedScaleFallback = true;
 };
 
 /// The current image matched against every reference view.
@@ -65,6 +68,9 @@ struct PoseEstimate {
   int triangles = 0;                          ///< feature triangles in the final fit
   int corrections = 0;                        ///< false-neighbour corrections taken
   bool clamped = false;  ///< the estimate fell outside its region and was moved onto it
+  /// SII only: its nine views shared too few features and the estimate is FSI's on the most
+  /// similar hemisphere (`failure` says why SII could not interpolate).
+  bool fixedScale = false;
   std::string failure;
 };
 
