@@ -33,7 +33,7 @@ add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_be
             navigation_bench_doors.cpp door_layouts.cpp door_visibility.cpp door_matching.cpp
             door_set.cpp door_dump.cpp door_dataset_failures.cpp faults_bench.cpp
             faults_bench_mission.cpp
-            hardware_bench.cpp viewgraph_bench.cpp manipulation_bench.cpp pose_rendered.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
+            hardware_bench.cpp viewgraph_bench.cpp viewgraph_rendered.cpp manipulation_bench.cpp pose_rendered.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
 target_sources(visnav_bench PRIVATE ${_visnav_commit_source})
 add_dependencies(visnav_bench visnav_git_commit)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

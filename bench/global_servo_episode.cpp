@@ -25,16 +25,15 @@ std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
   std::uniform_int_distribution<int> pick(0, int(s.views.size()) - 1);
   servo::MomentsController controller(s.camera);
   const viewgraph::ErrorRanges none;
-  const auto matcher = viewgraph::labelMatcher();
+  const auto& matcher = s.matcher;
   for (int run = 0; run < settings.runs; ++run) {
     if (progress) progress(run, settings.runs);
-    sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, settings.seed * 7919 + run);
+    const auto camera = viewCamera(s, settings.seed * 7919 + run);
     const int target = pick(rng);
     const auto& reference = s.views[std::size_t(target)].image;
     // A start that sees enough of the reference (bounded redraws).
     Eigen::Isometry3d start = s.trainingStart(target, rng);
-    for (int k = 0; k < 20 && matcher(viewImage(camera.exactView(start)), reference).size() < 5;
-         ++k)
+    for (int k = 0; k < 20 && matcher(camera.exactView(start), reference).size() < 5; ++k)
       start = s.trainingStart(target, rng);
     const auto body = carrierAt(s, start);
     controller.reset();
@@ -42,7 +41,7 @@ std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
     std::vector<viewgraph::ControlCriteria> steps;
     int convergedAt = -1;
     for (int i = 0; i < settings.maxIterations; ++i) {
-      const auto current = viewImage(camera.view(body->pose()));
+      const auto current = camera.view(body->pose());
       const auto m = matcher(current, reference);
       auto c = viewgraph::controlCriteria(current, reference, m, s.camera,
                                           controller.settings().moments, none);
@@ -72,15 +71,15 @@ GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
   GlobalServoResult r;
   servo::MomentsController controller(s.camera);
   viewgraph::ViewSwitcher switcher(graph, plan, model, s.camera, controller.settings().moments,
-                                   viewgraph::labelMatcher(), settings.switching);
-  sim::ProjectedFeatureCamera camera(s.camera, s.scene, s.noise, settings.seed);
+                                   s.matcher, settings.switching);
+  const auto camera = viewCamera(s, settings.seed);
   const auto body = carrierAt(s, s.start);
-  const auto matcher = viewgraph::labelMatcher();
+  const auto& matcher = s.matcher;
   double evalMs = 0.0;
   int evals = 0, idle = 0;
   for (int i = 0; i < settings.maxIterations; ++i) {
     r.iterationsRun = i + 1;
-    const auto current = viewImage(camera.view(body->pose()));
+    const auto current = camera.view(body->pose());
     const std::size_t before = switcher.evaluations().size();
     const auto t0 = std::chrono::steady_clock::now();
     const int ref = switcher.update(current);

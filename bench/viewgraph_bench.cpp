@@ -9,6 +9,7 @@
 #include "look_then_move.h"
 #include "manipulation_bench.h"
 #include "pose_rendered.h"
+#include "viewgraph_rendered.h"
 #include "visnav/sim/feature_globe.h"
 
 namespace visnav::bench {
@@ -96,6 +97,15 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     rendered.progress = o.progress;
     out["pose_rendered"] = runRenderedPoseBench(o.textureDir, rendered);
   }
+  if (has("scenes_rendered")) {
+    try {
+      RenderedGlobeSettings g;
+      g.seed = o.seed;
+      runScene(renderedGlobeScenario(o.textureDir, g), o, out["scenes_rendered"]["globe"]);
+    } catch (const std::exception& e) {
+      out["scenes_rendered"]["error"] = e.what();
+    }
+  }
   if (!has("scenes")) return out;
   runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
   runScene(cuboidScenario(o.seed), o, out["scenes"]["cuboid"]);
@@ -143,6 +153,21 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     for (const auto& miss : checkPose(out.at("pose"))) failed.push_back("pose: " + miss);
   if (out.contains("pose_rendered"))
     for (const auto& miss : checkRenderedPose(out.at("pose_rendered"))) failed.push_back(miss);
+  if (out.contains("scenes_rendered")) {
+    const auto& r = out.at("scenes_rendered");
+    if (r.contains("error")) {
+      failed.push_back("scenes_rendered: " + r.at("error").get<std::string>());
+    } else {
+      const auto& g = r.at("globe");
+      const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
+      if (orvs < 0 || fcrvs < 0 || dbrvs < 0)
+        failed.push_back("rendered globe: a strategy did not converge (orvs " +
+                         std::to_string(orvs) + ", fcrvs " + std::to_string(fcrvs) + ", dbrvs " +
+                         std::to_string(dbrvs) + ")");
+      else if (orvs > 0.6 * fcrvs || orvs > 1.1 * dbrvs)
+        failed.push_back("rendered globe: orvs > 0.6 x fcrvs or > 1.1 x dbrvs iterations");
+    }
+  }
   if (!out.contains("scenes")) return failed;
   const auto& g = out.at("scenes").at("globe");
   const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");

@@ -17,19 +17,18 @@ viewgraph::ViewImage viewImage(const sim::ProjectedView& view) {
   return {view.features, view.ids};
 }
 
-ViewGraphScenario globeScenario(std::uint64_t seed) {
+ViewGraphScenario globeScenario(std::uint64_t seed, double distance) {
   ViewGraphScenario s;
   s.name = "globe";
   s.camera = geometry::CameraIntrinsics::centred(640, 480, 600.0);
   sim::GlobeSettings g;
   g.seed = seed;
   s.scene = sim::featureGlobe(g);
-  constexpr double kDistance = 0.45;
   sim::ProjectedFeatureCamera capture(s.camera, s.scene, s.noise, seed + 1000);
   const auto add = [&](double lat, double lon, const std::string& name) {
     viewgraph::ReferenceView v;
     v.name = name;
-    v.pose = sim::globeCamera(lat, lon, kDistance);
+    v.pose = sim::globeCamera(lat, lon, distance);
     v.image = viewImage(capture.view(*v.pose));
     s.views.push_back(std::move(v));
     s.sparse.push_back(!sim::globeIsLand(lat, lon));
@@ -43,13 +42,13 @@ ViewGraphScenario globeScenario(std::uint64_t seed) {
   add(-90, 0, "south pole");
   grid.emplace_back(-90, 0);
   s.goal = int(s.views.size()) - 1;
-  s.start = sim::globeCamera(80, 180, kDistance);
-  s.trainingStart = [grid, kDistance](int v, std::mt19937_64& rng) {
+  s.start = sim::globeCamera(80, 180, distance);
+  s.trainingStart = [grid, distance](int v, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> dLat(-16, 16), dLon(-22, 22), dRoll(-8, 8),
         dDist(0.95, 1.05);
     const auto [lat, lon] = grid.at(std::size_t(v));
     const double la = std::clamp(lat + dLat(rng), -89.0, 85.0);
-    return sim::globeCamera(la, lon + dLon(rng), kDistance * dDist(rng), dRoll(rng));
+    return sim::globeCamera(la, lon + dLon(rng), distance * dDist(rng), dRoll(rng));
   };
   return s;
 }
@@ -144,6 +143,14 @@ ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed) {
   throw std::invalid_argument("unknown scene '" + name + "' (known: globe, cylinder, cuboid)");
 }
 
+ViewCamera viewCamera(const ViewGraphScenario& s, std::uint64_t seed) {
+  if (s.imaging) return s.imaging(seed);
+  const auto camera =
+      std::make_shared<sim::ProjectedFeatureCamera>(s.camera, s.scene, s.noise, seed);
+  return {[camera](const Eigen::Isometry3d& wMc) { return viewImage(camera->view(wMc)); },
+          [camera](const Eigen::Isometry3d& wMc) { return viewImage(camera->exactView(wMc)); }};
+}
+
 std::unique_ptr<sim::CameraCarrier> carrierAt(const ViewGraphScenario& scenario,
                                               const Eigen::Isometry3d& start) {
   if (scenario.carrier) return scenario.carrier(start);
@@ -154,7 +161,7 @@ viewgraph::ReferenceViewGraph viewGraph(const ViewGraphScenario& scenario,
                                         const viewgraph::CostModel& model) {
   viewgraph::ReferenceViewGraph g;
   for (const auto& v : scenario.views) g.addView(v);
-  g.connect(viewgraph::labelMatcher(),
+  g.connect(scenario.matcher,
             viewgraph::costModelEdgeCost(model, scenario.camera, momentSettings(scenario)), 5);
   return g;
 }

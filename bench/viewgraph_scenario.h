@@ -21,6 +21,13 @@
 
 namespace visnav::bench {
 
+/// What a run's camera delivers at a pose (wMc in the scene's frame).
+struct ViewCamera {
+  std::function<viewgraph::ViewImage(const Eigen::Isometry3d&)> view;  ///< with the camera's noise
+  /// Without noise (where a start is checked for enough shared features).
+  std::function<viewgraph::ViewImage(const Eigen::Isometry3d&)> exactView;
+};
+
 struct ViewGraphScenario {
   std::string name;
   geometry::CameraIntrinsics camera;
@@ -34,6 +41,11 @@ struct ViewGraphScenario {
   std::function<Eigen::Isometry3d(int view, std::mt19937_64&)> trainingStart;
   /// Recorded training runs of the bench's cost model (the issue asks for 150 or more).
   int trainingRuns = 150;
+  /// The camera of a run whose noise stream is `seed`. Empty: the projected-feature camera on
+  /// `scene` with `noise`, its features labelled by scene point; a rendered scene sets it (and
+  /// `matcher` to descriptor matching).
+  std::function<ViewCamera(std::uint64_t seed)> imaging;
+  viewgraph::FeatureMatcher matcher = viewgraph::labelMatcher();
   /// What carries the camera, placed at a start pose (empty: the free-flying camera).
   std::function<std::unique_ptr<sim::CameraCarrier>(const Eigen::Isometry3d& start)> carrier;
 };
@@ -45,7 +57,8 @@ std::unique_ptr<sim::CameraCarrier> carrierAt(const ViewGraphScenario& scenario,
 /// Sec. 6.4.1: the globe (radius 0.3 m), reference views 0.45 m from its centre every 15° of
 /// latitude (75° N - 75° S) and 20° of longitude, one above the south pole (the goal); the start
 /// above 80° N 180° E, so the geometric route crosses the Pacific.
-ViewGraphScenario globeScenario(std::uint64_t seed = 1);
+/// `distance`: the views' and the start's distance from the centre (m).
+ViewGraphScenario globeScenario(std::uint64_t seed = 1, double distance = 0.45);
 
 /// Sec. 6.4.2: the camera on the axis of a semi-cylinder (radius 0.5 m) whose wall carries a
 /// panorama band between a sparse sky band and a ground band; 15 x 6 reference views 10° of
@@ -63,6 +76,8 @@ ViewGraphScenario cuboidScenario(std::uint64_t seed = 1);
 /// "globe", "cylinder" or "cuboid" (std::invalid_argument naming the known ones otherwise).
 ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed = 1);
 
+/// The scenario's camera for noise stream `seed` (`imaging`, or the projected-feature camera).
+ViewCamera viewCamera(const ViewGraphScenario& scenario, std::uint64_t seed);
 /// The scene's projected view as global servoing sees it (features labelled by scene point).
 viewgraph::ViewImage viewImage(const sim::ProjectedView& view);
 

@@ -190,9 +190,11 @@ int benchCommand(const std::vector<std::string>& args) {
     if (const auto p = a.value("parts")) {
       o.parts = splitList(*p);
       for (const auto& part : o.parts)
-        if (part != "scenes" && part != "pose" && part != "pose_rendered" && part != "manipulation")
+        if (part != "scenes" && part != "scenes_rendered" && part != "pose" &&
+            part != "pose_rendered" && part != "manipulation")
           throw UsageError(
-              "bench viewgraph: --parts takes scenes, pose, pose_rendered, manipulation, not '" +
+              "bench viewgraph: --parts takes scenes, scenes_rendered, pose, pose_rendered, "
+              "manipulation, not '" +
               part + "'");
       if (o.parts.empty()) throw UsageError("bench viewgraph: --parts names no part");
     }

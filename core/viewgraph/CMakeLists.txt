@@ -5,4 +5,4 @@
 file(GLOB _src CONFIGURE_DEPENDS src/*.cpp)
 visnav_core_module(viewgraph SOURCES ${_src}
   PUBLIC_DEPS visnav::vision visnav::servo Eigen3::Eigen
-  PRIVATE_DEPS opencv_core opencv_ml)
+  PRIVATE_DEPS opencv_core opencv_ml opencv_calib3d)

@@ -31,3 +31,10 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_pose_rendered SOURCES test_pose_rendered.cpp LIBS visnav_bench
     LABELS viewgraph render TIMEOUT 300)
 endif()
+# The rendered globe (bench/viewgraph_rendered.h): 199 rendered views of the Blue Marble sphere;
+# verified descriptor matches keep the start's neighbour and refuse the far side, where the
+# ratio test alone matches (about 5 s).
+if(TARGET visnav_osg_render AND TARGET visnav_bench)
+  visnav_qtest(test_globe_rendered SOURCES test_globe_rendered.cpp LIBS visnav_bench
+    LABELS viewgraph render TIMEOUT 120)
+endif()

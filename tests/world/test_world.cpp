@@ -210,6 +210,13 @@ void TestWorld::malformedWorldIsRefused_data() {
       << "{" + h + R"(, "robot": {"omni": {"min_elevation_deg": 20, "max_elevation_deg": 10}}})"
       << "robot.omni.max_elevation_deg"
       << "above";
+  QTest::newRow("sphere without centre") << "{" + h + R"(, "spheres": [{"radius": 0.3}]})"
+                                         << "spheres[0].centre"
+                                         << "missing";
+  QTest::newRow("sphere of radius 0")
+      << "{" + h + R"(, "spheres": [{"centre": [0, 1.3, 0], "radius": 0}]})"
+      << "spheres[0].radius"
+      << "> 0";
   QTest::newRow("dock marker off the face")
       << "{" + h + R"(, "docks": [{"centre": [0, 0], "markers": [[0.5, 0]]}]})"
       << "docks[0].markers[0]"
@@ -275,6 +282,15 @@ void TestWorld::minimalWorldHasDocumentedDefaults() {
   QCOMPARE(one.walls.at(0).material.colour, Material{}.colour);
   QCOMPARE(one.doors.at(0).height, Door{}.height);
   QCOMPARE(one.doors.at(0).open, false);
+
+  // A sphere (the globe of global servoing): centre in 3D, the default radius.
+  const World globe = parseWorld("{" + header().toStdString() + R"(,
+      "spheres": [{"name": "globe", "centre": [0.5, 1.3, -2]}]})",
+                                 "globe.json");
+  QCOMPARE(int(globe.spheres.size()), 1);
+  QCOMPARE(globe.spheres.at(0).name, std::string("globe"));
+  QCOMPARE(globe.spheres.at(0).centre, Eigen::Vector3d(0.5, 1.3, -2));
+  QCOMPARE(globe.spheres.at(0).radius, Sphere{}.radius);
 }
 
 void TestWorld::unitsAreConverted() {

@@ -143,6 +143,15 @@ Cylinder parseCylinder(Object& o, const std::filesystem::path& dir) {
   return c;
 }
 
+Sphere parseSphere(Object& o, const std::filesystem::path& dir) {
+  Sphere s;
+  s.name = o.string("name", "");
+  s.centre = o.required("centre").vec3();
+  s.radius = o.number("radius", s.radius, positive, "a radius > 0 m");
+  s.material = material(o, "material", dir);
+  return s;
+}
+
 DockingStation parseDock(Object& o, const std::filesystem::path& dir) {
   DockingStation d;
   d.centre = o.requiredVec2("centre");
@@ -296,6 +305,7 @@ World parseWorld(const std::string& jsonText, const std::filesystem::path& file)
   w.posters = list<Poster>(top, "posters", [&](Object& o) { return parsePoster(o, dir); });
   w.boxes = list<Box>(top, "boxes", [&](Object& o) { return parseBox(o, dir); });
   w.cylinders = list<Cylinder>(top, "cylinders", [&](Object& o) { return parseCylinder(o, dir); });
+  w.spheres = list<Sphere>(top, "spheres", [&](Object& o) { return parseSphere(o, dir); });
   w.docks = list<DockingStation>(top, "docks", [&](Object& o) { return parseDock(o, dir); });
   w.lights = list<Light>(top, "lights", parseLight);
   if (w.lights.size() > kMaxLights)

@@ -101,6 +101,25 @@ void MeshBuilder::addCylinder(const Eigen::Vector3d& base, double radius, double
   }
 }
 
+void MeshBuilder::addSphere(const Eigen::Vector3d& centre, double radius, int stacks, int slices) {
+  const auto direction = [](double lat, double lon) {
+    return Eigen::Vector3d(std::cos(lat) * std::cos(lon), std::sin(lat),
+                           -std::cos(lat) * std::sin(lon));
+  };
+  const auto vertex = [&](int i, int j) {  // i: stack (south to north), j: slice (west to east)
+    const double t = double(i) / stacks, s = double(j) / slices;
+    const double lat = (t - 0.5) * std::numbers::pi, lon = (s - 0.5) * 2.0 * std::numbers::pi;
+    const Eigen::Vector3d n = direction(lat, lon);
+    addVertex(centre + radius * n, n, s, t);
+  };
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      // Counter-clockwise seen from outside: east is to the right when north is up.
+      vertex(i, j), vertex(i, j + 1), vertex(i + 1, j + 1);
+      vertex(i, j), vertex(i + 1, j + 1), vertex(i + 1, j);
+    }
+}
+
 void MeshBuilder::addDisc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
                           double radius, int segments) {
   const Eigen::Vector3d n = normal.normalized();

@@ -30,6 +30,11 @@ class MeshBuilder {
   void addCylinder(const Eigen::Vector3d& base, double radius, double height, double tile_m,
                    int segments = 32);
 
+  /// A sphere with an equirectangular texture (sim::Sphere): t from the south pole (0) to the
+  /// north pole (1) along +y, s from longitude -180° (0) eastwards, longitude 0 along +x and
+  /// 90° E along -z.
+  void addSphere(const Eigen::Vector3d& centre, double radius, int stacks = 64, int slices = 128);
+
   /// A flat disc facing `normal`.
   void addDisc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double radius,
                int segments = 24);

@@ -65,6 +65,7 @@ void addFloorAndCeiling(const sim::World& world, MaterialLibrary& materials, osg
   for (const auto& d : world.doors) extent.extend(d.a).extend(d.b);
   for (const auto& b : world.boxes) extent.extend(b.centre);
   for (const auto& c : world.cylinders) extent.extend(c.centre);
+  for (const auto& s : world.spheres) extent.extend(Eigen::Vector2d(s.centre.x(), s.centre.z()));
   for (const auto& s : world.docks) extent.extend(s.centre);
   if (extent.isEmpty())
     extent = Eigen::AlignedBox2d(Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10));
@@ -192,6 +193,12 @@ void addBox(const sim::Box& box, MaterialLibrary& materials, osg::Group& parent)
   addMesh(parent, mesh, materials.stateSet(box.material));
 }
 
+void addSphere(const sim::Sphere& sphere, MaterialLibrary& materials, osg::Group& parent) {
+  MeshBuilder mesh;
+  mesh.addSphere(sphere.centre, sphere.radius);
+  addMesh(parent, mesh, materials.stateSet(sphere.material));
+}
+
 void addCylinder(const sim::Cylinder& c, MaterialLibrary& materials, osg::Group& parent) {
   MeshBuilder mesh;
   mesh.addCylinder(floor3(c.centre), c.radius, c.height, c.material.textureTile_m);
@@ -221,6 +228,7 @@ void addWorldObjects(const sim::World& world, MaterialLibrary& materials, osg::G
   for (const auto& poster : world.posters) addPoster(poster, world.walls, materials, parent);
   for (const auto& box : world.boxes) addBox(box, materials, parent);
   for (const auto& cylinder : world.cylinders) addCylinder(cylinder, materials, parent);
+  for (const auto& sphere : world.spheres) addSphere(sphere, materials, parent);
   for (const auto& dock : world.docks) addDock(dock, materials, parent);
 }
 

@@ -34,8 +34,8 @@ struct Door {
   Eigen::Vector2d a{0, 0}, b{0.9, 0};
   double height = 2.0;
   bool open = false;
-  Material material;     ///< the leaf
-  Material frame;        ///< the frame posts and lintel
+  Material material;  ///< the leaf
+  Material frame;     ///< the frame posts and lintel
 };
 
 /// A flat picture on a wall, from a to b along the wall, bottom..top above the floor, drawn on
@@ -64,13 +64,24 @@ struct Cylinder {
   Material material;
 };
 
+/// A sphere floating at `centre` (the globe of sec. 6.4.1). A texture is mapped
+/// equirectangularly: its left edge at longitude -180°, its top at latitude +90°. The sphere's
+/// north pole points along +y and longitude 0 along +x; longitude 90° E along -z (the globe
+/// frame of docs/frames.md turned so that its z is the world's y).
+struct Sphere {
+  std::string name;
+  Eigen::Vector3d centre{0, 1.3, 0};
+  double radius = 0.3;
+  Material material;
+};
+
 /// Docking station: a box whose front face carries a template of four round markers.
 struct DockingStation {
   Eigen::Vector2d centre{0, 0};
-  double yaw = 0.0;                        ///< the front face looks along the station's +z
+  double yaw = 0.0;  ///< the front face looks along the station's +z
   Eigen::Vector2d size{0.6, 0.3};
   double height = 0.6;
-  std::vector<Eigen::Vector2d> markers;    ///< [x, y] on the front face, metres from its centre
+  std::vector<Eigen::Vector2d> markers;  ///< [x, y] on the front face, metres from its centre
   double markerRadius = 0.03;
   Material material;
 };
@@ -90,10 +101,10 @@ struct OdometryNoise {
 
 struct RobotConfig {
   geometry::RobotPose start;
-  double radius = 0.25;          ///< collision circle, m
-  double wheelBase = 0.33;       ///< m
-  double maxWheelSpeed = 0.6;    ///< m/s
-  double maxWheelAccel = 1.0;    ///< m/s^2
+  double radius = 0.25;        ///< collision circle, m
+  double wheelBase = 0.33;     ///< m
+  double maxWheelSpeed = 0.6;  ///< m/s
+  double maxWheelAccel = 1.0;  ///< m/s^2
   OdometryNoise odometryNoise;
   // Pan-tilt head: pan axis at (0, panTiltHeight, panTiltForward) in the robot frame.
   double panTiltHeight = 1.1, panTiltForward = 0.1;
@@ -117,6 +128,7 @@ struct World {
   std::vector<Poster> posters;
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
+  std::vector<Sphere> spheres;
   std::vector<DockingStation> docks;
   std::vector<Light> lights;
   RobotConfig robot;

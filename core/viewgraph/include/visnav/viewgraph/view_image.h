@@ -26,4 +26,17 @@ FeatureMatcher labelMatcher();
 /// Match by descriptor (vision::Matcher: ratio test, optional cross-check).
 FeatureMatcher descriptorMatcher(vision::MatcherSettings settings = {});
 
+/// Epipolar verification of descriptor matches on real images: the ratio test alone lets
+/// unrelated views share a handful of chance matches, enough to look "matchable" (>= 5).
+struct MatchVerification {
+  double thresholdPx = 2.0;  ///< RANSAC's distance to the epipolar line
+  int minInliers = 20;       ///< fewer consistent matches: the views share nothing
+  /// A smaller share of the ratio-test matches consistent: chance agreement, not shared scene.
+  double minInlierShare = 0.5;
+};
+/// Descriptor matches kept only when a fundamental matrix (RANSAC, OpenCV's fixed seed: the
+/// same answer every run) explains at least `minInliers` of them; its inliers are returned.
+FeatureMatcher verifiedDescriptorMatcher(vision::MatcherSettings settings = {},
+                                         MatchVerification verification = {});
+
 }  // namespace visnav::viewgraph

@@ -1,0 +1,32 @@
+#pragma once
+// The globe of global servoing on rendered images (`bench viewgraph`, part "scenes_rendered";
+// issue 8 item 5): sim-osg draws a sphere of radius 0.3 m with the Blue Marble map at 640x480
+// (f 600 px, as the projected globe), ORB features are extracted (a pinned count) and matched by
+// descriptor (ratio test, then epipolar RANSAC: viewgraph::verifiedDescriptorMatcher). The
+// reference views' grid, the start, the goal and the training starts are the projected globe's
+// at another distance (viewgraph_scenario.h); what a view sees is the rendered map. The views
+// over an ocean are the projected globe's coarse map's.
+
+#include <cstdint>
+#include <filesystem>
+
+#include "viewgraph_scenario.h"
+
+namespace visnav::bench {
+
+struct RenderedGlobeSettings {
+  std::uint64_t seed = 1;
+  int maxFeatures = 500;  ///< pinned ORB features per image
+  /// The views' distance from the centre (m): 0.2 m above the surface, the 2700 px map
+  /// magnified 2.1 times, and the globe's limb just outside the image (at 0.6 m the limb, the
+  /// same circle in every view, matched every view; at the projected globe's 0.45 m the map
+  /// is magnified 2.8 times, a blur).
+  double distance = 0.5;
+  std::string texture = "globe_bluemarble.jpg";
+};
+
+/// The rendered globe; std::runtime_error naming the renderer when it cannot start.
+ViewGraphScenario renderedGlobeScenario(const std::filesystem::path& textureDir,
+                                        const RenderedGlobeSettings& settings = {});
+
+}  // namespace visnav::bench
