@@ -78,20 +78,31 @@ PoseScene poseScene(const PoseSceneSettings& settings) {
       affineRecognition(s.scene, settings.minTilt, settings.maxTilt, settings.seed + 17);
   s.matcher = affineRecognitionMatcher(int(s.recognition.tolerance.size()));
   sim::ProjectedFeatureCamera capture(s.camera, s.scene, s.noise, settings.seed + 1000);
+  for (const auto& p : poseReferencePoses(settings)) {
+    viewgraph::ReferenceView v;
+    v.name = poseViewName(p);
+    v.pose = sim::hemisphereCamera(p);
+    v.image = poseImage(s, capture, *v.pose);
+    s.references.push_back(std::move(v));
+    s.referencePoses.push_back(p);
+  }
+  return s;
+}
+
+std::vector<sim::HemispherePose> poseReferencePoses(const PoseSceneSettings& settings) {
+  std::vector<sim::HemispherePose> out;
   for (const double radius : settings.radii)
     for (const auto& p :
-         sim::hemisphereGrid(radius, settings.gridStepDeg, settings.minElevationDeg)) {
-      viewgraph::ReferenceView v;
-      char name[64];
-      std::snprintf(name, sizeof name, "az %.0f el %.0f r %.0f", p.azimuthDeg, p.elevationDeg,
-                    1000.0 * p.radius);
-      v.name = name;
-      v.pose = sim::hemisphereCamera(p);
-      v.image = poseImage(s, capture, *v.pose);
-      s.references.push_back(std::move(v));
-      s.referencePoses.push_back(p);
-    }
-  return s;
+         sim::hemisphereGrid(radius, settings.gridStepDeg, settings.minElevationDeg))
+      out.push_back(p);
+  return out;
+}
+
+std::string poseViewName(const sim::HemispherePose& p) {
+  char name[64];
+  std::snprintf(name, sizeof name, "az %.0f el %.0f r %.0f", p.azimuthDeg, p.elevationDeg,
+                1000.0 * p.radius);
+  return name;
 }
 
 viewgraph::ViewImage poseImage(const PoseScene& s, sim::ProjectedFeatureCamera& camera,
@@ -320,27 +331,33 @@ nlohmann::json runPoseEstimationBench(const PoseBenchOptions& o) {
   return pose;
 }
 
-std::vector<std::string> checkPose(const nlohmann::json& pose) {
+std::vector<std::string> siiBarMisses(const nlohmann::json& pose, const std::string& part,
+                                      double azimuthDeg, double elevationDeg, double radiusMm) {
   std::vector<std::string> misses;
-  const auto bar = [&](const char* method, const char* key, double limit) {
-    if (!pose.contains(method) || !pose[method].contains(key)) {
-      misses.push_back(std::string("pose.") + method + "." + key + " missing");
+  const auto bar = [&](const char* key, double limit) {
+    if (!pose.contains("sii") || !pose["sii"].contains(key)) {
+      misses.push_back(part + ".sii." + key + " missing");
       return;
     }
-    const double v = pose[method][key].get<double>();
+    const double v = pose["sii"][key].get<double>();
     if (!(v <= limit)) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "pose.%s.%s %.3f > %.3f", method, key, v, limit);
+      std::snprintf(buf, sizeof buf, "%s.sii.%s %.3f > %.3f", part.c_str(), key, v, limit);
       misses.emplace_back(buf);
     }
   };
-  bar("sii", "azimuth_deg", 0.82);
-  bar("sii", "elevation_deg", 0.26);
-  bar("sii", "radius_mm", 20.0);
+  bar("azimuth_deg", azimuthDeg);
+  bar("elevation_deg", elevationDeg);
+  bar("radius_mm", radiusMm);
   if (pose.contains("sii") && pose.contains("snn") &&
       !(pose["sii"]["great_circle_deg"].get<double>() <
         pose["snn"]["great_circle_deg"].get<double>()))
-    misses.push_back("pose: SII's direction is no better than SNN's");
+    misses.push_back(part + ": SII's direction is no better than SNN's");
+  return misses;
+}
+
+std::vector<std::string> checkPose(const nlohmann::json& pose) {
+  auto misses = siiBarMisses(pose, "pose", 0.82, 0.26, 20.0);
   if (pose.contains("look_then_move"))
     for (const auto& run : pose["look_then_move"]["runs"])
       if (!run["look_then_move"]["converged"].get<bool>())

@@ -42,6 +42,10 @@ struct PoseScene {
 };
 
 PoseScene poseScene(const PoseSceneSettings& settings = {});
+/// The reference viewpoints: the hemisphere grid of `settings` on every radius, in that order.
+std::vector<sim::HemispherePose> poseReferencePoses(const PoseSceneSettings& settings);
+/// A reference view's name, e.g. "az 40 el 52 r 235".
+std::string poseViewName(const sim::HemispherePose& p);
 /// The scene's image from wMc, drawn from `camera`'s noise stream.
 viewgraph::ViewImage poseImage(const PoseScene& scene, sim::ProjectedFeatureCamera& camera,
                                const Eigen::Isometry3d& wMc);
@@ -127,6 +131,10 @@ struct PoseBenchOptions {
 /// sii_no_fsi_fallback)
 /// azimuth_deg, elevation_deg, radius_mm, great_circle_deg, ...; the scene; look_then_move.
 nlohmann::json runPoseEstimationBench(const PoseBenchOptions& options);
+/// Misses of `pose`'s SII against a bar (azimuth, elevation, radius) and SII no better than SNN
+/// in direction, each naming `part` ("pose.sii.elevation_deg 0.270 > 0.260").
+std::vector<std::string> siiBarMisses(const nlohmann::json& pose, const std::string& part,
+                                      double azimuthDeg, double elevationDeg, double radiusMm);
 /// Misses against issue 8's bar (SII with correction <= 0.82 deg azimuth, 0.26 deg elevation,
 /// 20 mm radius) and the look-then-move runs; empty when every target is met.
 std::vector<std::string> checkPose(const nlohmann::json& pose);

@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "bench_clock.h"
 #include "bench_machine.h"
 #include "bench_statistics.h"
 #include "map_localization.h"
@@ -25,10 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace visnav::store;
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::vector<std::byte> randomBytes(std::size_t n, std::mt19937& rng) {
   std::vector<std::byte> out(n);

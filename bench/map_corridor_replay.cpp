@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_clock.h"
 #include "map_localization.h"
 #include "osg_render_service.h"
 #include "visnav/navigation/localizer.h"
@@ -28,10 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 Eigen::Isometry3d omniAt(double x, double z, double height) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();  // heading +z (theta = 0)

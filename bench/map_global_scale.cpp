@@ -22,6 +22,7 @@
 #include <optional>
 #include <random>
 
+#include "bench_clock.h"
 #include "bench_statistics.h"
 #include "map_localization.h"
 #include "osg_render_service.h"
@@ -37,10 +38,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kNoise = 4.0;      ///< per descriptor element
 constexpr double kQueryKeep = 0.8;  ///< share of a query taken from its node
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 double cpuMs(clockid_t clock) {
   timespec ts{};

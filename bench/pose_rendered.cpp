@@ -1,26 +1,18 @@
 #include "pose_rendered.h"
 
 #include <chrono>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include "bench_clock.h"
 #include "look_then_move.h"
 #include "osg_render_service.h"
 #include "visnav/vision/feature_extractor.h"
+#include "z_up_frame.h"
 
 namespace visnav::bench {
 
 namespace {
-
-/// The object frame (z up, the can's centre at the origin) in the render world (y up): x stays,
-/// the object's z is the world's y, its y the world's -z.
-Eigen::Isometry3d worldFromObject(double canHeight) {
-  Eigen::Isometry3d wMo = Eigen::Isometry3d::Identity();
-  wMo.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  wMo.translation() = Eigen::Vector3d(0, 0.5 * canHeight, 0);
-  return wMo;
-}
 
 /// A can with `texture` wrapped once around it (and on its lid), on a plain grey floor, lit from
 /// above; nothing else in the room carries texture.
@@ -40,10 +32,6 @@ sim::World canWorld(const std::filesystem::path& textureDir, const RenderedPoseS
   can.material.texture = s.texture;
   w.cylinders.push_back(can);
   return w;
-}
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -68,7 +56,8 @@ nlohmann::json runRenderedPoseBench(const std::filesystem::path& textureDir,
   es.kind = rs.kind == "sift" ? vision::ExtractorKind::Sift : vision::ExtractorKind::Orb;
   es.maxFeatures = rs.maxFeatures;
   const vision::FeatureExtractor extractor(es);
-  const Eigen::Isometry3d wMo = worldFromObject(rs.canHeight);
+  // The object frame (z up) has its origin at the can's centre.
+  const Eigen::Isometry3d wMo = worldFromZUp(Eigen::Vector3d(0, 0.5 * rs.canHeight, 0));
   double renderMs = 0.0, extractMs = 0.0;
   int images = 0, features = 0;
   const auto image = [&](const sim::HemispherePose& p) {
@@ -83,20 +72,13 @@ nlohmann::json runRenderedPoseBench(const std::filesystem::path& textureDir,
     return v;
   };
   std::vector<viewgraph::ReferenceView> references;
-  std::vector<sim::HemispherePose> grid;
-  for (const double radius : ss.radii)
-    for (const auto& p : sim::hemisphereGrid(radius, ss.gridStepDeg, ss.minElevationDeg))
-      grid.push_back(p);
+  const auto grid = poseReferencePoses(ss);
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (i % 32 == 0) progress("rendered reference views", int(i), int(grid.size()));
-    const auto& p = grid[i];
     viewgraph::ReferenceView v;
-    char name[64];
-    std::snprintf(name, sizeof name, "az %.0f el %.0f r %.0f", p.azimuthDeg, p.elevationDeg,
-                  1000.0 * p.radius);
-    v.name = name;
-    v.pose = sim::hemisphereCamera(p);  // object frame, as the estimator wants
-    v.image = image(p);
+    v.name = poseViewName(grid[i]);
+    v.pose = sim::hemisphereCamera(grid[i]);  // object frame, as the estimator wants
+    v.image = image(grid[i]);
     references.push_back(std::move(v));
   }
   const int referenceFeatures = features;
@@ -132,28 +114,8 @@ nlohmann::json runRenderedPoseBench(const std::filesystem::path& textureDir,
 }
 
 std::vector<std::string> checkRenderedPose(const nlohmann::json& pose) {
-  std::vector<std::string> misses;
   if (pose.contains("error")) return {"pose_rendered: " + pose["error"].get<std::string>()};
-  const auto bar = [&](const char* key, double limit) {
-    if (!pose.contains("sii") || !pose["sii"].contains(key)) {
-      misses.push_back(std::string("pose_rendered.sii.") + key + " missing");
-      return;
-    }
-    const double v = pose["sii"][key].get<double>();
-    if (!(v <= limit)) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "pose_rendered.sii.%s %.3f > %.3f", key, v, limit);
-      misses.emplace_back(buf);
-    }
-  };
-  bar("azimuth_deg", 1.3);
-  bar("elevation_deg", 1.0);
-  bar("radius_mm", 39.0);
-  if (pose.contains("sii") && pose.contains("snn") &&
-      !(pose["sii"]["great_circle_deg"].get<double>() <
-        pose["snn"]["great_circle_deg"].get<double>()))
-    misses.push_back("pose_rendered: SII's direction is no better than SNN's");
-  return misses;
+  return siiBarMisses(pose, "pose_rendered", 1.3, 1.0, 39.0);
 }
 
 }  // namespace visnav::bench

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <opencv2/core/utility.hpp>
 
+#include "bench_clock.h"
 #include "bench_statistics.h"
 #include "osg_render_service.h"
 #include "visnav/servo/moments_controller.h"
@@ -19,10 +20,6 @@ namespace visnav::bench {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 double mean(const std::vector<double>& v) {
   double s = 0;

@@ -5,19 +5,11 @@
 
 #include "osg_render_service.h"
 #include "visnav/vision/feature_extractor.h"
+#include "z_up_frame.h"
 
 namespace visnav::bench {
 
 namespace {
-
-/// The globe's frame (z to the north pole, x to latitude 0 longitude 0) in the render world (y
-/// up): the globe's z is the world's y and its y the world's -z (sim::Sphere's texture mapping).
-Eigen::Isometry3d worldFromGlobe(const Eigen::Vector3d& centre) {
-  Eigen::Isometry3d wMg = Eigen::Isometry3d::Identity();
-  wMg.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  wMg.translation() = centre;
-  return wMg;
-}
 
 sim::World globeWorld(const std::filesystem::path& textureDir, const std::string& texture,
                       const Eigen::Vector3d& centre) {
@@ -54,7 +46,9 @@ ViewGraphScenario renderedGlobeScenario(const std::filesystem::path& textureDir,
   es.kind = vision::ExtractorKind::Orb;
   es.maxFeatures = settings.maxFeatures;
   const auto extractor = std::make_shared<vision::FeatureExtractor>(es);
-  const Eigen::Isometry3d wMg = worldFromGlobe(centre);
+  // The globe's frame (z to the north pole, x to latitude 0 longitude 0) is sim::Sphere's
+  // texture mapping turned z up.
+  const Eigen::Isometry3d wMg = worldFromZUp(centre);
   const auto k = s.camera;
   const auto render = [renderer, extractor, wMg, k](const Eigen::Isometry3d& gMc) {
     viewgraph::ViewImage v;
