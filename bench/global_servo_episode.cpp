@@ -23,7 +23,7 @@ std::vector<viewgraph::CostSample> recordCostRuns(const ViewGraphScenario& s,
   CostRunStats st;
   std::mt19937_64 rng(settings.seed);
   std::uniform_int_distribution<int> pick(0, int(s.views.size()) - 1);
-  servo::MomentsController controller(s.camera);
+  servo::MomentsController controller(s.camera, s.controller);
   const viewgraph::ErrorRanges none;
   const auto& matcher = s.matcher;
   for (int run = 0; run < settings.runs; ++run) {
@@ -69,7 +69,7 @@ GlobalServoResult runGlobalServo(const ViewGraphScenario& s,
                                  const viewgraph::GoalPlan& plan, const viewgraph::CostModel& model,
                                  const GlobalServoSettings& settings) {
   GlobalServoResult r;
-  servo::MomentsController controller(s.camera);
+  servo::MomentsController controller(s.camera, s.controller);
   viewgraph::ViewSwitcher switcher(graph, plan, model, s.camera, controller.settings().moments,
                                    s.matcher, settings.switching);
   const auto camera = viewCamera(s, settings.seed);

@@ -68,6 +68,24 @@ SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions
   return run;
 }
 
+/// The globe's bars (issue 8): every strategy converges, ORVS <= 0.6 x FCRVS and <= 1.1 x DBRVS
+/// iterations, and its route crosses fewer ocean views than DBRVS's (the Pacific problem).
+std::vector<std::string> checkGlobe(const nlohmann::json& g) {
+  std::vector<std::string> failed;
+  const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
+  if (orvs < 0 || fcrvs < 0 || dbrvs < 0) {
+    failed.push_back("globe: a strategy did not converge (orvs " + std::to_string(orvs) +
+                     ", fcrvs " + std::to_string(fcrvs) + ", dbrvs " + std::to_string(dbrvs) + ")");
+    return failed;
+  }
+  if (orvs > 0.6 * fcrvs) failed.push_back("globe: orvs > 0.6 x fcrvs iterations");
+  if (orvs > 1.1 * dbrvs) failed.push_back("globe: orvs > 1.1 x dbrvs iterations");
+  if (g.at("detail").at("orvs").at("sparse_views").get<int>() >=
+      g.at("detail").at("dbrvs").at("sparse_views").get<int>())
+    failed.push_back("globe: the orvs route crosses as many ocean views as dbrvs's");
+  return failed;
+}
+
 }  // namespace
 
 nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
@@ -158,29 +176,11 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     if (r.contains("error")) {
       failed.push_back("scenes_rendered: " + r.at("error").get<std::string>());
     } else {
-      const auto& g = r.at("globe");
-      const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
-      if (orvs < 0 || fcrvs < 0 || dbrvs < 0)
-        failed.push_back("rendered globe: a strategy did not converge (orvs " +
-                         std::to_string(orvs) + ", fcrvs " + std::to_string(fcrvs) + ", dbrvs " +
-                         std::to_string(dbrvs) + ")");
-      else if (orvs > 0.6 * fcrvs || orvs > 1.1 * dbrvs)
-        failed.push_back("rendered globe: orvs > 0.6 x fcrvs or > 1.1 x dbrvs iterations");
+      for (const auto& miss : checkGlobe(r.at("globe"))) failed.push_back("rendered " + miss);
     }
   }
   if (!out.contains("scenes")) return failed;
-  const auto& g = out.at("scenes").at("globe");
-  const double orvs = g.at("orvs"), fcrvs = g.at("fcrvs"), dbrvs = g.at("dbrvs");
-  if (orvs < 0 || fcrvs < 0 || dbrvs < 0)
-    failed.push_back("globe: a strategy did not converge (orvs " + std::to_string(orvs) +
-                     ", fcrvs " + std::to_string(fcrvs) + ", dbrvs " + std::to_string(dbrvs) + ")");
-  else {
-    if (orvs > 0.6 * fcrvs) failed.push_back("globe: orvs > 0.6 x fcrvs iterations");
-    if (orvs > 1.1 * dbrvs) failed.push_back("globe: orvs > 1.1 x dbrvs iterations");
-  }
-  if (g.at("detail").at("orvs").at("sparse_views").get<int>() >=
-      g.at("detail").at("dbrvs").at("sparse_views").get<int>())
-    failed.push_back("globe: the orvs route crosses as many ocean views as dbrvs's");
+  for (const auto& miss : checkGlobe(out.at("scenes").at("globe"))) failed.push_back(miss);
   const auto& c = out.at("cost_model");
   if (c.at("r_with_criteria").get<double>() < 0.96)
     failed.push_back("cost model: held-out correlation with criteria < 0.96");

@@ -58,6 +58,12 @@ ViewGraphScenario renderedGlobeScenario(const std::filesystem::path& textureDir,
   // Rendering is noise-free and deterministic: every run's camera is the same.
   s.imaging = [render](std::uint64_t) { return ViewCamera{render, render}; };
   s.matcher = viewgraph::verifiedDescriptorMatcher();
+  // Depth from the mean pair distance (eq. 5.7): with the mean scale (eq. 5.6) of ORB's pyramid
+  // levels the loop stalls 19 mm short of the goal view (docs/viewgraph.md).
+  s.controller.moments.depth = servo::DepthMoment::MeanDistance;
+  // Two views a grid step apart share a strip of the map, on which the tilt moments can be
+  // unobservable: servo the other four DOFs until the strip widens instead of holding still.
+  s.controller.moments.servoWithoutTilt = true;
   for (auto& v : s.views) v.image = render(*v.pose);
   return s;
 }

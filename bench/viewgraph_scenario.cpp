@@ -54,7 +54,7 @@ ViewGraphScenario globeScenario(std::uint64_t seed, double distance) {
 }
 
 servo::GenericMomentsSettings momentSettings(const ViewGraphScenario& scenario) {
-  return servo::MomentsController(scenario.camera).settings().moments;
+  return servo::MomentsController(scenario.camera, scenario.controller).settings().moments;
 }
 
 ViewGraphScenario cylinderScenario(std::uint64_t seed) {

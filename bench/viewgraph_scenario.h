@@ -14,6 +14,7 @@
 
 #include "visnav/geometry/camera_intrinsics.h"
 #include "visnav/servo/generic_moments.h"
+#include "visnav/servo/moments_controller.h"
 #include "visnav/sim/camera_carrier.h"
 #include "visnav/sim/projected_feature_camera.h"
 #include "visnav/viewgraph/cost_model.h"
@@ -46,6 +47,10 @@ struct ViewGraphScenario {
   /// `matcher` to descriptor matching).
   std::function<ViewCamera(std::uint64_t seed)> imaging;
   viewgraph::FeatureMatcher matcher = viewgraph::labelMatcher();
+  /// The local controller of every run (training, graph edges, the strategies). A rendered scene
+  /// takes the mean pair distance for depth: ORB's keypoint size is its pyramid level, so the
+  /// mean scale stops the loop about 19 mm short of the rendered globe's goal.
+  servo::MomentsControllerSettings controller;
   /// What carries the camera, placed at a start pose (empty: the free-flying camera).
   std::function<std::unique_ptr<sim::CameraCarrier>(const Eigen::Isometry3d& start)> carrier;
 };

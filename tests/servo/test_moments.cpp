@@ -170,6 +170,49 @@ class TestMoments : public QObject {
     }
   }
 
+  // A matched subset on one image row (the thin strip two views of a sphere share): f_alpha's
+  // pair weights vanish and the tilts are unobservable. By default the controller holds still
+  // (the negative control); with servoWithoutTilt it servoes x, y, z and gamma with the tilt
+  // commands at zero, and never reports convergence while the tilts stay unobserved.
+  void servoesWithoutTheTiltsOnAStrip() {
+    const auto k = servoCamera();
+    vision::FeatureSet ref, cur, plane;
+    std::vector<vision::FeatureMatch> m;
+    for (int i = 0; i < 20; ++i) {
+      const float u = 100.f + 23.f * float(i);
+      ref.features.push_back({u, 240.f, 0.f, 4.f});
+      cur.features.push_back({u + 12.f, 240.f, 0.f, 4.f});  // the strip shifted 12 px right
+      plane.features.push_back({u, 100.f + 17.f * float(i % 5), 0.f, 4.f});
+      m.push_back({i, i, 0.f, 1.f});
+    }
+    servo::MomentsController hold(k);
+    const auto held = hold.compute(cur, ref, m);
+    QVERIFY(held.state == servo::ServoState::HoldingStill);
+    QVERIFY2(held.reason.find("tilt") != std::string::npos, held.reason.c_str());
+    QVERIFY(held.twist.isZero());
+
+    servo::MomentsControllerSettings cs;
+    cs.moments.servoWithoutTilt = true;
+    servo::MomentsController strip(k, cs);
+    const auto out = strip.compute(cur, ref, m);
+    QVERIFY(out.state == servo::ServoState::Servoing);
+    QVERIFY(!strip.lastErrors().tiltObservable);
+    QCOMPARE(out.featureErrors[3], 0.0);
+    QCOMPARE(out.featureErrors[4], 0.0);
+    QVERIFY2(out.featureErrors[0] < -0.015, qPrintable(QString::number(out.featureErrors[0])));
+    QVERIFY(out.twist.v.x() > 0.0);  // towards the reference: the features move left
+    QVERIFY(std::abs(out.twist.w.x()) < 1e-12 && std::abs(out.twist.w.y()) < 1e-12);
+    // At the reference with the strip: no convergence; with a spread set: after 10 cycles.
+    strip.reset();
+    for (int i = 0; i < 30; ++i)
+      QVERIFY(strip.compute(ref, ref, m).state != servo::ServoState::Converged);
+    strip.reset();
+    int converged = -1;
+    for (int i = 0; i < 30 && converged < 0; ++i)
+      if (strip.compute(plane, plane, m).state == servo::ServoState::Converged) converged = i;
+    QCOMPARE(converged, 9);
+  }
+
   void cuboidShowsOnlyFacesTowardsTheCamera() {
     // A 0.2 x 0.3 x 0.1 m product box 0.5 m in front of the camera: only its front face is seen.
     const auto k = servoCamera();

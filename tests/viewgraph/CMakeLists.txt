@@ -33,7 +33,9 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
 endif()
 # The rendered globe (bench/viewgraph_rendered.h): 199 rendered views of the Blue Marble sphere;
 # verified descriptor matches keep the start's neighbour and refuse the far side, where the
-# ratio test alone matches (about 5 s).
+# ratio test alone matches; the goal view converges with the pair-distance depth and stalls with
+# the mean scale, and the last step to the pole servoes without the tilts while they are
+# unobservable (about 15 s).
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_globe_rendered SOURCES test_globe_rendered.cpp LIBS visnav_bench
     LABELS viewgraph render TIMEOUT 120)

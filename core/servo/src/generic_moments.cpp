@@ -74,10 +74,12 @@ MomentErrors momentErrors(const MatchedPairs& pairs, const GenericMomentsSetting
     const double minSens = 1e-3 * s.focal;  // px/rad: below this the tilt is unobservable
     if (!m || !mRef || !sens || std::abs(sens->x()) < minSens || std::abs(sens->y()) < minSens) {
       out.reason = "tilt moments unobservable (features nearly collinear)";
-      return out;
+      if (!s.servoWithoutTilt) return out;
+      out.tiltObservable = false;  // alpha and beta stay 0: the other four DOFs servo
+    } else {
+      out.e[kAlpha] = (m->alpha - mRef->alpha) / sens->x();
+      out.e[kBeta] = (m->beta - mRef->beta) / sens->y();
     }
-    out.e[kAlpha] = (m->alpha - mRef->alpha) / sens->x();
-    out.e[kBeta] = (m->beta - mRef->beta) / sens->y();
   }
   for (double x : out.e)
     if (!std::isfinite(x)) {

@@ -60,7 +60,10 @@ ServoOutput MomentsController::compute(const vision::FeatureSet& current,
   t.v = r * Eigen::Vector3d(u[kX], u[kY], u[kZ]);
   t.w = r * Eigen::Vector3d(u[kAlpha], u[kBeta], u[kGamma]);
   out.twist = saturate(t, settings_.limits);
-  out.state = monitor_.update(out.featureErrors) ? ServoState::Converged : ServoState::Servoing;
+  // Not converged while a DOF is unobserved (servoWithoutTilt): the count starts again.
+  out.state = monitor_.update(out.featureErrors, last_.tiltObservable) ? ServoState::Converged
+                                                                       : ServoState::Servoing;
+  if (!last_.tiltObservable) out.reason = last_.reason + ": servoing without the tilts";
   if (last_.centroidDegenerate)
     out.reason = "centroid weights degenerate: conventional centroid used";
   return out;

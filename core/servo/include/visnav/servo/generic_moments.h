@@ -42,6 +42,10 @@ struct GenericMomentsSettings {
   /// Roll back-rotation (eq. 5.2) before the other moments; off only as a negative control.
   bool backRotation = true;
   double focal = 600.0;  ///< pixels
+  /// When the matched subset leaves the tilt moments unobservable (a thin overlap strip, as
+  /// between two reference views of a sphere one grid step apart), servo x, y, z and gamma
+  /// with the tilt errors at zero until the tilts come into view (true), or hold still (false).
+  bool servoWithoutTilt = false;
 };
 
 struct MomentErrors {
@@ -50,6 +54,8 @@ struct MomentErrors {
   bool valid = false;
   std::string reason;  ///< why not valid
   bool centroidDegenerate = false;
+  /// false: the tilt moments were unobservable and their errors are 0 (servoWithoutTilt).
+  bool tiltObservable = true;
   double deltaFGamma = 0.0;  ///< rad, the back-rotation that was applied
 };
 
