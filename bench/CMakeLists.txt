@@ -33,11 +33,12 @@ add_library(visnav_bench STATIC engine_bench.cpp bench_machine.cpp perception_be
             navigation_bench_doors.cpp door_layouts.cpp door_visibility.cpp door_matching.cpp
             door_set.cpp door_dump.cpp door_dataset_failures.cpp faults_bench.cpp
             faults_bench_mission.cpp
-            hardware_bench.cpp viewgraph_bench.cpp viewgraph_rendered.cpp manipulation_bench.cpp pose_rendered.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
+            hardware_bench.cpp viewgraph_bench.cpp viewgraph_rendered.cpp panorama_texture.cpp manipulation_bench.cpp pose_rendered.cpp recorded_corridor.cpp recorded_docking.cpp replay_comparison.cpp)
 target_sources(visnav_bench PRIVATE ${_visnav_commit_source})
 add_dependencies(visnav_bench visnav_git_commit)
 target_include_directories(visnav_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_bench PUBLIC visnav_servo_scenario visnav_appcommon nlohmann_json::nlohmann_json
                       visnav::vision visnav::navigation visnav::tuning visnav_osg_render
-                      visnav_homing_episode visnav_viewgraph_episode visnav::faults visnav_rosbridge_fake)
+                      visnav_homing_episode visnav_viewgraph_episode visnav::faults visnav_rosbridge_fake
+                      opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(visnav_bench PRIVATE VISNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -68,6 +68,20 @@ SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions
   return run;
 }
 
+/// The semi-cylinder's bars (issue 8): every strategy converges, ORVS <= 0.75 x DBRVS and
+/// <= 0.55 x FCRVS iterations.
+std::vector<std::string> checkCylinder(const nlohmann::json& cy) {
+  std::vector<std::string> failed;
+  const double orvs = cy.at("orvs"), fcrvs = cy.at("fcrvs"), dbrvs = cy.at("dbrvs");
+  if (orvs < 0 || fcrvs < 0 || dbrvs < 0) {
+    failed.push_back("cylinder: a strategy did not converge");
+    return failed;
+  }
+  if (orvs > 0.75 * dbrvs) failed.push_back("cylinder: orvs > 0.75 x dbrvs iterations");
+  if (orvs > 0.55 * fcrvs) failed.push_back("cylinder: orvs > 0.55 x fcrvs iterations");
+  return failed;
+}
+
 /// The globe's bars (issue 8): every strategy converges, ORVS <= 0.6 x FCRVS and <= 1.1 x DBRVS
 /// iterations, and its route crosses fewer ocean views than DBRVS's (the Pacific problem).
 std::vector<std::string> checkGlobe(const nlohmann::json& g) {
@@ -116,12 +130,25 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     out["pose_rendered"] = runRenderedPoseBench(o.textureDir, rendered);
   }
   if (has("scenes_rendered")) {
+    // Each scene on its own: one that cannot start (no renderer, a missing photo) is named in
+    // `error` and the other still runs.
+    nlohmann::json& r = out["scenes_rendered"];
     try {
       RenderedGlobeSettings g;
       g.seed = o.seed;
-      runScene(renderedGlobeScenario(o.textureDir, g), o, out["scenes_rendered"]["globe"]);
+      runScene(renderedGlobeScenario(o.textureDir, g), o, r["globe"]);
     } catch (const std::exception& e) {
-      out["scenes_rendered"]["error"] = e.what();
+      r.erase("globe");
+      r["error"] = std::string(e.what());
+    }
+    try {
+      RenderedCylinderSettings c;
+      c.seed = o.seed;
+      runScene(renderedCylinderScenario(o.textureDir, c), o, r["cylinder"]);
+    } catch (const std::exception& e) {
+      r.erase("cylinder");
+      r["error"] = r.contains("error") ? r["error"].get<std::string>() + "; " + e.what()
+                                       : std::string(e.what());
     }
   }
   if (!has("scenes")) return out;
@@ -173,11 +200,12 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     for (const auto& miss : checkRenderedPose(out.at("pose_rendered"))) failed.push_back(miss);
   if (out.contains("scenes_rendered")) {
     const auto& r = out.at("scenes_rendered");
-    if (r.contains("error")) {
+    if (r.contains("error"))
       failed.push_back("scenes_rendered: " + r.at("error").get<std::string>());
-    } else {
+    if (r.contains("globe"))
       for (const auto& miss : checkGlobe(r.at("globe"))) failed.push_back("rendered " + miss);
-    }
+    if (r.contains("cylinder"))
+      for (const auto& miss : checkCylinder(r.at("cylinder"))) failed.push_back("rendered " + miss);
   }
   if (!out.contains("scenes")) return failed;
   for (const auto& miss : checkGlobe(out.at("scenes").at("globe"))) failed.push_back(miss);
@@ -191,14 +219,7 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
     failed.push_back("limit cycles: a view re-entered more than once with hysteresis");
   if (lc.at("without_hysteresis").at("runs_reentering_a_view_twice").get<int>() == 0)
     failed.push_back("limit cycles: no cycling without hysteresis (the negative control)");
-  const auto& cy = out.at("scenes").at("cylinder");
-  const double cOrvs = cy.at("orvs"), cFcrvs = cy.at("fcrvs"), cDbrvs = cy.at("dbrvs");
-  if (cOrvs < 0 || cFcrvs < 0 || cDbrvs < 0)
-    failed.push_back("cylinder: a strategy did not converge");
-  else {
-    if (cOrvs > 0.75 * cDbrvs) failed.push_back("cylinder: orvs > 0.75 x dbrvs iterations");
-    if (cOrvs > 0.55 * cFcrvs) failed.push_back("cylinder: orvs > 0.55 x fcrvs iterations");
-  }
+  for (const auto& miss : checkCylinder(out.at("scenes").at("cylinder"))) failed.push_back(miss);
   const auto& cu = out.at("scenes").at("cuboid");
   const double uOrvs = cu.at("orvs"), uFcrvs = cu.at("fcrvs");
   if (uOrvs < 0 || uFcrvs < 0)

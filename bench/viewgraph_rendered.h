@@ -1,11 +1,15 @@
 #pragma once
-// The globe of global servoing on rendered images (`bench viewgraph`, part "scenes_rendered";
-// issue 8 item 5): sim-osg draws a sphere of radius 0.3 m with the Blue Marble map at 640x480
-// (f 600 px, as the projected globe), ORB features are extracted (a pinned count) and matched by
-// descriptor (ratio test, then epipolar RANSAC: viewgraph::verifiedDescriptorMatcher). The
-// reference views' grid, the start, the goal and the training starts are the projected globe's
-// at another distance (viewgraph_scenario.h); what a view sees is the rendered map. The views
-// over an ocean are the projected globe's coarse map's.
+// The scenes of global servoing on rendered images (`bench viewgraph`, part "scenes_rendered";
+// issue 8 item 5). sim-osg draws the scene at 640x480 (f 600 px, as the projected scenes), ORB
+// features are extracted (a pinned count) and matched by descriptor (ratio test, then epipolar
+// RANSAC: viewgraph::verifiedDescriptorMatcher). The reference views' grid, the start, the goal
+// and the training starts are the projected scene's (viewgraph_scenario.h); what a view sees is
+// the rendered texture. The sparse views (the globe's oceans, the cylinder's sky and ground) are
+// the projected scene's.
+//
+//   globe: a sphere of radius 0.3 m with the Blue Marble map (sec. 6.4.1);
+//   cylinder: the inside of a half cylinder of radius 0.5 m, a panorama of the texture photos
+//     between a sky band and a ground band (panorama_texture.h; sec. 6.4.2).
 
 #include <cstdint>
 #include <filesystem>
@@ -28,5 +32,15 @@ struct RenderedGlobeSettings {
 /// The rendered globe; std::runtime_error naming the renderer when it cannot start.
 ViewGraphScenario renderedGlobeScenario(const std::filesystem::path& textureDir,
                                         const RenderedGlobeSettings& settings = {});
+
+struct RenderedCylinderSettings {
+  std::uint64_t seed = 1;
+  int maxFeatures = 500;  ///< pinned ORB features per image
+};
+
+/// The rendered semi-cylinder (the projected one's geometry: radius 0.5 m, wall from -0.35 m to
+/// 0.6 m, azimuths -90 to 90 deg); std::runtime_error naming the renderer or a missing photo.
+ViewGraphScenario renderedCylinderScenario(const std::filesystem::path& textureDir,
+                                           const RenderedCylinderSettings& settings = {});
 
 }  // namespace visnav::bench

@@ -264,6 +264,7 @@ class TestRender : public QObject {
   void missingTextureIsNamed();
   void noGlPlatformIsAClearError();
   void posterFacesItsNormalUnmirrored();
+  void panoramaIsSeenFromInsideUnmirrored();
   void imageSizeFollowsIntrinsics();
   void concurrentCallersGetTheSameImages();
   void timing();
@@ -523,6 +524,37 @@ void TestRender::posterFacesItsNormalUnmirrored() {
   const cv::Mat back = render->renderPerspective(cameraAt(0, 1.5, 5, std::numbers::pi), k_);
   const cv::Vec3b behind = back.at<cv::Vec3b>(240, 320);
   QVERIFY(behind[0] < 80 && behind[1] < 80 && behind[2] < 80);
+}
+
+void TestRender::panoramaIsSeenFromInsideUnmirrored() {
+  // The poster's picture on a panorama arc from azimuth 0 (+x) to 180 deg (-x) through -z,
+  // seen from its axis looking along -z: left half red on the image's left (towards to_deg).
+  cv::Mat picture(100, 200, CV_8UC3, cv::Scalar(0, 0, 255));
+  picture.colRange(100, 200).setTo(cv::Scalar(255, 0, 0));
+  picture.rowRange(0, 20).setTo(cv::Scalar(0, 255, 0));
+  QVERIFY(cv::imwrite(textures_.filePath("halves.png").toStdString(), picture));
+  sim::World w;
+  w.textureDir = textures_.path().toStdString();
+  w.ambient = {1, 1, 1};
+  sim::Panorama wall;
+  wall.centre = {0, 0};
+  wall.radius = 2.0;
+  wall.bottom = 1.0;
+  wall.top = 2.0;
+  wall.fromDeg = 0.0;
+  wall.toDeg = 180.0;
+  wall.material = textured("halves.png", 0.0);
+  w.panoramas.push_back(wall);
+  const auto render = simosg::createOsgRenderService(w);
+  const cv::Mat image = render->renderPerspective(cameraAt(0, 1.5, 0, std::numbers::pi), k_);
+  auto at = [&](int u, int v) { return image.at<cv::Vec3b>(v, u); };
+  QVERIFY(at(220, 240)[2] > 200 && at(220, 240)[0] < 50);  // red on the left (to_deg side)
+  QVERIFY(at(420, 240)[0] > 200 && at(420, 240)[2] < 50);  // blue on the right
+  QVERIFY(at(320, 120)[1] > 200 && at(320, 120)[2] < 50);  // green band on top
+  // The arc's outside (looking along +z, away from it) shows nothing of it.
+  const cv::Vec3b away =
+      render->renderPerspective(cameraAt(0, 1.5, 0, 0), k_).at<cv::Vec3b>(240, 320);
+  QVERIFY(!(away[2] > 200 && away[0] < 50) && !(away[0] > 200 && away[2] < 50));
 }
 
 void TestRender::imageSizeFollowsIntrinsics() {

@@ -217,6 +217,17 @@ void TestWorld::malformedWorldIsRefused_data() {
       << "{" + h + R"(, "spheres": [{"centre": [0, 1.3, 0], "radius": 0}]})"
       << "spheres[0].radius"
       << "> 0";
+  QTest::newRow("panorama without centre") << "{" + h + R"(, "panoramas": [{"radius": 0.5}]})"
+                                           << "panoramas[0].centre"
+                                           << "missing";
+  QTest::newRow("panorama upside down")
+      << "{" + h + R"(, "panoramas": [{"centre": [0, 0], "bottom": 1.6, "top": 0.6}]})"
+      << "panoramas[0].top"
+      << "above";
+  QTest::newRow("panorama arc reversed")
+      << "{" + h + R"(, "panoramas": [{"centre": [0, 0], "from_deg": 90, "to_deg": -90}]})"
+      << "panoramas[0].to_deg"
+      << "above from_deg";
   QTest::newRow("dock marker off the face")
       << "{" + h + R"(, "docks": [{"centre": [0, 0], "markers": [[0.5, 0]]}]})"
       << "docks[0].markers[0]"
@@ -291,6 +302,18 @@ void TestWorld::minimalWorldHasDocumentedDefaults() {
   QCOMPARE(globe.spheres.at(0).name, std::string("globe"));
   QCOMPARE(globe.spheres.at(0).centre, Eigen::Vector3d(0.5, 1.3, -2));
   QCOMPARE(globe.spheres.at(0).radius, Sphere{}.radius);
+
+  // A panorama (the semi-cylinder of global servoing): an arc in degrees, the defaults.
+  const World wall = parseWorld("{" + header().toStdString() + R"(,
+      "panoramas": [{"centre": [1, 2], "radius": 0.5, "bottom": 0.65, "top": 1.6,
+                     "from_deg": -90, "to_deg": 90}, {"centre": [0, 0]}]})",
+                                "panorama.json");
+  QCOMPARE(int(wall.panoramas.size()), 2);
+  QCOMPARE(wall.panoramas.at(0).centre, Eigen::Vector2d(1, 2));
+  QCOMPARE(wall.panoramas.at(0).top, 1.6);
+  QCOMPARE(wall.panoramas.at(0).fromDeg, -90.0);
+  QCOMPARE(wall.panoramas.at(1).radius, Panorama{}.radius);
+  QCOMPARE(wall.panoramas.at(1).toDeg, Panorama{}.toDeg);
 }
 
 void TestWorld::unitsAreConverted() {

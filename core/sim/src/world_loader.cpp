@@ -152,6 +152,22 @@ Sphere parseSphere(Object& o, const std::filesystem::path& dir) {
   return s;
 }
 
+Panorama parsePanorama(Object& o, const std::filesystem::path& dir) {
+  Panorama p;
+  p.name = o.string("name", "");
+  p.centre = o.requiredVec2("centre");
+  p.radius = o.number("radius", p.radius, positive, "a radius > 0 m");
+  p.bottom = o.number("bottom", p.bottom);
+  p.top = o.number("top", p.top);
+  if (!(p.top > p.bottom)) o.fail("top", "must be above bottom");
+  p.fromDeg = o.number("from_deg", p.fromDeg);
+  p.toDeg = o.number("to_deg", p.toDeg);
+  if (!(p.toDeg > p.fromDeg) || p.toDeg - p.fromDeg > 360.0)
+    o.fail("to_deg", "must lie above from_deg, by at most 360 deg");
+  p.material = material(o, "material", dir);
+  return p;
+}
+
 DockingStation parseDock(Object& o, const std::filesystem::path& dir) {
   DockingStation d;
   d.centre = o.requiredVec2("centre");
@@ -306,6 +322,7 @@ World parseWorld(const std::string& jsonText, const std::filesystem::path& file)
   w.boxes = list<Box>(top, "boxes", [&](Object& o) { return parseBox(o, dir); });
   w.cylinders = list<Cylinder>(top, "cylinders", [&](Object& o) { return parseCylinder(o, dir); });
   w.spheres = list<Sphere>(top, "spheres", [&](Object& o) { return parseSphere(o, dir); });
+  w.panoramas = list<Panorama>(top, "panoramas", [&](Object& o) { return parsePanorama(o, dir); });
   w.docks = list<DockingStation>(top, "docks", [&](Object& o) { return parseDock(o, dir); });
   w.lights = list<Light>(top, "lights", parseLight);
   if (w.lights.size() > kMaxLights)

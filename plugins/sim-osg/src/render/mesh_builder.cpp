@@ -120,6 +120,24 @@ void MeshBuilder::addSphere(const Eigen::Vector3d& centre, double radius, int st
     }
 }
 
+void MeshBuilder::addPanorama(const Eigen::Vector3d& base, double radius, double bottom, double top,
+                              double from, double to) {
+  // Facets of at most 1 deg (0.9 mm of sagitta at 0.5 m), rows of at most kMaxCell_m.
+  const int columns = std::max(1, int(std::ceil((to - from) * 180.0 / std::numbers::pi)));
+  const int rows = std::max(1, int(std::ceil((top - bottom) / kMaxCell_m)));
+  const auto vertex = [&](int i, int j) {  // i: column from `to` (left) to `from`, j: row up
+    const double s = double(i) / columns, t = double(j) / rows;
+    const double a = to - s * (to - from);
+    const Eigen::Vector3d out(std::cos(a), 0.0, -std::sin(a));
+    addVertex(base + radius * out + Eigen::Vector3d(0, bottom + t * (top - bottom), 0), -out, s, t);
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1);
+      vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1);
+    }
+}
+
 void MeshBuilder::addDisc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
                           double radius, int segments) {
   const Eigen::Vector3d n = normal.normalized();

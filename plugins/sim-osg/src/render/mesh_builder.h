@@ -35,6 +35,13 @@ class MeshBuilder {
   /// 90° E along -z.
   void addSphere(const Eigen::Vector3d& centre, double radius, int stacks = 64, int slices = 128);
 
+  /// The inside of an upright cylinder's arc (sim::Panorama) around the axis through `base`
+  /// (at height 0), from azimuth `from` to `to` (rad, 0 along +x, pi/2 along -z), heights
+  /// `bottom` to `top`; normals towards the axis, the texture stretched once, unmirrored from
+  /// inside (s = 0 at `to`).
+  void addPanorama(const Eigen::Vector3d& base, double radius, double bottom, double top,
+                   double from, double to);
+
   /// A flat disc facing `normal`.
   void addDisc(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double radius,
                int segments = 24);

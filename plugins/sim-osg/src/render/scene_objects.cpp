@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "mesh_builder.h"
 #include "node_masks.h"
@@ -66,6 +67,9 @@ void addFloorAndCeiling(const sim::World& world, MaterialLibrary& materials, osg
   for (const auto& b : world.boxes) extent.extend(b.centre);
   for (const auto& c : world.cylinders) extent.extend(c.centre);
   for (const auto& s : world.spheres) extent.extend(Eigen::Vector2d(s.centre.x(), s.centre.z()));
+  for (const auto& p : world.panoramas)
+    extent.extend(p.centre - Eigen::Vector2d::Constant(p.radius))
+        .extend(p.centre + Eigen::Vector2d::Constant(p.radius));
   for (const auto& s : world.docks) extent.extend(s.centre);
   if (extent.isEmpty())
     extent = Eigen::AlignedBox2d(Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10));
@@ -199,6 +203,13 @@ void addSphere(const sim::Sphere& sphere, MaterialLibrary& materials, osg::Group
   addMesh(parent, mesh, materials.stateSet(sphere.material));
 }
 
+void addPanorama(const sim::Panorama& p, MaterialLibrary& materials, osg::Group& parent) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  MeshBuilder mesh;
+  mesh.addPanorama(floor3(p.centre), p.radius, p.bottom, p.top, p.fromDeg * kDeg, p.toDeg * kDeg);
+  addMesh(parent, mesh, materials.stateSet(p.material));
+}
+
 void addCylinder(const sim::Cylinder& c, MaterialLibrary& materials, osg::Group& parent) {
   MeshBuilder mesh;
   mesh.addCylinder(floor3(c.centre), c.radius, c.height, c.material.textureTile_m);
@@ -229,6 +240,7 @@ void addWorldObjects(const sim::World& world, MaterialLibrary& materials, osg::G
   for (const auto& box : world.boxes) addBox(box, materials, parent);
   for (const auto& cylinder : world.cylinders) addCylinder(cylinder, materials, parent);
   for (const auto& sphere : world.spheres) addSphere(sphere, materials, parent);
+  for (const auto& panorama : world.panoramas) addPanorama(panorama, materials, parent);
   for (const auto& dock : world.docks) addDock(dock, materials, parent);
 }
 

@@ -75,6 +75,19 @@ struct Sphere {
   Material material;
 };
 
+/// The inside of an upright cylinder's arc (the panorama wall of sec. 6.4.2), seen from its axis.
+/// Azimuths as the sphere's longitudes: 0 along +x, 90 deg along -z. A texture is stretched once
+/// over the arc, unmirrored from inside: its left edge at `toDeg`, its right edge at `fromDeg`,
+/// its top at `top`.
+struct Panorama {
+  std::string name;
+  Eigen::Vector2d centre{0, 0};  ///< the axis, [x, z]
+  double radius = 0.5;
+  double bottom = 0.0, top = 1.0;  ///< heights of the arc's edges (m)
+  double fromDeg = -90.0, toDeg = 90.0;
+  Material material;
+};
+
 /// Docking station: a box whose front face carries a template of four round markers.
 struct DockingStation {
   Eigen::Vector2d centre{0, 0};
@@ -129,6 +142,7 @@ struct World {
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   std::vector<Sphere> spheres;
+  std::vector<Panorama> panoramas;
   std::vector<DockingStation> docks;
   std::vector<Light> lights;
   RobotConfig robot;
