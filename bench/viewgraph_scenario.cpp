@@ -143,6 +143,12 @@ ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed) {
   throw std::invalid_argument("unknown scene '" + name + "' (known: globe, cylinder, cuboid)");
 }
 
+int viewNamed(const ViewGraphScenario& s, const std::string& name) {
+  for (std::size_t v = 0; v < s.views.size(); ++v)
+    if (s.views[v].name == name) return int(v);
+  return -1;
+}
+
 ViewCamera viewCamera(const ViewGraphScenario& s, std::uint64_t seed) {
   if (s.imaging) return s.imaging(seed);
   const auto camera =

@@ -81,6 +81,9 @@ ViewGraphScenario cuboidScenario(std::uint64_t seed = 1);
 /// "globe", "cylinder" or "cuboid" (std::invalid_argument naming the known ones otherwise).
 ViewGraphScenario scenarioByName(const std::string& name, std::uint64_t seed = 1);
 
+/// The index of the view called `name`, -1 when there is none.
+int viewNamed(const ViewGraphScenario& scenario, const std::string& name);
+
 /// The scenario's camera for noise stream `seed` (`imaging`, or the projected-feature camera).
 ViewCamera viewCamera(const ViewGraphScenario& scenario, std::uint64_t seed);
 /// The scene's projected view as global servoing sees it (features labelled by scene point).

@@ -244,6 +244,14 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+/// A picture whose left half is red and right half blue, with a green band along its top.
+bool writeHalvesPicture(const QString& file) {
+  cv::Mat picture(100, 200, CV_8UC3, cv::Scalar(0, 0, 255));
+  picture.colRange(100, 200).setTo(cv::Scalar(255, 0, 0));
+  picture.rowRange(0, 20).setTo(cv::Scalar(0, 255, 0));
+  return cv::imwrite(file.toStdString(), picture);
+}
+
 }  // namespace
 
 class TestRender : public QObject {
@@ -494,11 +502,7 @@ void TestRender::noGlPlatformIsAClearError() {
 }
 
 void TestRender::posterFacesItsNormalUnmirrored() {
-  // Picture: left half red, right half blue, a green band along the top.
-  cv::Mat picture(100, 200, CV_8UC3, cv::Scalar(0, 0, 255));
-  picture.colRange(100, 200).setTo(cv::Scalar(255, 0, 0));
-  picture.rowRange(0, 20).setTo(cv::Scalar(0, 255, 0));
-  QVERIFY(cv::imwrite(textures_.filePath("halves.png").toStdString(), picture));
+  QVERIFY(writeHalvesPicture(textures_.filePath("halves.png")));
   sim::World w;
   w.textureDir = textures_.path().toStdString();
   w.ambient = {1, 1, 1};
@@ -529,10 +533,7 @@ void TestRender::posterFacesItsNormalUnmirrored() {
 void TestRender::panoramaIsSeenFromInsideUnmirrored() {
   // The poster's picture on a panorama arc from azimuth 0 (+x) to 180 deg (-x) through -z,
   // seen from its axis looking along -z: left half red on the image's left (towards to_deg).
-  cv::Mat picture(100, 200, CV_8UC3, cv::Scalar(0, 0, 255));
-  picture.colRange(100, 200).setTo(cv::Scalar(255, 0, 0));
-  picture.rowRange(0, 20).setTo(cv::Scalar(0, 255, 0));
-  QVERIFY(cv::imwrite(textures_.filePath("halves.png").toStdString(), picture));
+  QVERIFY(writeHalvesPicture(textures_.filePath("halves.png")));
   sim::World w;
   w.textureDir = textures_.path().toStdString();
   w.ambient = {1, 1, 1};

@@ -9,16 +9,6 @@
 
 using namespace visnav;
 
-namespace {
-
-int viewNamed(const bench::ViewGraphScenario& s, const std::string& name) {
-  for (std::size_t v = 0; v < s.views.size(); ++v)
-    if (s.views[v].name == name) return int(v);
-  return -1;
-}
-
-}  // namespace
-
 class TestCylinderRendered : public QObject {
   Q_OBJECT
 
@@ -32,16 +22,17 @@ class TestCylinderRendered : public QObject {
     for (const auto& v : s.views) fewest = std::min(fewest, v.image.features.size());
     QVERIFY2(fewest >= 300, qPrintable(QString::number(fewest)));
     const auto shared = [&s](const char* a, const char* b) {
-      const int i = viewNamed(s, a), j = viewNamed(s, b);
+      const int i = bench::viewNamed(s, a), j = bench::viewNamed(s, b);
       if (i < 0 || j < 0) return std::size_t(0);
       return s.matcher(s.views[std::size_t(i)].image, s.views[std::size_t(j)].image).size();
     };
     const std::size_t left = shared("-70deg/25cm", "-60deg/25cm"),
                       middle = shared("0deg/0cm", "10deg/0cm"),
                       far = shared("-70deg/25cm", "70deg/25cm");
-    const std::size_t start = s.matcher(bench::viewCamera(s, 1).view(s.start),
-                                        s.views[std::size_t(viewNamed(s, "-70deg/25cm"))].image)
-                                  .size();
+    const std::size_t start =
+        s.matcher(bench::viewCamera(s, 1).view(s.start),
+                  s.views[std::size_t(bench::viewNamed(s, "-70deg/25cm"))].image)
+            .size();
     qInfo(
         "fewest features %zu; -70/25 vs -60/25: %zu, 0/0 vs 10/0: %zu, -70/25 vs 70/25: %zu, "
         "start vs -70/25: %zu",

@@ -17,12 +17,6 @@ using namespace visnav;
 
 namespace {
 
-int viewNamed(const bench::ViewGraphScenario& s, const std::string& name) {
-  for (std::size_t v = 0; v < s.views.size(); ++v)
-    if (s.views[v].name == name) return int(v);
-  return -1;
-}
-
 struct GoalRun {
   int convergedAt = -1;
   double mm = 0.0, deg = 0.0;  // oracle, at the end
@@ -69,7 +63,7 @@ class TestGlobeRendered : public QObject {
     QVERIFY(s.scene.features.empty());  // nothing of the projected features is left
     const auto start = bench::viewCamera(s, 1).view(s.start);
     QVERIFY2(start.features.size() >= 300, qPrintable(QString::number(start.features.size())));
-    const int near = viewNamed(s, "75/-180"), far = viewNamed(s, "-60/0");
+    const int near = bench::viewNamed(s, "75/-180"), far = bench::viewNamed(s, "-60/0");
     QVERIFY(near >= 0 && far >= 0);
     const auto plain = viewgraph::descriptorMatcher();
     const std::size_t nearVerified = s.matcher(start, s.views[std::size_t(near)].image).size();
@@ -81,7 +75,7 @@ class TestGlobeRendered : public QObject {
     QVERIFY(farPlain >= 5);  // the control: enough for a "matchable" view
     QCOMPARE(farVerified, std::size_t(0));
     // Every land view carries features; the goal (Antarctica's ice) the fewest.
-    QVERIFY(s.views[std::size_t(viewNamed(s, "30/100"))].image.features.size() >= 300);
+    QVERIFY(s.views[std::size_t(bench::viewNamed(s, "30/100"))].image.features.size() >= 300);
   }
 
   // The last metres of every strategy: the goal view from 10 mm off on each axis and 2 deg of
@@ -117,7 +111,7 @@ class TestGlobeRendered : public QObject {
     QVERIFY(s.controller.moments.servoWithoutTilt);
     auto hold = s.controller;
     hold.moments.servoWithoutTilt = false;
-    const auto start = *s.views[std::size_t(viewNamed(s, "-75/140"))].pose;
+    const auto start = *s.views[std::size_t(bench::viewNamed(s, "-75/140"))].pose;
     const auto strip = servoToGoal(s, s.controller, start, 300);
     const auto held = servoToGoal(s, hold, start, 100);
     qInfo("without the tilts: converged at %d, %.2f mm %.3f deg; holding still: %.1f mm %.2f deg",
