@@ -61,4 +61,18 @@ void composePanoramaTexture(const std::filesystem::path& textureDir,
     throw std::runtime_error(out.string() + ": cannot write the panorama");
 }
 
+void composeFaceAtlas(const std::filesystem::path& textureDir, const std::filesystem::path& out,
+                      const std::vector<std::string>& photos, int cell) {
+  if (photos.size() != 6) throw std::runtime_error("a face atlas takes six photos");
+  cv::Mat atlas(2 * cell, 3 * cell, CV_8UC3);
+  for (std::size_t k = 0; k < 6; ++k) {
+    cv::Mat scaled;
+    cv::resize(readPhoto(textureDir / photos[k]), scaled, cv::Size(cell, cell), 0, 0,
+               cv::INTER_AREA);
+    scaled.copyTo(atlas(cv::Rect(int(k % 3) * cell, int(k / 3) * cell, cell, cell)));
+  }
+  if (!cv::imwrite(out.string(), atlas))
+    throw std::runtime_error(out.string() + ": cannot write the face atlas");
+}
+
 }  // namespace visnav::bench

@@ -1,7 +1,9 @@
 #pragma once
-// The panorama of the semi-cylinder scene (sec. 6.4.2: "composed from photos", with a sky band
-// above and a ground band below), composed from the texture photos for the renderer's
-// sim::Panorama. Deterministic: the same photos give the same image.
+// The composed textures of the rendered scenes of global servoing, from the texture photos; the
+// same photos give the same image:
+//   the panorama of the semi-cylinder (sec. 6.4.2: "composed from photos", with a sky band
+//   above and a ground band below) for the renderer's sim::Panorama;
+//   the face atlas of the product box (sec. 6.4.3), six photos for sim::Box::faceAtlas.
 
 #include <filesystem>
 #include <string>
@@ -26,5 +28,10 @@ struct PanoramaTextureSettings {
 void composePanoramaTexture(const std::filesystem::path& textureDir,
                             const std::filesystem::path& out,
                             const PanoramaTextureSettings& settings = {});
+
+/// Writes a 3 x 2 atlas of `photos` (six, each scaled to a `cell` px square) as PNG to `out`;
+/// errors as composePanoramaTexture.
+void composeFaceAtlas(const std::filesystem::path& textureDir, const std::filesystem::path& out,
+                      const std::vector<std::string>& photos, int cell = 512);
 
 }  // namespace visnav::bench

@@ -68,6 +68,14 @@ SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions
   return run;
 }
 
+/// The cuboid's bar (issue 8): ORVS <= 0.85 x FCRVS iterations, both converged.
+std::vector<std::string> checkCuboid(const nlohmann::json& cu) {
+  const double orvs = cu.at("orvs"), fcrvs = cu.at("fcrvs");
+  if (orvs < 0 || fcrvs < 0) return {"cuboid: orvs or fcrvs did not converge"};
+  if (orvs > 0.85 * fcrvs) return {"cuboid: orvs > 0.85 x fcrvs iterations"};
+  return {};
+}
+
 /// The semi-cylinder's bars (issue 8): every strategy converges, ORVS <= 0.75 x DBRVS and
 /// <= 0.55 x FCRVS iterations.
 std::vector<std::string> checkCylinder(const nlohmann::json& cy) {
@@ -133,22 +141,31 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
     // Each scene on its own: one that cannot start (no renderer, a missing photo) is named in
     // `error` and the other still runs.
     nlohmann::json& r = out["scenes_rendered"];
+    const auto failedScene = [&r](const char* name, const std::exception& e) {
+      r.erase(name);
+      r["error"] = r.contains("error") ? r["error"].get<std::string>() + "; " + e.what()
+                                       : std::string(e.what());
+    };
     try {
       RenderedGlobeSettings g;
       g.seed = o.seed;
       runScene(renderedGlobeScenario(o.textureDir, g), o, r["globe"]);
     } catch (const std::exception& e) {
-      r.erase("globe");
-      r["error"] = std::string(e.what());
+      failedScene("globe", e);
     }
     try {
       RenderedCylinderSettings c;
       c.seed = o.seed;
       runScene(renderedCylinderScenario(o.textureDir, c), o, r["cylinder"]);
     } catch (const std::exception& e) {
-      r.erase("cylinder");
-      r["error"] = r.contains("error") ? r["error"].get<std::string>() + "; " + e.what()
-                                       : std::string(e.what());
+      failedScene("cylinder", e);
+    }
+    try {
+      RenderedCuboidSettings u;
+      u.seed = o.seed;
+      runScene(renderedCuboidScenario(o.textureDir, u), o, r["cuboid"]);
+    } catch (const std::exception& e) {
+      failedScene("cuboid", e);
     }
   }
   if (!has("scenes")) return out;
@@ -206,6 +223,8 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
       for (const auto& miss : checkGlobe(r.at("globe"))) failed.push_back("rendered " + miss);
     if (r.contains("cylinder"))
       for (const auto& miss : checkCylinder(r.at("cylinder"))) failed.push_back("rendered " + miss);
+    if (r.contains("cuboid"))
+      for (const auto& miss : checkCuboid(r.at("cuboid"))) failed.push_back("rendered " + miss);
   }
   if (!out.contains("scenes")) return failed;
   for (const auto& miss : checkGlobe(out.at("scenes").at("globe"))) failed.push_back(miss);
@@ -220,12 +239,7 @@ std::vector<std::string> checkViewGraphBench(const nlohmann::json& out) {
   if (lc.at("without_hysteresis").at("runs_reentering_a_view_twice").get<int>() == 0)
     failed.push_back("limit cycles: no cycling without hysteresis (the negative control)");
   for (const auto& miss : checkCylinder(out.at("scenes").at("cylinder"))) failed.push_back(miss);
-  const auto& cu = out.at("scenes").at("cuboid");
-  const double uOrvs = cu.at("orvs"), uFcrvs = cu.at("fcrvs");
-  if (uOrvs < 0 || uFcrvs < 0)
-    failed.push_back("cuboid: orvs or fcrvs did not converge");
-  else if (uOrvs > 0.85 * uFcrvs)
-    failed.push_back("cuboid: orvs > 0.85 x fcrvs iterations");
+  for (const auto& miss : checkCuboid(out.at("scenes").at("cuboid"))) failed.push_back(miss);
   return failed;
 }
 

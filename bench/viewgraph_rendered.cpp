@@ -126,4 +126,29 @@ ViewGraphScenario renderedCylinderScenario(const std::filesystem::path& textureD
   return rendered(std::move(s), w, axis, settings.maxFeatures);
 }
 
+ViewGraphScenario renderedCuboidScenario(const std::filesystem::path& textureDir,
+                                         const RenderedCuboidSettings& settings) {
+  ViewGraphScenario s = cuboidScenario(settings.seed);
+  s.name = "cuboid (rendered)";
+  const ScratchDirectory dir("visnav-box");
+  // The long sides (+-x), the ends (W's +-z: the scene's -+y), the top and the bottom.
+  composeFaceAtlas(textureDir, dir.path / "box.png",
+                   {"poster_coffee.jpg", "poster_rocket.jpg", "poster_astronaut.jpg",
+                    "poster_camera.jpg", "poster_chelsea.jpg", "map_citylights.jpg"});
+  // The scene's frame (z up, the box centred on its origin, 6 x 16 x 4.5 cm along x, y, z) turned
+  // z up: its y is W's -z.
+  const Eigen::Vector3d centre(0, 1.0, 0);
+  sim::World w = plainRoom("product box rendered", dir.path);
+  sim::Box box;
+  box.name = "product";
+  box.centre = {centre.x(), centre.z()};
+  box.size = {0.06, 0.16};
+  box.bottom = centre.y() - 0.0225;
+  box.height = 0.045;
+  box.material.texture = "box.png";
+  box.faceAtlas = true;
+  w.boxes.push_back(box);
+  return rendered(std::move(s), w, centre, settings.maxFeatures);
+}
+
 }  // namespace visnav::bench

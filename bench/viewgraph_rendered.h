@@ -9,7 +9,9 @@
 //
 //   globe: a sphere of radius 0.3 m with the Blue Marble map (sec. 6.4.1);
 //   cylinder: the inside of a half cylinder of radius 0.5 m, a panorama of the texture photos
-//     between a sky band and a ground band (panorama_texture.h; sec. 6.4.2).
+//     between a sky band and a ground band (panorama_texture.h; sec. 6.4.2);
+//   cuboid: the product box (6 x 16 x 4.5 cm) with a photo on each face, the camera on the
+//     6-DOF arm (sec. 6.4.3).
 
 #include <cstdint>
 #include <filesystem>
@@ -42,5 +44,15 @@ struct RenderedCylinderSettings {
 /// 0.6 m, azimuths -90 to 90 deg); std::runtime_error naming the renderer or a missing photo.
 ViewGraphScenario renderedCylinderScenario(const std::filesystem::path& textureDir,
                                            const RenderedCylinderSettings& settings = {});
+
+struct RenderedCuboidSettings {
+  std::uint64_t seed = 1;
+  int maxFeatures = 500;  ///< pinned ORB features per image
+};
+
+/// The rendered product box (the projected cuboid's geometry, views and arm), floating above a
+/// plain floor; std::runtime_error naming the renderer or a missing photo.
+ViewGraphScenario renderedCuboidScenario(const std::filesystem::path& textureDir,
+                                         const RenderedCuboidSettings& settings = {});
 
 }  // namespace visnav::bench

@@ -273,6 +273,7 @@ class TestRender : public QObject {
   void noGlPlatformIsAClearError();
   void posterFacesItsNormalUnmirrored();
   void panoramaIsSeenFromInsideUnmirrored();
+  void boxFaceAtlasGivesEachFaceItsCell();
   void imageSizeFollowsIntrinsics();
   void concurrentCallersGetTheSameImages();
   void timing();
@@ -556,6 +557,47 @@ void TestRender::panoramaIsSeenFromInsideUnmirrored() {
   const cv::Vec3b away =
       render->renderPerspective(cameraAt(0, 1.5, 0, 0), k_).at<cv::Vec3b>(240, 320);
   QVERIFY(!(away[2] > 200 && away[0] < 50) && !(away[0] > 200 && away[2] < 50));
+}
+
+void TestRender::boxFaceAtlasGivesEachFaceItsCell() {
+  // Six solid cells (BGR): +x red, -x green, +z blue; -z yellow, top cyan, bottom magenta.
+  const std::vector<cv::Scalar> cells = {{0, 0, 255},   {0, 255, 0},   {255, 0, 0},
+                                         {0, 255, 255}, {255, 255, 0}, {255, 0, 255}};
+  cv::Mat atlas(200, 300, CV_8UC3);
+  for (int k = 0; k < 6; ++k)
+    atlas(cv::Rect(100 * (k % 3), 100 * (k / 3), 100, 100)).setTo(cells[k]);
+  QVERIFY(cv::imwrite(textures_.filePath("atlas.png").toStdString(), atlas));
+  sim::World w;
+  w.textureDir = textures_.path().toStdString();
+  w.ambient = {1, 1, 1};
+  sim::Box box;
+  box.centre = {0, 0};
+  box.size = {0.4, 0.4};
+  box.bottom = 1.0;
+  box.height = 0.4;
+  box.material = textured("atlas.png", 0.0);
+  box.faceAtlas = true;
+  w.boxes.push_back(box);
+  const auto render = simosg::createOsgRenderService(w);
+  const double h = std::numbers::pi / 2;
+  const auto centreColour = [&](const Eigen::Isometry3d& pose) {
+    return render->renderPerspective(pose, k_).at<cv::Vec3b>(240, 320);
+  };
+  const auto is = [](const cv::Vec3b& c, const cv::Scalar& want) {
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(int(c[i]) - int(want[i])) > 40) return false;
+    return true;
+  };
+  QVERIFY(is(centreColour(cameraAt(1.5, 1.2, 0, -h)), cells[0]));                // +x
+  QVERIFY(is(centreColour(cameraAt(-1.5, 1.2, 0, h)), cells[1]));                // -x
+  QVERIFY(is(centreColour(cameraAt(0, 1.2, 1.5, std::numbers::pi)), cells[2]));  // +z
+  QVERIFY(is(centreColour(cameraAt(0, 1.2, -1.5, 0)), cells[3]));                // -z
+  QVERIFY(is(centreColour(cameraAt(0, 2.5, 0, 0, -h)), cells[4]));               // top
+  // Without the atlas every face shows the whole picture: the +x face's centre is a middle cell.
+  w.boxes[0].faceAtlas = false;
+  const auto whole = simosg::createOsgRenderService(w);
+  QVERIFY(!is(whole->renderPerspective(cameraAt(1.5, 1.2, 0, -h), k_).at<cv::Vec3b>(240, 320),
+              cells[0]));
 }
 
 void TestRender::imageSizeFollowsIntrinsics() {

@@ -40,9 +40,10 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_globe_rendered SOURCES test_globe_rendered.cpp LIBS visnav_bench
     LABELS viewgraph render TIMEOUT 120)
 endif()
-# The rendered semi-cylinder (bench/viewgraph_rendered.h): 90 rendered views of the panorama;
-# neighbours share verified matches, views 140 deg apart none (about 5 s).
+# The rendered semi-cylinder and product box (bench/viewgraph_rendered.h): 90 rendered views of
+# the panorama, 49 of the box; neighbours share verified matches, views 140 deg apart and the box's
+# side and top none (about 5 s).
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
-  visnav_qtest(test_cylinder_rendered SOURCES test_cylinder_rendered.cpp LIBS visnav_bench
+  visnav_qtest(test_scenes_rendered SOURCES test_scenes_rendered.cpp LIBS visnav_bench
     LABELS viewgraph render TIMEOUT 120)
 endif()

@@ -314,6 +314,14 @@ void TestWorld::minimalWorldHasDocumentedDefaults() {
   QCOMPARE(wall.panoramas.at(0).fromDeg, -90.0);
   QCOMPARE(wall.panoramas.at(1).radius, Panorama{}.radius);
   QCOMPARE(wall.panoramas.at(1).toDeg, Panorama{}.toDeg);
+
+  // A product box: one texture, a cell of it a face.
+  const World product = parseWorld("{" + header().toStdString() + R"(,
+      "boxes": [{"centre": [0, 0], "size": [0.06, 0.16], "height": 0.045, "face_atlas": true},
+                {"centre": [1, 0], "size": [1, 1]}]})",
+                                   "product.json");
+  QVERIFY(product.boxes.at(0).faceAtlas);
+  QVERIFY(!product.boxes.at(1).faceAtlas);
 }
 
 void TestWorld::unitsAreConverted() {

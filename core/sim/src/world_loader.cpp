@@ -130,6 +130,7 @@ Box parseBox(Object& o, const std::filesystem::path& dir) {
   b.bottom = o.number("bottom", b.bottom, nonNegative, "a height >= 0 m");
   b.height = o.number("height", b.height, positive, "a height > 0 m");
   b.material = material(o, "material", dir);
+  b.faceAtlas = o.boolean("face_atlas", false);
   return b;
 }
 

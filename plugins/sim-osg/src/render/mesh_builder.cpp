@@ -24,8 +24,8 @@ void MeshBuilder::addVertex(const Eigen::Vector3d& p, const Eigen::Vector3d& n, 
 }
 
 void MeshBuilder::addRectangle(const Eigen::Vector3d& centre, const Eigen::Vector3d& s,
-                               const Eigen::Vector3d& t, double halfS, double halfT,
-                               double tile_m) {
+                               const Eigen::Vector3d& t, double halfS, double halfT, double tile_m,
+                               const Eigen::Vector4d* window) {
   // GL's fixed-function lighting is per vertex: a grid of small cells lets a point light
   // shade a large wall, floor or ceiling.
   const Eigen::Vector3d n = s.cross(t).normalized();
@@ -35,7 +35,12 @@ void MeshBuilder::addRectangle(const Eigen::Vector3d& centre, const Eigen::Vecto
   const Eigen::Vector3d origin = centre - halfS * s - halfT * t;
   auto corner = [&](int i, int j) {
     const double fs = double(i) / cellsS, ft = double(j) / cellsT;
-    addVertex(origin + 2 * halfS * fs * s + 2 * halfT * ft * t, n, ts * fs, tt * ft);
+    const Eigen::Vector3d p = origin + 2 * halfS * fs * s + 2 * halfT * ft * t;
+    if (window)
+      addVertex(p, n, (*window)[0] + fs * ((*window)[2] - (*window)[0]),
+                (*window)[1] + ft * ((*window)[3] - (*window)[1]));
+    else
+      addVertex(p, n, ts * fs, tt * ft);
   };
   for (int j = 0; j < cellsT; ++j) {
     for (int i = 0; i < cellsS; ++i) {
@@ -50,7 +55,15 @@ void MeshBuilder::addRectangle(const Eigen::Vector3d& centre, const Eigen::Vecto
 }
 
 void MeshBuilder::addBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
-                         const Eigen::Vector3d& halfExtents, double tile_m) {
+                         const Eigen::Vector3d& halfExtents, double tile_m, bool faceAtlas) {
+  int face = 0;
+  Eigen::Vector4d cell;
+  const auto window = [&]() -> const Eigen::Vector4d* {  // the next face's atlas cell
+    const int column = face % 3, row = face / 3;         // row 0 is the image's top: t from 1
+    cell = {column / 3.0, 1.0 - (row + 1) / 2.0, (column + 1) / 3.0, 1.0 - row / 2.0};
+    ++face;
+    return faceAtlas ? &cell : nullptr;
+  };
   const Eigen::Vector3d up = axes.col(1);
   // Side faces: outward normal n; seen from outside, right = up x n.
   for (int axis : {0, 2}) {
@@ -58,12 +71,14 @@ void MeshBuilder::addBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& a
       const Eigen::Vector3d n = sign * axes.col(axis);
       const double halfWidth = halfExtents[2 - axis];
       addRectangle(centre + halfExtents[axis] * n, up.cross(n), up, halfWidth, halfExtents.y(),
-                   tile_m);
+                   tile_m, window());
     }
   }
   const Eigen::Vector3d x = axes.col(0), z = axes.col(2);
-  addRectangle(centre + halfExtents.y() * up, x, -z, halfExtents.x(), halfExtents.z(), tile_m);
-  addRectangle(centre - halfExtents.y() * up, x, z, halfExtents.x(), halfExtents.z(), tile_m);
+  addRectangle(centre + halfExtents.y() * up, x, -z, halfExtents.x(), halfExtents.z(), tile_m,
+               window());
+  addRectangle(centre - halfExtents.y() * up, x, z, halfExtents.x(), halfExtents.z(), tile_m,
+               window());
 }
 
 void MeshBuilder::addCylinder(const Eigen::Vector3d& base, double radius, double height,

@@ -18,13 +18,18 @@ class MeshBuilder {
 
   /// A rectangle centred at `centre` spanned by the unit vectors s (texture s, to the right as
   /// seen from the front) and t (texture t, up); its front (normal) is s x t.
+  /// `window` (s0, t0, s1, t1), when given, maps the rectangle onto that part of the texture
+  /// instead (a cell of an atlas; tile_m is then ignored).
   void addRectangle(const Eigen::Vector3d& centre, const Eigen::Vector3d& s,
-                    const Eigen::Vector3d& t, double halfS, double halfT, double tile_m);
+                    const Eigen::Vector3d& t, double halfS, double halfT, double tile_m,
+                    const Eigen::Vector4d* window = nullptr);
 
   /// A closed box: centre, orientation (columns = box axes in W) and half extents along them.
   /// The texture is upright and not mirrored on every side face as seen from outside.
+  /// With `faceAtlas` the texture is a 3 x 2 atlas, one cell a face, stretched once: the top row
+  /// +x, -x, +z, the bottom row -z, top, bottom (the box's own axes).
   void addBox(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
-              const Eigen::Vector3d& halfExtents, double tile_m);
+              const Eigen::Vector3d& halfExtents, double tile_m, bool faceAtlas = false);
 
   /// An upright cylinder standing on `base` (side and top cap).
   void addCylinder(const Eigen::Vector3d& base, double radius, double height, double tile_m,

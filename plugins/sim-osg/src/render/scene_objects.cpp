@@ -193,7 +193,7 @@ void addBox(const sim::Box& box, MaterialLibrary& materials, osg::Group& parent)
   MeshBuilder mesh;
   mesh.addBox(floor3(box.centre, box.bottom + 0.5 * box.height), yawAxes(box.yaw),
               {0.5 * box.size.x(), 0.5 * box.height, 0.5 * box.size.y()},
-              box.material.textureTile_m);
+              box.material.textureTile_m, box.faceAtlas);
   addMesh(parent, mesh, materials.stateSet(box.material));
 }
 

@@ -54,6 +54,9 @@ struct Box {
   double yaw = 0.0;            ///< rad about +y
   double bottom = 0.0, height = 0.8;
   Material material;
+  /// The texture is a 3 x 2 atlas, one cell a face (top row +x, -x, +z; bottom row -z, top,
+  /// bottom), each stretched once over its face: a product box with six different faces.
+  bool faceAtlas = false;
 };
 
 struct Cylinder {
