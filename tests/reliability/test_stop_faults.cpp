@@ -326,8 +326,9 @@ class TestStopFaults : public QObject {
         qInfo("task stuck 1 s, limit 60 ms: zero command %.1f ms after it got stuck", ms);
         // The limit runs from the cycle's start; the task got stuck a little later (after the
         // device reads and its post): the zero may come up to that much before 60 ms after it
-        // (59.87 ms seen in a CI rehearsal).
-        QVERIFY2(ms >= 59.0 && ms <= 80.0, qPrintable(QString::number(ms)));
+        // (59.87 ms seen in a CI rehearsal, 58.49 ms under ThreadSanitizer). 55 ms still tells
+        // the 60 ms limit from a premature stop (the next factor down, 2 x 20 ms, is 40 ms).
+        QVERIFY2(ms >= 55.0 && ms <= 80.0, qPrintable(QString::number(ms)));
         QVERIFY(zero->wall < stuckUntil);  // while the engine thread was still stuck
         QVERIFY2(why.contains("cycle overrun"), qPrintable(why));  // latched once it returned
       } else {
