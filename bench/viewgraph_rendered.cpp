@@ -83,6 +83,9 @@ ViewGraphScenario renderedGlobeScenario(const std::filesystem::path& textureDir,
                                         const RenderedGlobeSettings& settings) {
   ViewGraphScenario s = globeScenario(settings.seed, settings.distance);
   s.name = "globe (rendered)";
+  // Rendered runs cost far more than projected ones (the three rendered scenes take 8 min with
+  // 150 runs each): 150, not the projected globe's 2 000.
+  s.trainingRuns = 150;
   // The globe's frame (z to the north pole, x to latitude 0 longitude 0) is sim::Sphere's
   // texture mapping turned z up.
   const Eigen::Vector3d centre(0, 1.3, 0);

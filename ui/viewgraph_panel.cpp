@@ -150,7 +150,7 @@ QWidget* ViewGraphPanel::buildControls() {
   strategies_->setToolTip(tr("How the reference view is switched during the run (sec. 6.3)"));
   runs_ = new QSpinBox(setup);
   runs_->setObjectName("viewgraphRunsBox");
-  runs_->setRange(10, 2000);
+  runs_->setRange(10, 5000);
   runs_->setValue(150);
   runs_->setToolTip(tr("Recorded servo runs the cost model is trained on (30 % held out)"));
   paced_ = new QCheckBox(tr("Real time (40 ms per iteration)"), setup);

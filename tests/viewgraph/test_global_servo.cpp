@@ -81,6 +81,29 @@ class TestGlobalServo : public QObject {
     QVERIFY(with.rmseTest < 0.1);
   }
 
+  void costModelReachesTheThesisCorrelationOnTheScenesRuns() {
+#ifdef VISNAV_SANITIZER_TREE
+    QSKIP("2 000 recorded runs: the release build's check (about 30 s there)");
+#else
+    // The globe's own training set (bench::globeScenario: 2 000 runs): the held-out correlation
+    // reaches the thesis's 0.96 (measured 0.967). The 150 runs of initTestCase, the control,
+    // fall short (0.91): the bar is carried by the number of runs, not by a lucky split.
+    const auto scenario = bench::globeScenario(1);
+    QCOMPARE(scenario.trainingRuns, 2000);
+    bench::CostModelTrainingOptions o;
+    o.runs.runs = scenario.trainingRuns;
+    const auto t = bench::trainCostModel(scenario, o);
+    qInfo(
+        "%d runs, %d converged, %zu samples; r_test %.3f with criteria, %.3f without (150 runs: "
+        "%.3f)",
+        t.stats.runs, t.stats.converged, t.stats.samples, t.scoreWith.rTest, t.scoreWithout.rTest,
+        globe_->training.scoreWith.rTest);
+    QVERIFY(t.split.testRuns >= int(0.3 * t.stats.converged));
+    QVERIFY(t.scoreWith.rTest >= 0.96);
+    QVERIFY(globe_->training.scoreWith.rTest < 0.95);
+#endif
+  }
+
   void strategies() {
     const auto& g = *globe_;
     qInfo("%zu views, %zu edges", g.graph.size(), g.graph.edges().size());
