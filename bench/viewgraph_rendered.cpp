@@ -103,6 +103,7 @@ ViewGraphScenario renderedCylinderScenario(const std::filesystem::path& textureD
                                            const RenderedCylinderSettings& settings) {
   ViewGraphScenario s = cylinderScenario(settings.seed);
   s.name = "cylinder (rendered)";
+  s.trainingRuns = 150;  // as the rendered globe's
   const sim::CylinderSettings c;
   // The panorama is composed into a scratch directory; the renderer has read it once the
   // reference views are rendered.

@@ -85,6 +85,8 @@ ViewGraphScenario cylinderScenario(std::uint64_t seed) {
     }
   s.goal = 14;  // top row, 70°
   s.start = sim::cylinderCamera(-72, 0.26, 3);
+  // 150 runs: held-out r 0.946, ORVS 331 iterations; 1 000 runs (about 130 s): 0.962, ORVS 286.
+  s.trainingRuns = 1000;
   s.trainingStart = [](int v, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> dAz(-12, 12), dH(-0.06, 0.06), dRoll(-5, 5);
     const double h = 0.25 - 0.05 * (v / 15), azimuth = -70.0 + 10.0 * (v % 15);
