@@ -65,6 +65,15 @@ SceneRun runScene(const ViewGraphScenario& scenario, const ViewGraphBenchOptions
     scene[key] = r.converged ? r.iterations : -1;
     scene["detail"][key] = strategyJson(run.graph, r);
   }
+  // The thesis's FCRVS waited for complete convergence at each view; the switches once
+  // the training rule (10 %) holds. For comparison only (no bar): the same plan at 1 %.
+  GlobalServoSettings complete;
+  complete.switching.strategy = viewgraph::SwitchStrategy::FixedConvergence;
+  complete.switching.convergenceFraction = 0.01;
+  complete.seed = o.seed;
+  scene["detail"]["fcrvs_complete"] = strategyJson(
+      run.graph,
+      runGlobalServo(scenario, run.graph, run.plan, run.training.withCriteria, complete));
   return run;
 }
 
