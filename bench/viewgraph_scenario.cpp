@@ -45,7 +45,7 @@ ViewGraphScenario globeScenario(std::uint64_t seed, double distance) {
   s.start = sim::globeCamera(80, 180, distance);
   // The held-out correlation grows with the runs recorded (seeds 1 / 2 / 3, with criteria):
   // 150 runs 0.91; 1 000 runs 0.967 / 0.953 / 0.952; 2 000 runs 0.967 / 0.963 / 0.967, the
-  // thesis's 0.96 on every seed. Recording and training 2 000 runs takes about 30 s.
+  // thesis's 0.96 on every seed. Recording and training 2 000 runs takes about 35 s.
   s.trainingRuns = 2000;
   s.trainingStart = [grid, distance](int v, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> dLat(-16, 16), dLon(-22, 22), dRoll(-8, 8),

@@ -83,7 +83,7 @@ class TestGlobalServo : public QObject {
 
   void costModelReachesTheThesisCorrelationOnTheScenesRuns() {
 #ifdef VISNAV_SANITIZER_TREE
-    QSKIP("2 000 recorded runs: the release build's check (about 30 s there)");
+    QSKIP("2 000 recorded runs: the release build's check (about 35 s there)");
 #else
     // The globe's own training set (bench::globeScenario: 2 000 runs): the held-out correlation
     // reaches the thesis's 0.96 (measured 0.967). The 150 runs of initTestCase, the control,
