@@ -155,27 +155,25 @@ nlohmann::json runViewGraphBench(const ViewGraphBenchOptions& o) {
       r["error"] = r.contains("error") ? r["error"].get<std::string>() + "; " + e.what()
                                        : std::string(e.what());
     };
-    try {
-      RenderedGlobeSettings g;
-      g.seed = o.seed;
-      runScene(renderedGlobeScenario(o.textureDir, g), o, r["globe"]);
-    } catch (const std::exception& e) {
-      failedScene("globe", e);
-    }
-    try {
-      RenderedCylinderSettings c;
-      c.seed = o.seed;
-      runScene(renderedCylinderScenario(o.textureDir, c), o, r["cylinder"]);
-    } catch (const std::exception& e) {
-      failedScene("cylinder", e);
-    }
-    try {
-      RenderedCuboidSettings u;
-      u.seed = o.seed;
-      runScene(renderedCuboidScenario(o.textureDir, u), o, r["cuboid"]);
-    } catch (const std::exception& e) {
-      failedScene("cuboid", e);
-    }
+    const auto rendered = [&](const char* name, const auto& scenario) {
+      try {
+        runScene(scenario(), o, r[name]);
+      } catch (const std::exception& e) {
+        failedScene(name, e);
+      }
+    };
+    const auto seeded = [&o](auto settings) {
+      settings.seed = o.seed;
+      return settings;
+    };
+    rendered("globe",
+             [&] { return renderedGlobeScenario(o.textureDir, seeded(RenderedGlobeSettings{})); });
+    rendered("cylinder", [&] {
+      return renderedCylinderScenario(o.textureDir, seeded(RenderedCylinderSettings{}));
+    });
+    rendered("cuboid", [&] {
+      return renderedCuboidScenario(o.textureDir, seeded(RenderedCuboidSettings{}));
+    });
   }
   if (!has("scenes")) return out;
   runScene(cylinderScenario(o.seed), o, out["scenes"]["cylinder"]);
