@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <limits>
 #include <memory>
 
 #include "map_fixtures.h"
@@ -272,6 +273,10 @@ class TestMapStore : public QObject {
     QVERIFY(back.edges == g.edges);
     QCOMPARE(back.costModel, g.costModel);
     QCOMPARE(back.goalView, g.goalView);
+    QVERIFY(!back.workcell);  // none given: none stored
+    g.workcell = WorkcellPlacement{1.25, -3.5, 0.75};
+    graphs.save(g);
+    QVERIFY(graphs.load(set)->workcell == g.workcell);
 
     // Saving replaces the whole graph; bad input names the field and writes nothing.
     g.edges.pop_back();
@@ -289,6 +294,10 @@ class TestMapStore : public QObject {
     bad = g;
     bad.goalView = strangerId;
     QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("goal view"));
+    bad = g;
+    bad.workcell->theta = std::numeric_limits<double>::infinity();
+    QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("workcell placement"));
+    QVERIFY(graphs.load(set)->workcell == g.workcell);
     bad = g;
     bad.objectSetId = 999;
     QVERIFY(storeErrorOf([&] { graphs.save(bad); }).contains("object set 999"));
@@ -310,6 +319,7 @@ class TestMapStore : public QObject {
     QCOMPARE(rows(db, "object_views"), 0);
     QCOMPARE(rows(db, "view_graph_edges"), 0);
     QCOMPARE(rows(db, "cost_models"), 0);
+    QCOMPARE(rows(db, "workcell_placements"), 0);
   }
 
   void corruptFeatureBlobIsReportedAndNodeMarkedDamaged() {
@@ -402,6 +412,26 @@ class TestMapStore : public QObject {
   void exportImportRoundTrip() {
     auto source = Database::open(p(file("share-src.db")));
     const auto map = buildMap(source, "corridor A");
+    // The object set's view graph and workcell, and the run's numbers, travel with the map.
+    ViewRepository sourceViews(source);
+    const auto set = sourceViews.objectSets(map).front().id;
+    const auto setViews = sourceViews.viewsOfObjectSet(set, WithImages::No);
+    ViewGraphRecord graph;
+    graph.objectSetId = set;
+    graph.views.push_back(
+        {setViews.front().id, "pre-grasp", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.3}, {4, 5}});
+    graph.costModel = "%YAML:1.0\nmodel: text";
+    graph.goalView = setViews.front().id;
+    graph.workcell = WorkcellPlacement{2.0, 7.5, -1.5};
+    ViewGraphRepository(source).save(graph);
+    MissionRepository runsA(source);
+    const auto runA = runsA.runs(runsA.missions(map).front().id).front().id;
+    MissionRunNumbers numbers;
+    numbers.durationSeconds = 41.5;
+    numbers.collisions = 0;
+    numbers.alignmentObject = "cup";
+    numbers.alignmentErrorMm = 0.25;
+    runsA.setRunNumbers(runA, numbers);
     const QString out = file("corridor-a.visnavmap");
     const auto counts = exportMap(source, map, p(out));
     QCOMPARE(counts, (MapFileCounts{3, 7, 7, 3, 1, 1}));
@@ -436,7 +466,20 @@ class TestMapStore : public QObject {
       QCOMPARE(gb.edges[i].cost, ga.edges[i].cost);
     }
     QCOMPARE(vb.objectSets(imported.mapId).size(), std::size_t(1));
-    QCOMPARE(MissionRepository(target).missions(imported.mapId).front().goalNode, gb.nodes[2].id);
+    const auto importedSet = vb.objectSets(imported.mapId).front().id;
+    const auto importedView = vb.viewsOfObjectSet(importedSet, WithImages::No).front().id;
+    const auto g2 = ViewGraphRepository(target).load(importedSet).value();
+    QCOMPARE(g2.views.size(), std::size_t(1));
+    QCOMPARE(g2.views.front().viewId, importedView);  // renumbered with the views
+    QCOMPARE(g2.views.front().pose, graph.views.front().pose);
+    QCOMPARE(g2.views.front().labels, graph.views.front().labels);
+    QCOMPARE(g2.costModel, graph.costModel);
+    QCOMPARE(g2.goalView, std::optional<std::int64_t>(importedView));
+    QVERIFY(g2.workcell == graph.workcell);
+    MissionRepository runsB(target);
+    const auto missionB = runsB.missions(imported.mapId).front();
+    QCOMPARE(missionB.goalNode, gb.nodes[2].id);
+    QVERIFY(runsB.runs(missionB.id).front().numbers == numbers);
   }
 
   // The map-import fuzzer's seed (tests/fuzz/corpus/map_import, written by make_map_seed) must

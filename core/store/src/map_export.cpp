@@ -70,7 +70,14 @@ MapFileCounts exportMap(Database& db, std::int64_t mapId, const fs::path& file) 
         copyRows(db, "object_sets", "map_id = ?1", mapId);
         copyRows(db, "views", "node_id IN " + nodesOfMap + " OR object_set_id IN " + setsOfMap,
                  mapId);
-        copyRows(db, "features", "view_id IN (SELECT id FROM visnav_export.views)", mapId);
+        const std::string exportedViews = "(SELECT id FROM visnav_export.views)";
+        const std::string exportedSets = "(SELECT id FROM visnav_export.object_sets)";
+        copyRows(db, "features", "view_id IN " + exportedViews, mapId);
+        // The object sets' view graphs, cost models and workcell placements (schemas 5, 7).
+        copyRows(db, "object_views", "view_id IN " + exportedViews, mapId);
+        copyRows(db, "view_graph_edges", "from_view IN " + exportedViews, mapId);
+        copyRows(db, "cost_models", "object_set_id IN " + exportedSets, mapId);
+        copyRows(db, "workcell_placements", "object_set_id IN " + exportedSets, mapId);
         copyRows(db, "edges", "map_id = ?1", mapId);
         copyRows(db, "missions", "map_id = ?1", mapId);
         copyRows(db, "mission_runs", "mission_id IN (SELECT id FROM visnav_export.missions)",

@@ -92,6 +92,10 @@ ImportedMap importMap(Database& db, const fs::path& file, const std::optional<st
       .run();
   out.mapId = sqlite3_last_insert_rowid(db.handle());
   const std::string m = std::to_string(out.mapId);
+  // A run's measured numbers (schemas 4 and 6).
+  const std::string runNumbers =
+      "duration_s, distance_m, min_ttc_s, final_lateral_error_m, final_heading_error_deg, "
+      "collisions, alignment_object, alignment_error_mm, alignment_error_deg";
   const std::string inserts[] = {
       "INSERT INTO main.nodes(id, map_id, type, name, odom_x, odom_z, odom_theta, created_at, "
       "damaged, damage_reason, display_x, display_z) SELECT id + " +
@@ -118,10 +122,19 @@ ImportedMap importMap(Database& db, const fs::path& file, const std::optional<st
           ", type, behaviours, failure_policy, cost, created_at FROM visnav_import.edges",
       "INSERT INTO main.missions(id, map_id, name, goal_node, created_at) SELECT id + " + mission +
           ", " + m + ", name, goal_node + " + node + ", created_at FROM visnav_import.missions",
-      "INSERT INTO main.mission_runs(id, mission_id, started_at, ended_at, outcome, log) "
-      "SELECT id + " +
-          run + ", mission_id + " + mission +
-          ", started_at, ended_at, outcome, log FROM visnav_import.mission_runs",
+      "INSERT INTO main.mission_runs(id, mission_id, started_at, ended_at, outcome, log, " +
+          runNumbers + ") SELECT id + " + run + ", mission_id + " + mission +
+          ", started_at, ended_at, outcome, log, " + runNumbers +
+          " FROM visnav_import.mission_runs",
+      "INSERT INTO main.object_views(view_id, name, pose, labels) SELECT view_id + " + view +
+          ", name, pose, labels FROM visnav_import.object_views",
+      "INSERT INTO main.view_graph_edges(from_view, to_view, shared, cost) SELECT from_view + " +
+          view + ", to_view + " + view + ", shared, cost FROM visnav_import.view_graph_edges",
+      "INSERT INTO main.cost_models(object_set_id, model, goal_view, created_at) SELECT "
+      "object_set_id + " +
+          set + ", model, goal_view + " + view + ", created_at FROM visnav_import.cost_models",
+      "INSERT INTO main.workcell_placements(object_set_id, x, z, theta) SELECT object_set_id + " +
+          set + ", x, z, theta FROM visnav_import.workcell_placements",
   };
   try {
     for (const auto& sql : inserts) db.prepare(sql).run();

@@ -176,7 +176,15 @@ ALTER TABLE mission_runs ADD COLUMN alignment_error_mm REAL
 ALTER TABLE mission_runs ADD COLUMN alignment_error_deg REAL
   CHECK(alignment_error_deg IS NULL OR alignment_error_deg >= 0);
 )sql"},
-      // {7, "...", R"sql( ... )sql"},
+      {7, "where the simulated workcell of an object set stands (mobile manipulation)", R"sql(
+CREATE TABLE workcell_placements(
+  object_set_id INTEGER PRIMARY KEY REFERENCES object_sets(id) ON DELETE CASCADE,
+  x     REAL NOT NULL,
+  z     REAL NOT NULL,
+  theta REAL NOT NULL
+);
+)sql"},
+      // {8, "...", R"sql( ... )sql"},
   };
 }
 

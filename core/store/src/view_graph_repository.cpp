@@ -64,6 +64,9 @@ void ViewGraphRepository::save(const ViewGraphRecord& g) {
   if (g.goalView && !inSet(*g.goalView))
     throw StoreError(prefix + "goal view " + std::to_string(*g.goalView) +
                      " is not a view of the set");
+  if (g.workcell && !(std::isfinite(g.workcell->x) && std::isfinite(g.workcell->z) &&
+                      std::isfinite(g.workcell->theta)))
+    throw StoreError(prefix + "the workcell placement is not finite");
   if (g.goalView && g.costModel.empty())
     throw StoreError(prefix + "a goal view needs a cost model");
 
@@ -72,7 +75,8 @@ void ViewGraphRepository::save(const ViewGraphRecord& g) {
       "DELETE FROM object_views WHERE view_id IN (SELECT id FROM views WHERE object_set_id = ?1)",
       "DELETE FROM view_graph_edges WHERE from_view IN "
       "(SELECT id FROM views WHERE object_set_id = ?1)",
-      "DELETE FROM cost_models WHERE object_set_id = ?1"};
+      "DELETE FROM cost_models WHERE object_set_id = ?1",
+      "DELETE FROM workcell_placements WHERE object_set_id = ?1"};
   for (const char* sql : clear) db_.prepare(sql).bind(1, g.objectSetId).run();
   auto view =
       db_.prepare("INSERT INTO object_views(view_id, pose, labels, name) VALUES (?1, ?2, ?3, ?4)");
@@ -93,6 +97,14 @@ void ViewGraphRepository::save(const ViewGraphRecord& g) {
         .bind(1, g.objectSetId)
         .bind(2, g.costModel)
         .bind(3, g.goalView)
+        .run();
+  if (g.workcell)
+    db_.prepare(
+           "INSERT INTO workcell_placements(object_set_id, x, z, theta) VALUES (?1, ?2, ?3, ?4)")
+        .bind(1, g.objectSetId)
+        .bind(2, g.workcell->x)
+        .bind(3, g.workcell->z)
+        .bind(4, g.workcell->theta)
         .run();
   scope.commit();
 }
@@ -137,6 +149,12 @@ std::optional<ViewGraphRecord> ViewGraphRepository::load(std::int64_t objectSetI
     g.costModel = model.columnText(0);
     if (!model.columnIsNull(1)) g.goalView = model.columnInt64(1);
   }
+  auto workcell =
+      db_.prepare("SELECT x, z, theta FROM workcell_placements WHERE object_set_id = ?1");
+  workcell.bind(1, objectSetId);
+  if (workcell.step())
+    g.workcell = WorkcellPlacement{workcell.columnDouble(0), workcell.columnDouble(1),
+                                   workcell.columnDouble(2)};
   if (g.views.empty() && g.edges.empty() && g.costModel.empty()) return std::nullopt;
   return g;
 }

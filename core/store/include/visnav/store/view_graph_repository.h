@@ -2,7 +2,8 @@
 // The view graph of an object reference-view set (global servoing, issue 8; schema 5), stored
 // with the map: each object view's capture pose (object frame) and, for simulated views, its
 // feature labels; the graph's edges (views sharing features, with the cost model's predicted
-// cost); the cost model itself as text with its goal view. The store does not interpret the
+// cost); the cost model itself as text with its goal view; in simulation, where the workcell
+// stands (schema 7). The store does not interpret the
 // model or the labels. Saving replaces the object set's whole graph in one transaction.
 
 #include <array>
@@ -30,12 +31,21 @@ struct ViewGraphEdgeRecord {
   bool operator==(const ViewGraphEdgeRecord&) const = default;
 };
 
+/// Simulation only (schema 7): the robot's true pose in the world when the set's views were
+/// captured with its arm, thesis frame [x, z, theta] in metres and radians (docs/frames.md). The
+/// simulated workcell stands relative to it; no controller reads it.
+struct WorkcellPlacement {
+  double x = 0.0, z = 0.0, theta = 0.0;
+  bool operator==(const WorkcellPlacement&) const = default;
+};
+
 struct ViewGraphRecord {
   std::int64_t objectSetId = 0;
   std::vector<ObjectViewRecord> views;  ///< every view of the set, by view id
   std::vector<ViewGraphEdgeRecord> edges;
   std::string costModel;  ///< the model as text (viewgraph::CostModel::serialize); may be empty
   std::optional<std::int64_t> goalView;
+  std::optional<WorkcellPlacement> workcell;
 };
 
 class ViewGraphRepository {
@@ -44,7 +54,7 @@ class ViewGraphRepository {
 
   /// Replaces the set's poses, edges and model. StoreError naming the field, nothing written,
   /// when a view or an edge's end is not a view of the set, a pose or cost is not finite, a cost
-  /// is negative, or the goal is not one of the set's views.
+  /// is negative, the goal is not one of the set's views, or the workcell placement is not finite.
   void save(const ViewGraphRecord& graph);
   /// The set's graph; nullopt when nothing was saved for it. StoreError when the set does not
   /// exist or a stored pose is not 12 numbers.
