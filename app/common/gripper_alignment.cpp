@@ -1,5 +1,6 @@
 #include "gripper_alignment.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -9,11 +10,29 @@
 #include "cost_model_training.h"
 #include "object_alignment.h"
 #include "view_graph_storage.h"
+#include "visnav/geometry/planar_transform.h"
+#include "visnav/store/mission_repository.h"
+#include "visnav/store/view_graph_repository.h"
 #include "visnav/store/view_repository.h"
 
 namespace visnav::app {
 
+namespace {
+
+/// The map's object sets named `name`, oldest first (teaching again adds a set, then deletes the
+/// old ones; the newest is the one in use).
+std::vector<std::int64_t> objectSetsNamed(store::Database& db, std::int64_t mapId,
+                                          const std::string& name) {
+  std::vector<std::int64_t> out;
+  for (const auto& set : store::ViewRepository(db).objectSets(mapId))  // by id
+    if (set.name == name) out.push_back(set.id);
+  return out;
+}
+
+}  // namespace
+
 std::vector<TaughtObject> teachWorkcellObjects(store::Database& db, std::int64_t mapId,
+                                               const geometry::RobotPose& placement,
                                                std::uint64_t seed,
                                                const std::function<void(int, int)>& progress) {
   std::vector<TaughtObject> out;
@@ -32,11 +51,41 @@ std::vector<TaughtObject> teachWorkcellObjects(store::Database& db, std::int64_t
     const auto stored = viewgraph::CostModel::deserialize(t.withCriteria.serialize());
     const auto graph = bench::viewGraph(scenario, stored);
     TaughtObject taught{name, 0, int(graph.size()), t.scoreWith.rTest};
+    const auto previous = objectSetsNamed(db, mapId, name);
     taught.objectSetId =
-        saveViewGraph(db, mapId, name, graph, stored, scenario.goal, scenario.camera);
+        saveViewGraph(db, mapId, name, graph, stored, scenario.goal, scenario.camera, placement);
+    // Taught again: the new set replaces the old (saved first, so a failure loses nothing).
+    for (const auto id : previous) store::ViewRepository(db).deleteObjectSet(id);
     out.push_back(taught);
   }
   if (progress) progress(1, 1);
+  return out;
+}
+
+geometry::RobotPose workcellOffset(store::Database& db, std::int64_t mapId,
+                                   const std::string& object, const geometry::RobotPose& robot) {
+  const auto sets = objectSetsNamed(db, mapId, object);
+  if (sets.empty())
+    throw std::runtime_error("align gripper: map " + std::to_string(mapId) + " has no object '" +
+                             object + "'");
+  const auto set = sets.back();
+  const auto g = store::ViewGraphRepository(db).load(set);
+  if (!g || !g->workcell)
+    throw std::runtime_error("align gripper: object '" + object + "' (object set " +
+                             std::to_string(set) +
+                             ") has no workcell placement; teach the products again at the dock "
+                             "in the simulator");
+  return geometry::relativePose({g->workcell->x, g->workcell->z, g->workcell->theta}, robot);
+}
+
+std::vector<std::string> workcellObjects(store::Database& db, std::int64_t mapId) {
+  std::vector<std::string> out;
+  for (const auto& set : store::ViewRepository(db).objectSets(mapId)) {
+    const auto g = store::ViewGraphRepository(db).load(set.id);
+    if (g && g->goalView && g->workcell && !std::count(out.begin(), out.end(), set.name))
+      out.push_back(set.name);
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -92,6 +141,32 @@ nlohmann::json alignGripperStep(store::Database& db, std::int64_t mapId,
     out["final_error_deg"] = nullptr;
   }
   return out;
+}
+
+nlohmann::json alignAfterRun(mission::MissionRunRecorder& recorder, std::int64_t runId,
+                             const GripperAlignmentOptions& o, const geometry::RobotPose& robot) {
+  auto& db = recorder.database();
+  store::MissionRepository runs(db);
+  store::MissionRunNumbers measured;
+  measured.alignmentObject = o.object;
+  nlohmann::json alignment;
+  try {
+    alignment = alignGripperStep(db, recorder.mapId(), o,
+                                 workcellOffset(db, recorder.mapId(), o.object, robot));
+  } catch (const std::exception& e) {
+    runs.appendLog(runId, "align gripper with '" + o.object + "' failed: " + e.what());
+    runs.finishRun(runId, store::MissionOutcome::Failed);
+    recorder.addMeasuredNumbers(runId, measured);
+    throw;
+  }
+  runs.appendLog(runId, gripperAlignmentLine(alignment));
+  if (alignment["final_error_mm"].is_number()) {
+    measured.alignmentErrorMm = alignment["final_error_mm"].get<double>();
+    measured.alignmentErrorDeg = alignment["final_error_deg"].get<double>();
+  }
+  recorder.addMeasuredNumbers(runId, measured);
+  if (alignment["outcome"] != "aligned") runs.finishRun(runId, store::MissionOutcome::Failed);
+  return alignment;
 }
 
 std::string gripperAlignmentLine(const nlohmann::json& a) {

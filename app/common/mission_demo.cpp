@@ -306,7 +306,8 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
   }
   if (!o.alignObject.empty()) {
     const auto w0 = std::chrono::steady_clock::now();
-    for (const auto& t : teachWorkcellObjects(db, out.mapId))
+    // The products are taught where the teach drive ended: at the dock.
+    for (const auto& t : teachWorkcellObjects(db, out.mapId, out.truths.back()))
       std::cerr << "teach: object '" << t.name << "': " << t.views
                 << " reference views with the arm, cost model r " << std::setprecision(3)
                 << t.rWithCriteria << " on held-out runs, object set " << t.objectSetId << "\n";
@@ -565,19 +566,10 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     a.object = o.alignObject;
     a.onTable = o.onTable;
     a.seed = o.session.seed;
-    auto& db = recorderPtr->database();
-    alignment = alignGripperStep(db, taught.mapId, a, residual);
+    alignment = alignAfterRun(*recorderPtr, runId, a, final.pose);
     const std::string line = gripperAlignmentLine(alignment);
     std::cerr << "mission: " << line << "\n";
-    store::MissionRepository runs(db);
-    runs.appendLog(runId, line);
-    measured.alignmentObject = o.alignObject;
-    if (alignment["final_error_mm"].is_number()) {
-      measured.alignmentErrorMm = alignment["final_error_mm"].get<double>();
-      measured.alignmentErrorDeg = alignment["final_error_deg"].get<double>();
-    }
     if (alignment["outcome"] != "aligned") {
-      runs.finishRun(runId, store::MissionOutcome::Failed);
       outcome = "failed";
       reason = line;
     }

@@ -31,7 +31,8 @@ Eigen::Isometry3d poseFrom(const std::array<double, 12>& rows) {
 std::int64_t saveViewGraph(store::Database& db, std::int64_t mapId, const std::string& name,
                            const viewgraph::ReferenceViewGraph& graph,
                            const viewgraph::CostModel& model, int goal,
-                           const geometry::CameraIntrinsics& camera) {
+                           const geometry::CameraIntrinsics& camera,
+                           const std::optional<geometry::RobotPose>& workcell) {
   for (const auto& v : graph.views())
     if (!v.pose)
       throw viewgraph::ViewGraphError("saving view graph '" + name + "': view '" + v.name +
@@ -70,6 +71,8 @@ std::int64_t saveViewGraph(store::Database& db, std::int64_t mapId, const std::s
   }
   if (model.trained()) record.costModel = model.serialize();
   if (goal >= 0 && model.trained()) record.goalView = ids[std::size_t(goal)];
+  if (workcell)
+    record.workcell = store::WorkcellPlacement{workcell->x, workcell->z, workcell->theta};
   store::ViewGraphRepository(db).save(record);
   tx.commit();
   return record.objectSetId;
@@ -119,6 +122,9 @@ StoredViewGraph loadViewGraph(store::Database& db, std::int64_t objectSetId) {
   for (const auto& [key, e] : edges) out.graph.addEdge(e);
   if (!record->costModel.empty()) out.model = viewgraph::CostModel::deserialize(record->costModel);
   if (record->goalView) out.goal = index.at(*record->goalView);
+  if (record->workcell)
+    out.workcell =
+        geometry::RobotPose{record->workcell->x, record->workcell->z, record->workcell->theta};
   return out;
 }
 

@@ -6,9 +6,11 @@
 // planning and switching on it give the same numbers as on the graph it was saved from.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "visnav/geometry/camera_intrinsics.h"
+#include "visnav/geometry/robot_pose.h"
 #include "visnav/store/database.h"
 #include "visnav/viewgraph/cost_model.h"
 #include "visnav/viewgraph/reference_view_graph.h"
@@ -21,6 +23,9 @@ struct StoredViewGraph {
   viewgraph::ReferenceViewGraph graph;
   viewgraph::CostModel model;  ///< untrained when none was stored
   int goal = -1;               ///< index into graph.views(); -1 when none was stored
+  /// Simulation only: the robot's true pose when the views were captured with its arm, where
+  /// the simulated workcell stands (store schema 7); nullopt when none was stored.
+  std::optional<geometry::RobotPose> workcell;
 };
 
 /// Stores `graph` (every view needs its capture pose) as a new object set `name` of map `mapId`
@@ -29,7 +34,8 @@ struct StoredViewGraph {
 std::int64_t saveViewGraph(store::Database& db, std::int64_t mapId, const std::string& name,
                            const viewgraph::ReferenceViewGraph& graph,
                            const viewgraph::CostModel& model, int goal,
-                           const geometry::CameraIntrinsics& camera);
+                           const geometry::CameraIntrinsics& camera,
+                           const std::optional<geometry::RobotPose>& workcell = std::nullopt);
 
 /// The graph stored as object set `objectSetId`. store::StoreError when the set has no stored
 /// graph, a view has no pose, or its feature blob is damaged.

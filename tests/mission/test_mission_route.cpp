@@ -59,6 +59,9 @@ class TestMissionRoute : public QObject {
     QVERIFY2(a.at("final_error_deg").get<double>() <= 0.2, a.dump().c_str());
     QVERIFY2(a.at("views").size() >= 2 && a.at("views").back() == "pre-grasp", a.dump().c_str());
     auto db = store::Database::open(taught.database, store::OpenMode::MustExist);
+    // Both products stored with the workcell's placement (what the mission console offers).
+    QCOMPARE(app::workcellObjects(db, taught.mapId),
+             (std::vector<std::string>{"cereal box", "tea box"}));
     store::MissionRepository missions(db);
     const auto runs = missions.runs(missions.missions(taught.mapId).at(0).id);
     QCOMPARE(runs.size(), std::size_t(1));
