@@ -17,6 +17,7 @@ add_library(visnav_ui STATIC
   map_painting.cpp
   map_panel.cpp
   map_view.cpp
+  gripper_step.cpp
   mission_panel.cpp
   operator_key_filter.cpp
   operator_status_bar.cpp

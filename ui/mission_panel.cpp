@@ -1,6 +1,7 @@
 #include "mission_panel.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -10,13 +11,18 @@
 #include <QPainter>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 #include "behaviour_task.h"
+#include "gripper_alignment.h"
+#include "gripper_step.h"
 #include "mission_host.h"
 #include "perception_overlays.h"
 #include "status_colours.h"
@@ -181,6 +187,66 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   top->addLayout(buttons);
   outer->addLayout(top);
 
+  // Mobile manipulation (simulation): the workcell's products and the step after arriving.
+  gripper_ = new GripperStep(this);
+  auto* arm = new QHBoxLayout;
+  auto* alignLabel = new QLabel(tr("After arriving, align the gripper with"), this);
+  alignWith_ = new QComboBox(this);
+  alignWith_->setObjectName("missionAlignWith");
+  alignWith_->setToolTip(
+      tr("Mobile manipulation: when the mission ends at its goal, the arm recognises the object "
+         "on the table and servos its camera to the object's pre-grasp view (global servoing "
+         "over its reference views); the result goes to the run log and the Gripper column"));
+  alignLabel->setBuddy(alignWith_);
+  teachProducts_ = new QPushButton(tr("Teach products here"), this);
+  teachProducts_->setObjectName("missionTeachProducts");
+  teachProducts_->setFocusPolicy(Qt::NoFocus);
+  gripperBar_ = new QProgressBar(this);
+  gripperBar_->setObjectName("missionGripperProgress");
+  gripperBar_->setFormat(tr("training %p %"));
+  gripperBar_->setMaximumWidth(fontMetrics().horizontalAdvance("training 100 %") * 2);
+  gripperBar_->hide();
+  arm->addWidget(alignLabel);
+  arm->addWidget(alignWith_, 1);
+  arm->addWidget(teachProducts_);
+  arm->addWidget(gripperBar_);
+  outer->addLayout(arm);
+  connect(teachProducts_, &QPushButton::clicked, this, &MissionPanel::teachProducts);
+  connect(gripper_, &GripperStep::progress, this, [this](int done, int total) {
+    gripperBar_->setRange(0, std::max(1, total));
+    gripperBar_->setValue(done);
+  });
+  connect(gripper_, &GripperStep::taught, this, [this](const QStringList& lines) {
+    for (const auto& l : lines) logLine(tr("taught product %1").arg(l));
+    refreshProducts();
+    emit message(tr("Products taught: %n", nullptr, int(lines.size())), 4000);
+  });
+  connect(gripper_, &GripperStep::aligned, this, [this](const QString& line, bool ok) {
+    logLine(line);
+    gripperState_ = ok ? tr("gripper aligned") : tr("gripper not aligned: run failed");
+    gripperColour_ = ok ? status::ok() : status::emergencyRed();
+    paintState();
+    reloadRuns();
+    emit message(line, 6000);
+  });
+  connect(gripper_, &GripperStep::failed, this, [this](const QString& why) {
+    logLine(tr("gripper: %1").arg(why));
+    if (!gripperState_.isEmpty()) {  // the step itself failed (not teaching)
+      gripperState_ = tr("gripper step failed");
+      gripperColour_ = status::emergencyRed();
+    }
+    paintState();
+    reloadRuns();
+  });
+  connect(gripper_, &GripperStep::busyChanged, this, [this](bool busy) {
+    if (!busy) {
+      teaching_ = false;
+      gripperBar_->hide();
+    }
+    refreshQueue();
+    refreshGripperControls();
+  });
+
   // Live state.
   auto* live = new QGroupBox(tr("Live"), this);
   auto* form = new QFormLayout(live);
@@ -189,6 +255,8 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   QFont bold = state_->font();
   bold.setBold(true);
   state_->setFont(bold);
+  runState_ = state_->text();
+  runColour_ = stateColour(mission::MissionState::Idle);
   edge_ = new QLabel(tr("—"), live);
   edge_->setWordWrap(true);
   eta_ = new QLabel(tr("—"), live);
@@ -247,6 +315,7 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   split->addWidget(runs_);
   outer->addWidget(split, 1);
   refreshQueue();
+  refreshProducts();
 }
 
 MissionPanel::~MissionPanel() = default;
@@ -256,6 +325,7 @@ void MissionPanel::showMap(const std::filesystem::path& database, std::int64_t m
   database_ = database;
   mapId_ = mapId;
   reloadRuns();
+  refreshProducts();
 }
 
 bool MissionPanel::useMap(const std::filesystem::path& database, std::int64_t mapId) {
@@ -271,6 +341,7 @@ bool MissionPanel::useMap(const std::filesystem::path& database, std::int64_t ma
   clearGoals();
   eventsShown_ = 0;
   reloadRuns();
+  refreshProducts();
   return true;
 }
 
@@ -280,6 +351,7 @@ void MissionPanel::attachInstalled(const std::filesystem::path& database, std::i
   eventsShown_ = 0;
   refreshQueue();
   reloadRuns();
+  refreshProducts();
 }
 
 void MissionPanel::addGoal(std::int64_t nodeId, const QString& name) {
@@ -298,7 +370,8 @@ void MissionPanel::refreshQueue() {
   queue_->clear();
   for (std::size_t i = 0; i < goals_.size(); ++i)
     queue_->addItem(QStringLiteral("%1. %2").arg(i + 1).arg(goalNames_[i]));
-  launch_->setEnabled(!goals_.empty() && host_->mission());
+  // Not while the arm works: the base stays where it docked.
+  launch_->setEnabled(!goals_.empty() && host_->mission() && !gripper_->busy());
   relocalizeHere_->setEnabled(host_->mission() != nullptr);
 }
 
@@ -325,6 +398,12 @@ void MissionPanel::launchQueue() {
   }
   log_->clear();
   eventsShown_ = 0;
+  alignObject_ = alignWith_->currentData().toString().toStdString();
+  alignSawActive_ = false;
+  gripperState_.clear();
+  if (!alignObject_.empty())
+    logLine(tr("after arriving: align the gripper with '%1'")
+                .arg(QString::fromStdString(alignObject_)));
   emit message(tr("Mission launched: %n goal(s)", nullptr, int(goals_.size())), 4000);
   clearGoals();
 }
@@ -336,6 +415,8 @@ void MissionPanel::logLine(const QString& line) {
 void MissionPanel::showTelemetry(const TelemetryPtr& t) {
   if (!t) return;
   ttc_->show(perceptionOf(t));
+  const bool hadTruth = truth_.has_value();
+  truth_ = t->groundTruth ? std::optional(t->groundTruth->pose) : std::nullopt;
   const auto st = t->products.get<mission::MissionStatus>(app::kMissionProduct);
   const auto nav = t->products.get<app::NavigationDecision>(app::kNavigationProduct);
   pause_->setEnabled(st && !mission::isTerminal(st->state) &&
@@ -345,6 +426,12 @@ void MissionPanel::showTelemetry(const TelemetryPtr& t) {
                              st->state == mission::MissionState::EStopped));
   abort_->setEnabled(st && !mission::isTerminal(st->state) &&
                      st->state != mission::MissionState::Idle);
+  const bool active =
+      st && !mission::isTerminal(st->state) && st->state != mission::MissionState::Idle;
+  if (active != missionActive_ || truth_.has_value() != hadTruth) {
+    missionActive_ = active;
+    refreshGripperControls();
+  }
   if (!st) return;
 
   QString state = QString::fromUtf8(mission::stateName(st->state).data());
@@ -354,8 +441,10 @@ void MissionPanel::showTelemetry(const TelemetryPtr& t) {
     state += tr(" (was %1)").arg(QString::fromUtf8(mission::stateName(st->interrupted).data()));
   if (st->state == mission::MissionState::Lost)
     state += tr(", attempt %1").arg(st->relocalizationAttempt);
-  state_->setText(state);
-  state_->setStyleSheet(status::badgeStyle(stateColour(st->state)));
+  runState_ = state;
+  runColour_ = stateColour(st->state);
+  runFinished_ = st->finished();
+  paintState();
   QString edge = st->edgeFrom ? tr("node %1 → node %2").arg(st->edgeFrom).arg(st->edgeTo)
                               : QStringLiteral("—");
   if (!st->behaviours.empty()) {
@@ -406,6 +495,102 @@ void MissionPanel::showTelemetry(const TelemetryPtr& t) {
   const bool finished = mission::isTerminal(st->state);
   if (finished && !lastFinished_) reloadRuns();  // the run row was just written
   lastFinished_ = finished;
+  alignIfArrived(*st);
+}
+
+void MissionPanel::paintState() {
+  // After arriving, the gripper step's state overrides the run's.
+  const bool gripper = runFinished_ && !gripperState_.isEmpty();
+  state_->setText(gripper ? runState_ + QStringLiteral(" — ") + gripperState_ : runState_);
+  state_->setStyleSheet(status::badgeStyle(gripper ? gripperColour_ : runColour_));
+}
+
+void MissionPanel::alignIfArrived(const mission::MissionStatus& st) {
+  if (alignObject_.empty()) return;
+  if (!st.finished()) {
+    alignSawActive_ = alignSawActive_ || st.state != mission::MissionState::Idle;
+    return;
+  }
+  if (!alignSawActive_) return;  // still the previous mission's end
+  const QString object = QString::fromStdString(alignObject_);
+  const std::string name = std::exchange(alignObject_, {});
+  auto m = host_->mission();
+  const auto runs = m ? m->storedRuns() : std::vector<std::int64_t>{};
+  if (st.state != mission::MissionState::Done) {
+    logLine(tr("gripper: not aligning with '%1': the mission ended %2")
+                .arg(object, QString::fromUtf8(mission::stateName(st.state).data())));
+    return;
+  }
+  if (runs.empty() || installedDatabase_.empty()) {
+    logLine(tr("gripper: not aligning with '%1': the run was not stored").arg(object));
+    return;
+  }
+  if (!truth_) {
+    logLine(tr("gripper: not aligning with '%1': the simulated workcell needs the simulator "
+               "(no arm plugin on hardware)")
+                .arg(object));
+    return;
+  }
+  logLine(tr("aligning the gripper with '%1'…").arg(object));
+  gripperState_ = tr("aligning the gripper…");
+  gripperColour_ = status::warning();
+  paintState();
+  gripper_->align(installedDatabase_, installedMap_, runs.back(), name, *truth_);
+}
+
+void MissionPanel::refreshProducts() {
+  const QString current = alignWith_->currentData().toString();
+  alignWith_->clear();
+  alignWith_->addItem(tr("— (no gripper step)"), QString());
+  if (!database_.empty() && mapId_) {
+    try {
+      auto db = store::Database::open(database_, store::OpenMode::MustExist);
+      for (const auto& name : app::workcellObjects(db, mapId_))
+        alignWith_->addItem(QString::fromStdString(name), QString::fromStdString(name));
+    } catch (const std::exception& e) {
+      logLine(tr("products: %1").arg(e.what()));
+    }
+  }
+  const int keep = alignWith_->findData(current);
+  alignWith_->setCurrentIndex(std::max(0, keep));
+  refreshGripperControls();
+}
+
+void MissionPanel::refreshGripperControls() {
+  const bool busy = gripper_->busy();
+  const bool teaching = busy && teaching_;
+  teachProducts_->setText(teaching ? tr("Stop teaching") : tr("Teach products here"));
+  teachProducts_->setEnabled(teaching ||
+                             (!busy && truth_ && mapId_ && !database_.empty() && !missionActive_));
+  teachProducts_->setToolTip(
+      truth_ ? tr("Store the workcell's products (cereal box, tea box) with this map: their "
+                  "reference views with the arm and a trained cost model each, with the workcell "
+                  "where the robot stands now; drive to the dock first. About half a minute.")
+             : tr("Simulation only: the workcell and its arm are simulated; a real arm needs a "
+                  "hardware plugin"));
+  alignWith_->setEnabled(!busy && alignWith_->count() > 1);
+}
+
+void MissionPanel::teachProducts() {
+  if (gripper_->busy()) {
+    gripper_->stop();
+    return;
+  }
+  if (!truth_ || !mapId_) return;
+  gripperBar_->setRange(0, 0);
+  gripperBar_->setValue(0);
+  gripperBar_->show();
+  teaching_ = true;
+  const auto& p = *truth_;
+  logLine(tr("teaching the products at x %1 m, z %2 m, heading %3°")
+              .arg(p.x, 0, 'f', 2)
+              .arg(p.z, 0, 'f', 2)
+              .arg(p.theta * 180.0 / std::numbers::pi, 0, 'f', 1));
+  if (!gripper_->teachProducts(database_, mapId_, p)) {
+    teaching_ = false;
+    gripperBar_->hide();
+  }
+  refreshGripperControls();
 }
 
 void MissionPanel::reloadRuns() {

@@ -5,17 +5,26 @@
 // from the "navigation" product: the winner lit green, other claiming layers amber), the ttc grid
 // (perception_overlays), the run log; pause / resume / abort with shortcuts (F6 / F7 / F8, F5
 // launches); past runs of the map with their numbers from the store. The e-stop stays in the
-// operator tool bar. Missions run in the engine through app::MissionHost.
+// operator tool bar. Missions run in the engine through app::MissionHost. Mobile manipulation
+// (simulation): "Teach products here" stores the workcell's products where the robot stands, and
+// "After arriving, align the gripper with" runs that step when the mission ends Done
+// (gripper_step.h); its result goes to the run log and the run's Gripper column.
 
+#include <QColor>
+#include <QString>
 #include <QWidget>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "telemetry_ptr.h"
+#include "visnav/geometry/robot_pose.h"
 
 class QAction;
+class QComboBox;
 class QLabel;
 class QListWidget;
 class QPlainTextEdit;
@@ -26,9 +35,13 @@ class QTableWidget;
 namespace visnav::app {
 class MissionHost;
 }
+namespace visnav::mission {
+struct MissionStatus;
+}
 
 namespace visnav::ui {
 
+class GripperStep;
 class TtcMiniView;
 
 class MissionPanel : public QWidget {
@@ -67,6 +80,12 @@ class MissionPanel : public QWidget {
   QListWidget* layerList() const { return layers_; }
   QTableWidget* runsTable() const { return runs_; }
   QPlainTextEdit* runLog() const { return log_; }
+  /// "After arriving, align the gripper with": "" (no step) or a product of the map's workcell.
+  QComboBox* alignWithBox() const { return alignWith_; }
+  /// "Teach products here" (simulation only; "Stop teaching" while it trains).
+  QPushButton* teachProductsButton() const { return teachProducts_; }
+  QProgressBar* gripperProgress() const { return gripperBar_; }
+  GripperStep* gripperStep() const { return gripper_; }
   QList<QAction*> missionActions() const {
     return {launch_, pause_, resume_, abort_, relocalizeHere_};
   }
@@ -84,6 +103,13 @@ class MissionPanel : public QWidget {
  private:
   void refreshQueue();
   void logLine(const QString& line);
+  /// The align-with choices from the map's workcell, keeping the current one where possible.
+  void refreshProducts();
+  void refreshGripperControls();
+  void paintState();  ///< the state badge: the run's state, after arriving the gripper's
+  void teachProducts();
+  /// After a launched mission has ended: the gripper step when it ended Done.
+  void alignIfArrived(const mission::MissionStatus& st);
 
   std::shared_ptr<app::MissionHost> host_;
   std::filesystem::path database_;
@@ -104,6 +130,22 @@ class MissionPanel : public QWidget {
   std::int64_t lastRunId_ = 0;
   std::vector<std::int64_t> lastRoute_;
   bool lastFinished_ = false;
+
+  // Mobile manipulation.
+  GripperStep* gripper_ = nullptr;
+  QComboBox* alignWith_ = nullptr;
+  QPushButton* teachProducts_ = nullptr;
+  QProgressBar* gripperBar_ = nullptr;
+  std::optional<geometry::RobotPose> truth_;  ///< simulator ground truth of the newest telemetry
+  bool missionActive_ = false;
+  bool teaching_ = false;
+  std::string alignObject_;      ///< the step the running mission ends with ("" none)
+  bool alignSawActive_ = false;  ///< the launched mission has started (not the previous end)
+  QString gripperState_;         ///< shown with the finished run's state ("" none)
+  QColor gripperColour_;
+  QString runState_;  ///< the run's state as the state badge shows it
+  QColor runColour_;
+  bool runFinished_ = false;
 };
 
 }  // namespace visnav::ui

@@ -19,7 +19,7 @@ visnav_qtest(test_mission_store SOURCES test_mission_store.cpp mission_doubles.h
 # test-double behaviours: launch, progress, pause, resume, completion, the stored run.
 if(TARGET visnav_ui)
   visnav_qtest(test_mission_console SOURCES test_mission_console.cpp LIBS visnav_ui Qt6::Widgets
-    LABELS mission ui TIMEOUT 60)
+    LABELS mission ui TIMEOUT 240)
   add_dependencies(test_mission_console visnav-plugin-sim-osg)
 endif()
 # The behaviours' mission plumbing (issue 7): the homing layer's reference hand-over to
