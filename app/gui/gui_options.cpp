@@ -47,6 +47,11 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
       "Show the mission console and launch a mission to this node of the map shown in the map "
       "dock; with --screenshot the console is floated and grabbed alone.",
       "NODE");
+  const QCommandLineOption missionAlign(
+      "mission-align",
+      "With --mission-goal: after arriving, align the gripper with this product of the map "
+      "(mobile manipulation, simulator only).",
+      "OBJECT");
   const QCommandLineOption replay(
       "replay",
       "Open this recording in the Replay panel and play it in lock-step (controller B with "
@@ -63,7 +68,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
   const QCommandLineOption record(
       "record", "Start recording the session at once (as File > Record does; Ctrl+R stops).");
   p.addOptions({world, profile, database, seed, screenshot, delay, servo, viewgraph,
-                viewgraphStrategy, missionGoal, replay, replayGain, connectDialog, record});
+                viewgraphStrategy, missionGoal, missionAlign, replay, replayGain, connectDialog,
+                record});
   p.process(arguments);  // --help / --version exit here; unknown options print and exit 1
 
   GuiOptions o;
@@ -98,6 +104,11 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString&
                   .arg(p.value(missionGoal));
       return std::nullopt;
     }
+  }
+  o.missionAlign = p.value(missionAlign);
+  if (!o.missionAlign.isEmpty() && o.missionGoal <= 0) {
+    error = QStringLiteral("--mission-align needs --mission-goal");
+    return std::nullopt;
   }
   o.replay = p.value(replay);
   o.connectDialog = p.isSet(connectDialog);

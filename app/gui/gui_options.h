@@ -17,6 +17,7 @@ struct GuiOptions {
   double screenshotDelayS = 6.0;
   QString servoScenario;         ///< open the servo panel on this scenario and start it
   std::int64_t missionGoal = 0;  ///< > 0: launch a mission to this node at start
+  QString missionAlign;          ///< with missionGoal: align the gripper with it after arriving
   QString replay;                ///< open this recording in the Replay panel and play it
   double replayLateralGain = 0;  ///< > 0: controller B's k_y in that replay
   bool connectDialog = false;    ///< open File > Connect to hardware… at start

@@ -4,6 +4,7 @@
 // opened is shown in a message box naming the file and the problem, and the exit code is non-zero.
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QMessageBox>
 #include <QSettings>
@@ -16,6 +17,7 @@
 #include "app_paths.h"
 #include "gui_options.h"
 #include "main_window.h"
+#include "mission_panel.h"
 #include "operator_sessions.h"
 #include "profile_catalog.h"
 #include "recording_control.h"
@@ -148,6 +150,19 @@ int main(int argc, char** argv) {
     if (!options->screenshot.isEmpty()) {
       servoDock->setFloating(true);
       servoDock->resize(900, 1000);
+    }
+    if (!options->missionAlign.isEmpty()) {
+      auto* box = window.missionPanel()->alignWithBox();
+      const int index = box->findData(options->missionAlign);
+      if (index < 0) {
+        QStringList known;
+        for (int i = 1; i < box->count(); ++i) known << box->itemData(i).toString();
+        std::fprintf(stderr, "visnav: --mission-align: the map has no product '%s' (known: %s)\n",
+                     qPrintable(options->missionAlign),
+                     known.isEmpty() ? "none" : qPrintable(known.join(", ")));
+        return 2;
+      }
+      box->setCurrentIndex(index);
     }
     window.launchMission(options->missionGoal);
   }

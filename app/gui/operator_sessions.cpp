@@ -6,7 +6,6 @@
 #include <exception>
 
 #include "connection_dialog.h"
-#include "replay_runs.h"
 #include "engine_bridge.h"
 #include "main_window.h"
 #include "mission_behaviours.h"
@@ -14,6 +13,7 @@
 #include "osg_render_service.h"
 #include "profile_session.h"
 #include "replay_panel.h"
+#include "replay_runs.h"
 #include "servo_panel.h"
 #include "session.h"
 #include "visnav/store/database.h"
