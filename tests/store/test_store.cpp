@@ -161,7 +161,7 @@ class TestStore : public QObject {
              static_cast<long long>(Database::kApplicationId));
     QCOMPARE(Database::kApplicationId, 0x56534E56);  // 'VSNV'
     QCOMPARE(db.schemaVersion(), currentSchemaVersion());
-    QCOMPARE(currentSchemaVersion(), 6);
+    QCOMPARE(currentSchemaVersion(), 7);
     QVERIFY(db.meta("created_by").value_or("").starts_with("VisNav "));
     const QString createdAt = QString::fromStdString(db.meta("created_at").value_or(""));
     QVERIFY2(QRegularExpression(R"(^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z$)")
@@ -278,14 +278,14 @@ class TestStore : public QObject {
   void newerDatabaseIsRefusedUnmodified() {
     const QString path = file("newer.db");
     Database::open(p(path)).appendEvent(1, EventLevel::Info, "engine", "from the future");
-    rawExec(path, "PRAGMA user_version = 7");
+    rawExec(path, "PRAGMA user_version = 8");
     QVERIFY(!QFile::exists(path + "-wal"));
     const QString message = refusedUnmodified(path);
-    QVERIFY2(message.contains("newer VisNav") && message.contains("schema 7") &&
+    QVERIFY2(message.contains("newer VisNav") && message.contains("schema 8") &&
                  message.contains(QString("knows %1").arg(currentSchemaVersion())) &&
                  message.contains("upgrade", Qt::CaseInsensitive),
              qPrintable(message));
-    QCOMPARE(rawQueryInt(path, "PRAGMA user_version"), 7);
+    QCOMPARE(rawQueryInt(path, "PRAGMA user_version"), 8);
   }
 
   void corruptDatabaseIsRefused() {
@@ -325,11 +325,12 @@ class TestStore : public QObject {
         {5, "tags", "CREATE TABLE tags(id INTEGER PRIMARY KEY);"},
         {6, "labels", "CREATE TABLE labels(id INTEGER PRIMARY KEY);"},
         {7, "marks", "CREATE TABLE marks(id INTEGER PRIMARY KEY);"},
+        {8, "flags", "CREATE TABLE flags(id INTEGER PRIMARY KEY);"},
     });
     QString migratedSchema;
     {
       auto db = Database::open(p(path), OpenMode::MustExist, steps);
-      QCOMPARE(db.schemaVersion(), 7);
+      QCOMPARE(db.schemaVersion(), 8);
       QCOMPARE(db.events(10).size(), std::size_t(1));
       auto st = db.prepare("SELECT tag FROM events");
       QVERIFY(st.step());
@@ -347,17 +348,17 @@ class TestStore : public QObject {
     QCOMPARE(rawQueryInt(backup, "SELECT count(*) FROM sqlite_master WHERE name = 'extra'"), 0);
 
     // Current version: no second backup. A new database gets the same schema as a migrated one.
-    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 7);
-    QVERIFY(!QFile::exists(path + ".v7.bak"));
+    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 8);
+    QVERIFY(!QFile::exists(path + ".v8.bak"));
     QCOMPARE(schemaOf(Database::open(p(file("fresh3.db")), OpenMode::CreateIfMissing, steps)),
              migratedSchema);
-    // This build (schema 6) refuses the migrated file.
-    QVERIFY(refusedUnmodified(path).contains("schema 7"));
+    // This build (schema 7) refuses the migrated file.
+    QVERIFY(refusedUnmodified(path).contains("schema 8"));
 
     // Migrating from v1 again never overwrites the first backup.
     QVERIFY(QFile::remove(path));
     QVERIFY(QFile::copy(backup, path));
-    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 7);
+    QCOMPARE(Database::open(p(path), OpenMode::MustExist, steps).schemaVersion(), 8);
     QVERIFY(QFile::exists(path + ".v1-2.bak"));
   }
 
