@@ -193,10 +193,6 @@ MissionPanel::MissionPanel(std::shared_ptr<app::MissionHost> host, QWidget* pare
   auto* alignLabel = new QLabel(tr("After arriving, align the gripper with"), this);
   alignWith_ = new QComboBox(this);
   alignWith_->setObjectName("missionAlignWith");
-  alignWith_->setToolTip(
-      tr("Mobile manipulation: when the mission ends at its goal, the arm recognises the object "
-         "on the table and servos its camera to the object's pre-grasp view (global servoing "
-         "over its reference views); the result goes to the run log and the Gripper column"));
   alignLabel->setBuddy(alignWith_);
   teachProducts_ = new QPushButton(tr("Teach products here"), this);
   teachProducts_->setObjectName("missionTeachProducts");
@@ -568,7 +564,15 @@ void MissionPanel::refreshGripperControls() {
                   "where the robot stands now; drive to the dock first. About half a minute.")
              : tr("Simulation only: the workcell and its arm are simulated; a real arm needs a "
                   "hardware plugin"));
-  alignWith_->setEnabled(!busy && alignWith_->count() > 1);
+  alignWith_->setEnabled(!busy && truth_ && alignWith_->count() > 1);
+  alignWith_->setToolTip(
+      !truth_ ? tr("Simulation only: the workcell and its arm are simulated")
+      : alignWith_->count() > 1
+          ? tr("Mobile manipulation: when the mission ends at its goal, the arm recognises the "
+               "object on the table and servos its camera to the object's pre-grasp view (global "
+               "servoing over its reference views); the result goes to the run log and the "
+               "Gripper column")
+          : tr("No products on this map: drive to the dock and press Teach products here"));
 }
 
 void MissionPanel::teachProducts() {

@@ -322,6 +322,16 @@ class TestMissionConsole : public QObject {
     QVERIFY(waitFor([&] { return panel.runsTable()->item(0, 2)->text() == "failed"; }, 3000));
     QVERIFY2(panel.stateLabel()->text().contains("gripper not aligned"),
              qPrintable(panel.stateLabel()->text()));
+
+    // Hardware (telemetry without simulator ground truth): neither control is offered.
+    QVERIFY(teach->isEnabled() && align->isEnabled());
+    QObject::disconnect(rig.bridge.get(), nullptr, &panel, nullptr);
+    auto hardware = std::make_shared<engine::Telemetry>(*rig.bridge->snapshot());
+    hardware->groundTruth.reset();
+    panel.showTelemetry(hardware);
+    QVERIFY(!teach->isEnabled());
+    QVERIFY(teach->toolTip().contains("Simulation only"));
+    QVERIFY(!align->isEnabled());
     qInfo().noquote() << panel.stateLabel()->text() << "\n" << log();
   }
 };
