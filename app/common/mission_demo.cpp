@@ -28,7 +28,6 @@
 #include "visnav/sim/simulator_oracle.h"
 #include "visnav/sim/world_loader.h"
 #include "visnav/store/map_repository.h"
-#include "visnav/store/mission_repository.h"
 
 namespace visnav::app {
 namespace {

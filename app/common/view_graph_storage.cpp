@@ -122,9 +122,6 @@ StoredViewGraph loadViewGraph(store::Database& db, std::int64_t objectSetId) {
   for (const auto& [key, e] : edges) out.graph.addEdge(e);
   if (!record->costModel.empty()) out.model = viewgraph::CostModel::deserialize(record->costModel);
   if (record->goalView) out.goal = index.at(*record->goalView);
-  if (record->workcell)
-    out.workcell =
-        geometry::RobotPose{record->workcell->x, record->workcell->z, record->workcell->theta};
   return out;
 }
 

@@ -23,13 +23,11 @@ struct StoredViewGraph {
   viewgraph::ReferenceViewGraph graph;
   viewgraph::CostModel model;  ///< untrained when none was stored
   int goal = -1;               ///< index into graph.views(); -1 when none was stored
-  /// Simulation only: the robot's true pose when the views were captured with its arm, where
-  /// the simulated workcell stands (store schema 7); nullopt when none was stored.
-  std::optional<geometry::RobotPose> workcell;
 };
 
 /// Stores `graph` (every view needs its capture pose) as a new object set `name` of map `mapId`
-/// (0: not tied to a map) and returns its id. Nothing is written when anything is refused
+/// (0: not tied to a map), with `workcell` (simulation: where the workcell stands, schema 7),
+/// and returns its id. Nothing is written when anything is refused
 /// (store::StoreError or viewgraph::ViewGraphError naming the view or field).
 std::int64_t saveViewGraph(store::Database& db, std::int64_t mapId, const std::string& name,
                            const viewgraph::ReferenceViewGraph& graph,
