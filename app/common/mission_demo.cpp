@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -84,9 +85,9 @@ std::vector<TeachLeg> dockingRoute() {
       {{forward(1.2)},
        teach::CaptureRequest{NodeType::Door, "door 4", {}},
        {forward(16.0), turn(90.0), forward(1.2)}},
-      // The docking pose: about 0.95 m in front of the station's face (x 4.85; the drive
-      // overshoots by ~0.2 m), the head tilted down to the markers (0.15-0.45 m above the
-      // floor), so that the taught pan-tilt view shows the template for controller (a).
+      // The docking pose: x 3.7, 0.9 m from the robot's front to the station's face (x 4.85),
+      // the head tilted down to the markers (0.15-0.45 m above the floor), so that the taught
+      // pan-tilt view shows the template for controller (a).
       {{forward(2.5), tiltDown(0.48)},
        teach::CaptureRequest{NodeType::Room, "docking station", {}}},
   };
@@ -118,48 +119,74 @@ std::vector<engine::DriveSegment> driveTo(const std::vector<TeachLeg>& route, st
   return d;
 }
 
-/// The heading the segments command `t` s into them, relative to their start.
-double commandedHeading(const std::vector<engine::DriveSegment>& drive, double t) {
-  double h = 0.0, start = 0.0;
-  for (const auto& seg : drive) {
-    h += seg.twist.omega * std::clamp(t - start, 0.0, seg.duration);
-    start += seg.duration;
-  }
-  return h;
-}
-
 /// Drives legs of teleop segments; captures after each leg when a teach session is given.
-/// The operator it plays watches the robot (`trueHeading`, the simulator's oracle: the demo's
-/// operator, never a controller): the heading follows the one the segments command, so that
-/// the diff drive's lag and slip do not add up over the turns of a long route (the full route
-/// was taught 6.6 deg off after three turns and ran into the corridor wall).
+/// The operator it plays watches the robot (`truth`, the simulator's oracle: the demo's
+/// operator, never a controller):
+/// - the heading follows the one the segments command, so that the diff drive's lag and slip
+///   do not add up over the turns of a long route (the full route was taught 6.6 deg off after
+///   three turns and ran into the corridor wall);
+/// - a straight segment ends when the robot has truly covered its length, not after its time:
+///   timed, 16 m of corridor from the spawn came out 0.24 m long, and the robot turning into
+///   door 4 there was pinned on its post, where "docking station" was then captured
+///   (docs/missions.md, session 22);
+/// - the drive fails, naming the waypoint, when the robot hits something or stops moving: a
+///   waypoint is never captured where the script did not bring the robot.
 class ScriptedDrive {
  public:
   ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach,
-                std::function<double()> trueHeading)
-      : eng_(eng), legs_(std::move(legs)), teach_(teach), trueHeading_(std::move(trueHeading)) {}
+                std::function<sim::GroundTruth()> truth)
+      : eng_(eng), legs_(std::move(legs)), teach_(teach), truth_(std::move(truth)) {}
 
   /// One engine cycle; true once every leg is driven (and captured).
   bool step(const engine::CycleContext& c) {
     if (leg_ >= legs_.size()) return true;
     const double t = hardware::toSeconds(c.now);
-    if (!legStart_) legStart_ = t;
-    if (!heading_) heading_ = trueHeading_();
+    const auto gt = truth_();
+    if (!heading_) heading_ = gt.pose.theta;
+    if (!collisions_) collisions_ = gt.collisions;
     const auto& leg = legs_[leg_];
     if (!waiting_) {
-      engine::DriveScript s{leg.drive};
+      if (!segmentStart_) startSegment(t, gt);
+      if (gt.collisions > *collisions_) {
+        fail("the robot hit something", gt);
+        return false;
+      }
       // Heading error against the commanded course, corrected at up to 0.4 rad/s.
-      const double error = geometry::wrapAngle(
-          *heading_ + commandedHeading(leg.drive, t - *legStart_) - trueHeading_());
+      const double error = geometry::wrapAngle(*heading_ + turned(t) - gt.pose.theta);
       const double correction = std::clamp(1.5 * error, -0.4, 0.4);
-      if (auto seg = s.at(t - *legStart_)) {
-        eng_.post(engine::TeleopTwist{{seg->twist.v, seg->twist.omega + correction}});
-        if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
-          eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
+      if (segment_ < leg.drive.size()) {
+        const auto& seg = leg.drive[segment_];
+        const double elapsed = t - *segmentStart_;
+        const bool straight = seg.twist.omega == 0.0 && seg.twist.v != 0.0;
+        const double length = std::abs(seg.twist.v) * seg.duration;
+        const double covered = std::hypot(gt.pose.x - segmentFrom_.x, gt.pose.z - segmentFrom_.z);
+        if (straight ? covered < length : elapsed < seg.duration) {
+          if (straight && elapsed > 1.5 * seg.duration + 2.0) {
+            char what[64];
+            std::snprintf(what, sizeof what, "the robot stopped %.2f m short", length - covered);
+            fail(what, gt);
+            return false;
+          }
+          // Easing off over the last decimetres, as an operator would: the base brakes at its
+          // wheels' acceleration limit, and the last command holds until the dead-man lapses.
+          const double v = straight
+                               ? std::copysign(std::min(std::abs(seg.twist.v),
+                                                        std::max(0.05, 1.5 * (length - covered))),
+                                               seg.twist.v)
+                               : seg.twist.v;
+          eng_.post(engine::TeleopTwist{{v, seg.twist.omega + correction}});
+          if (seg.panRate != 0.0 || seg.tiltRate != 0.0)
+            eng_.post(engine::PanTiltRates{seg.panRate, seg.tiltRate});
+          return false;
+        }
+        heading_ = *heading_ + seg.twist.omega * seg.duration;
+        eng_.post(engine::TeleopTwist{{0.0, correction}});
+        ++segment_;
+        startSegment(t, gt);
         return false;
       }
       // Settle on the course before the capture (then the dead-man stops the base).
-      if (t - *legStart_ < s.duration() + 1.5) {
+      if (t - *segmentStart_ < 1.5) {
         if (std::abs(error) > 0.005) eng_.post(engine::TeleopTwist{{0.0, correction}});
         return false;
       }
@@ -185,20 +212,42 @@ class ScriptedDrive {
   std::vector<teach::CaptureOutcome> captured;
 
  private:
+  void startSegment(double t, const sim::GroundTruth& gt) {
+    segmentStart_ = t;
+    segmentFrom_ = gt.pose;
+  }
+  /// The heading the current segment has commanded so far (a turn by its time).
+  double turned(double t) const {
+    const auto& drive = legs_[leg_].drive;
+    if (segment_ >= drive.size()) return 0.0;
+    const auto& seg = drive[segment_];
+    return seg.twist.omega * std::clamp(t - *segmentStart_, 0.0, seg.duration);
+  }
+  void fail(const std::string& what, const sim::GroundTruth& gt) {
+    const auto& leg = legs_[leg_];
+    char where[96];
+    std::snprintf(where, sizeof where, " at x %.2f z %.2f", gt.pose.x, gt.pose.z);
+    error = "scripted drive" +
+            (leg.capture ? " to waypoint '" + leg.capture->name + "'" : std::string()) + ": " +
+            what + where;
+    eng_.post(engine::TeleopTwist{{0.0, 0.0}});
+  }
   bool nextLeg() {
-    *heading_ += commandedHeading(legs_[leg_].drive, 1e9);
     ++leg_;
-    legStart_.reset();
+    segment_ = 0;
+    segmentStart_.reset();
     waiting_ = false;
     return leg_ >= legs_.size();
   }
   engine::Engine& eng_;
   std::vector<TeachLeg> legs_;
   teach::TeachSession* teach_;
-  std::function<double()> trueHeading_;
-  std::optional<double> heading_;  ///< true heading the course started with, + the legs' turns
-  std::size_t leg_ = 0;
-  std::optional<double> legStart_;
+  std::function<sim::GroundTruth()> truth_;
+  std::optional<double> heading_;  ///< true heading the course started with, + the turns done
+  std::optional<std::uint64_t> collisions_;  ///< the oracle's count when the drive began
+  std::size_t leg_ = 0, segment_ = 0;
+  std::optional<double> segmentStart_;
+  geometry::RobotPose segmentFrom_;  ///< the true pose where the segment began
   bool waiting_ = false;
   std::uint64_t captureId_ = 0;
 };
@@ -264,7 +313,7 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
               route.begin() + std::ptrdiff_t(last) + 1);
   const std::size_t expected = legs.size();
   ScriptedDrive drive(eng, std::move(legs), s.teach.get(),
-                      [&oracle] { return oracle.groundTruth().pose.theta; });
+                      [&oracle] { return oracle.groundTruth(); });
   const auto* interrupted = o.interrupted;
   bool done = false;
   eng.addTask("teach-drive", hardware::Duration(0), [&](const engine::CycleContext& c) {
@@ -293,12 +342,16 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
   eng.waitUntilStopped();
   out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   s.teach->stopTeaching();
-  if (!drive.error.empty()) throw std::runtime_error("mission demo: teaching: " + drive.error);
-  if (interrupted && interrupted->load()) throw std::runtime_error("mission demo: interrupted");
+  // A teach that did not drive the whole route leaves no half-taught map behind.
+  const auto failed = [&](const std::string& why) {
+    maps.deleteMap(out.mapId);
+    return std::runtime_error("mission demo: " + why + " (the map '" + name + "' was not kept)");
+  };
+  if (!drive.error.empty()) throw failed("teaching: " + drive.error);
+  if (interrupted && interrupted->load()) throw failed("interrupted");
   if (drive.captured.size() != expected)
-    throw std::runtime_error(
-        "mission demo: teaching ended after " + std::to_string(drive.captured.size()) + " of " +
-        std::to_string(expected) + " waypoints (" + eng.report().stopReason + ")");
+    throw failed("teaching ended after " + std::to_string(drive.captured.size()) + " of " +
+                 std::to_string(expected) + " waypoints (" + eng.report().stopReason + ")");
   for (const auto& c : drive.captured) {
     out.nodes.push_back(c.nodeId);
     out.names.push_back(c.name);
@@ -436,8 +489,7 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
               [missionTask](const engine::CycleContext& c) { (*missionTask)(c); });
 
   sim::SimulatorOracle oracle(*s.simulation);
-  ScriptedDrive drive(eng, approach, nullptr,
-                      [&oracle] { return oracle.groundTruth().pose.theta; });
+  ScriptedDrive drive(eng, approach, nullptr, [&oracle] { return oracle.groundTruth(); });
   enum class Phase { Approach, Running, Finished } phase = Phase::Approach;
   double launchedAt = 0.0;
   std::uint64_t collisions0 = 0;
@@ -464,6 +516,12 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       return;
     }
     if (phase == Phase::Approach) {
+      if (!drive.error.empty()) {  // the start offset could not be driven: no mission
+        eng.emergencyStop();
+        eng.post(engine::Shutdown{});
+        phase = Phase::Finished;
+        return;
+      }
       if (!drive.step(c)) return;
       const auto gt = oracle.groundTruth();
       collisions0 = gt.collisions;
@@ -541,6 +599,8 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() +
       taught.wallSeconds;
+  if (!drive.error.empty())
+    throw std::runtime_error("mission demo: the start offset: " + drive.error);
   if (phase != Phase::Finished || !status)
     throw std::runtime_error("mission demo: the mission did not end (" + eng.report().stopReason +
                              ")");

@@ -9,6 +9,7 @@
 // numbers. With the homing layer always active on the leg, homing drives into the room; its
 // negative control maps the late features with the current joints and holds in the doorway.
 #include <QtTest>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mission_demo.h"
@@ -33,6 +34,17 @@ class TestMissionRender : public QObject {
     options_.session.seed = 1;
     taught_ = app::teachMissionDemo(options_, dir_.filePath("mission.db").toStdString());
     QCOMPARE(taught_.names, (std::vector<std::string>{"door 4", "docking station"}));
+    // The scripted operator drives each straight by the distance it truly covered: 16 m up the
+    // corridor, the turn, 1.2 m into door 4's doorway (centre x 1.2, z 16; 0.2 m of clearance
+    // each side), 2.5 m on. Timed, the same drive came out 0.24 m long on the corridor and
+    // pinned the robot on the door's post (docs/missions.md, session 22).
+    const std::vector<std::pair<double, double>> expected{{1.2, 16.0}, {3.7, 16.0}};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const auto& t = taught_.truths.at(i);
+      qInfo("%s taught at x %.3f z %.3f", taught_.names[i].c_str(), t.x, t.z);
+      QVERIFY2(std::hypot(t.x - expected[i].first, t.z - expected[i].second) < 0.03,
+               taught_.names[i].c_str());
+    }
   }
 
   void dockingLegArrives() {

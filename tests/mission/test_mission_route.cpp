@@ -15,11 +15,14 @@
 // pose the step fails, by name, with the tea box or nothing on the table (the negative controls;
 // test_object_alignment has the rest).
 #include <QtTest>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app_paths.h"
 #include "gripper_alignment.h"
 #include "mission_demo.h"
 #include "visnav/geometry/robot_pose.h"
+#include "visnav/store/map_repository.h"
 #include "visnav/store/mission_repository.h"
 
 using namespace visnav;
@@ -86,6 +89,38 @@ class TestMissionRoute : public QObject {
                    reason.contains(table == std::string("none") ? "no known object" : "'tea box'"),
                qPrintable(reason));
     }
+  }
+
+  // A route the scripted operator cannot drive (a crate across the corridor 0.9 m ahead of the
+  // spawn) is refused, naming the waypoint it was driving to, and leaves no half-taught map.
+  void blockedTeachDriveIsRefusedByName() {
+    auto world = nlohmann::json::parse(std::ifstream(app::defaultWorldFile()));
+    world["texture_dir"] =
+        (app::defaultWorldFile().parent_path() / world["texture_dir"].get<std::string>())
+            .lexically_normal()
+            .string();
+    world["boxes"].push_back({{"name", "crate across the corridor"},
+                              {"centre", {0.0, 1.2}},
+                              {"size", {2.4, 0.3}},
+                              {"height", 1.0},
+                              {"material", {0.5, 0.4, 0.3}}});
+    const auto file = dir_.filePath("blocked.json").toStdString();
+    std::ofstream(file) << world.dump();
+    app::MissionDemoOptions o;
+    o.session.world = file;
+    const auto db = dir_.filePath("blocked.db").toStdString();
+    QString error;
+    try {
+      app::teachMissionDemo(o, db);
+    } catch (const std::exception& e) {
+      error = QString::fromUtf8(e.what());
+    }
+    qInfo().noquote() << error;
+    QVERIFY2(error.contains("scripted drive to waypoint 'room 0': the robot hit something"),
+             qPrintable(error));
+    QVERIFY2(error.contains("was not kept"), qPrintable(error));
+    auto d = store::Database::open(db, store::OpenMode::MustExist);
+    QVERIFY(store::MapRepository(d).listMaps().empty());
   }
 };
 
