@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "visnav/navigation/navigation_error.h"
 
@@ -576,9 +577,12 @@ void MissionExecutor::stepTraversing(const MissionInput& in, MissionCommand& out
     }
   }
   arrival_.observe(settings_, in.decision, in.time);
+  // Every turn is applied; only the ones the log's 0.1 deg can show are written (a run logged
+  // "turned by 0.0 deg" twice a second while it stood at a node).
   if (const auto turn = in.localization
                             ? factory_->localizationSeen(*in.localization, in.odometry, in.time)
-                            : std::nullopt)
+                            : std::nullopt;
+      turn && std::abs(*turn) >= 0.05 * std::numbers::pi / 180.0)
     event(in, out, EventLevel::Info,
           "course frame turned by " + degrees(*turn) + " deg at " +
               graph_.describe(in.localization->node));
