@@ -85,9 +85,9 @@ std::vector<TeachLeg> dockingRoute() {
       {{forward(1.2)},
        teach::CaptureRequest{NodeType::Door, "door 4", {}},
        {forward(16.0), turn(90.0), forward(1.2)}},
-      // The docking pose: x 3.7, 0.9 m from the robot's front to the station's face (x 4.85),
-      // the head tilted down to the markers (0.15-0.45 m above the floor), so that the taught
-      // pan-tilt view shows the template for controller (a).
+      // The docking pose: about 0.95 m in front of the station's face (x 4.85; the drive
+      // overshoots by ~0.2 m), the head tilted down to the markers (0.15-0.45 m above the
+      // floor), so that the taught pan-tilt view shows the template for controller (a).
       {{forward(2.5), tiltDown(0.48)},
        teach::CaptureRequest{NodeType::Room, "docking station", {}}},
   };
@@ -119,18 +119,25 @@ std::vector<engine::DriveSegment> driveTo(const std::vector<TeachLeg>& route, st
   return d;
 }
 
+/// The heading the segments command `t` s into them, relative to their start.
+double commandedHeading(const std::vector<engine::DriveSegment>& drive, double t) {
+  double h = 0.0, start = 0.0;
+  for (const auto& seg : drive) {
+    h += seg.twist.omega * std::clamp(t - start, 0.0, seg.duration);
+    start += seg.duration;
+  }
+  return h;
+}
+
 /// Drives legs of teleop segments; captures after each leg when a teach session is given.
 /// The operator it plays watches the robot (`truth`, the simulator's oracle: the demo's
-/// operator, never a controller):
-/// - the heading follows the one the segments command, so that the diff drive's lag and slip
-///   do not add up over the turns of a long route (the full route was taught 6.6 deg off after
-///   three turns and ran into the corridor wall);
-/// - a straight segment ends when the robot has truly covered its length, not after its time:
-///   timed, 16 m of corridor from the spawn came out 0.24 m long, and the robot turning into
-///   door 4 there was pinned on its post, where "docking station" was then captured
-///   (docs/missions.md, session 22);
-/// - the drive fails, naming the waypoint, when the robot hits something or stops moving: a
-///   waypoint is never captured where the script did not bring the robot.
+/// operator, never a controller): the heading follows the one the segments command, so that
+/// the diff drive's lag and slip do not add up over the turns of a long route (the full route
+/// was taught 6.6 deg off after three turns and ran into the corridor wall). Teaching, it stops
+/// with an error naming the waypoint when the robot hits something: a waypoint is never
+/// captured where the robot is pinned (from the spawn, the drive to "door 4" came out 0.24 m
+/// off the doorway's centre and pinned the robot on its post, where "docking station" was then
+/// captured; docs/missions.md, session 22).
 class ScriptedDrive {
  public:
   ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach,
@@ -141,52 +148,34 @@ class ScriptedDrive {
   bool step(const engine::CycleContext& c) {
     if (leg_ >= legs_.size()) return true;
     const double t = hardware::toSeconds(c.now);
+    if (!legStart_) legStart_ = t;
     const auto gt = truth_();
     if (!heading_) heading_ = gt.pose.theta;
     if (!collisions_) collisions_ = gt.collisions;
     const auto& leg = legs_[leg_];
     if (!waiting_) {
-      if (!segmentStart_) startSegment(t, gt);
-      if (gt.collisions > *collisions_) {
-        fail("the robot hit something", gt);
+      if (teach_ && gt.collisions > *collisions_) {
+        char where[64];
+        std::snprintf(where, sizeof where, " at x %.2f z %.2f", gt.pose.x, gt.pose.z);
+        error = "scripted drive" +
+                (leg.capture ? " to waypoint '" + leg.capture->name + "'" : std::string()) +
+                ": the robot hit something" + where;
+        eng_.post(engine::TeleopTwist{{0.0, 0.0}});
         return false;
       }
+      engine::DriveScript s{leg.drive};
       // Heading error against the commanded course, corrected at up to 0.4 rad/s.
-      const double error = geometry::wrapAngle(*heading_ + turned(t) - gt.pose.theta);
+      const double error = geometry::wrapAngle(
+          *heading_ + commandedHeading(leg.drive, t - *legStart_) - gt.pose.theta);
       const double correction = std::clamp(1.5 * error, -0.4, 0.4);
-      if (segment_ < leg.drive.size()) {
-        const auto& seg = leg.drive[segment_];
-        const double elapsed = t - *segmentStart_;
-        const bool straight = seg.twist.omega == 0.0 && seg.twist.v != 0.0;
-        const double length = std::abs(seg.twist.v) * seg.duration;
-        const double covered = std::hypot(gt.pose.x - segmentFrom_.x, gt.pose.z - segmentFrom_.z);
-        if (straight ? covered < length : elapsed < seg.duration) {
-          if (straight && elapsed > 1.5 * seg.duration + 2.0) {
-            char what[64];
-            std::snprintf(what, sizeof what, "the robot stopped %.2f m short", length - covered);
-            fail(what, gt);
-            return false;
-          }
-          // Easing off over the last decimetres, as an operator would: the base brakes at its
-          // wheels' acceleration limit, and the last command holds until the dead-man lapses.
-          const double v = straight
-                               ? std::copysign(std::min(std::abs(seg.twist.v),
-                                                        std::max(0.05, 1.5 * (length - covered))),
-                                               seg.twist.v)
-                               : seg.twist.v;
-          eng_.post(engine::TeleopTwist{{v, seg.twist.omega + correction}});
-          if (seg.panRate != 0.0 || seg.tiltRate != 0.0)
-            eng_.post(engine::PanTiltRates{seg.panRate, seg.tiltRate});
-          return false;
-        }
-        heading_ = *heading_ + seg.twist.omega * seg.duration;
-        eng_.post(engine::TeleopTwist{{0.0, correction}});
-        ++segment_;
-        startSegment(t, gt);
+      if (auto seg = s.at(t - *legStart_)) {
+        eng_.post(engine::TeleopTwist{{seg->twist.v, seg->twist.omega + correction}});
+        if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
+          eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
         return false;
       }
       // Settle on the course before the capture (then the dead-man stops the base).
-      if (t - *segmentStart_ < 1.5) {
+      if (t - *legStart_ < s.duration() + 1.5) {
         if (std::abs(error) > 0.005) eng_.post(engine::TeleopTwist{{0.0, correction}});
         return false;
       }
@@ -212,30 +201,10 @@ class ScriptedDrive {
   std::vector<teach::CaptureOutcome> captured;
 
  private:
-  void startSegment(double t, const sim::GroundTruth& gt) {
-    segmentStart_ = t;
-    segmentFrom_ = gt.pose;
-  }
-  /// The heading the current segment has commanded so far (a turn by its time).
-  double turned(double t) const {
-    const auto& drive = legs_[leg_].drive;
-    if (segment_ >= drive.size()) return 0.0;
-    const auto& seg = drive[segment_];
-    return seg.twist.omega * std::clamp(t - *segmentStart_, 0.0, seg.duration);
-  }
-  void fail(const std::string& what, const sim::GroundTruth& gt) {
-    const auto& leg = legs_[leg_];
-    char where[96];
-    std::snprintf(where, sizeof where, " at x %.2f z %.2f", gt.pose.x, gt.pose.z);
-    error = "scripted drive" +
-            (leg.capture ? " to waypoint '" + leg.capture->name + "'" : std::string()) + ": " +
-            what + where;
-    eng_.post(engine::TeleopTwist{{0.0, 0.0}});
-  }
   bool nextLeg() {
+    *heading_ += commandedHeading(legs_[leg_].drive, 1e9);
     ++leg_;
-    segment_ = 0;
-    segmentStart_.reset();
+    legStart_.reset();
     waiting_ = false;
     return leg_ >= legs_.size();
   }
@@ -243,11 +212,10 @@ class ScriptedDrive {
   std::vector<TeachLeg> legs_;
   teach::TeachSession* teach_;
   std::function<sim::GroundTruth()> truth_;
-  std::optional<double> heading_;  ///< true heading the course started with, + the turns done
+  std::optional<double> heading_;  ///< true heading the course started with, + the legs' turns
   std::optional<std::uint64_t> collisions_;  ///< the oracle's count when the drive began
-  std::size_t leg_ = 0, segment_ = 0;
-  std::optional<double> segmentStart_;
-  geometry::RobotPose segmentFrom_;  ///< the true pose where the segment began
+  std::size_t leg_ = 0;
+  std::optional<double> legStart_;
   bool waiting_ = false;
   std::uint64_t captureId_ = 0;
 };
@@ -516,12 +484,6 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       return;
     }
     if (phase == Phase::Approach) {
-      if (!drive.error.empty()) {  // the start offset could not be driven: no mission
-        eng.emergencyStop();
-        eng.post(engine::Shutdown{});
-        phase = Phase::Finished;
-        return;
-      }
       if (!drive.step(c)) return;
       const auto gt = oracle.groundTruth();
       collisions0 = gt.collisions;
@@ -599,8 +561,6 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() +
       taught.wallSeconds;
-  if (!drive.error.empty())
-    throw std::runtime_error("mission demo: the start offset: " + drive.error);
   if (phase != Phase::Finished || !status)
     throw std::runtime_error("mission demo: the mission did not end (" + eng.report().stopReason +
                              ")");

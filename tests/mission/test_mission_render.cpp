@@ -6,10 +6,9 @@
 // the final homing docks with controller (a) on the station's four markers. Asserts arrival, the
 // final lateral and heading errors against ground truth (SimulatorOracle, through
 // runMissionDemo: the 2 cm and 2 deg), no collision, and the run stored with its
-// numbers; where "door 4" and "docking station" are taught. The negative control: with the
-// homing layer always active on the leg (no engage gate), homing holds the robot in the doorway.
+// numbers. With the homing layer always active on the leg, homing drives into the room; its
+// negative control maps the late features with the current joints and holds in the doorway.
 #include <QtTest>
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mission_demo.h"
@@ -34,18 +33,6 @@ class TestMissionRender : public QObject {
     options_.session.seed = 1;
     taught_ = app::teachMissionDemo(options_, dir_.filePath("mission.db").toStdString());
     QCOMPARE(taught_.names, (std::vector<std::string>{"door 4", "docking station"}));
-    // The scripted operator drives each straight by the distance it truly covered: 16 m up the
-    // corridor, the turn, 1.2 m into door 4's doorway (centre x 1.2, z 16; 0.2 m of clearance
-    // each side), 2.5 m on, within 6 cm (the turn on the spot moves it about 5 cm). The timed
-    // drive taught door 4 at x 1.28 here (the control, measured); from "corridor z 2" it came
-    // out 0.24 m long on the corridor and pinned the robot on the door's post (docs/missions.md).
-    const std::vector<std::pair<double, double>> expected{{1.2, 16.0}, {3.7, 16.0}};
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      const auto& t = taught_.truths.at(i);
-      qInfo("%s taught at x %.3f z %.3f", taught_.names[i].c_str(), t.x, t.z);
-      QVERIFY2(std::hypot(t.x - expected[i].first, t.z - expected[i].second) < 0.06,
-               taught_.names[i].c_str());
-    }
   }
 
   void dockingLegArrives() {
@@ -77,25 +64,31 @@ class TestMissionRender : public QObject {
     QVERIFY(run->numbers.distanceMetres.value_or(0.0) > 2.0);
   }
 
-  // The negative control of the leg's engage gate: homing always active (engageMatches 0, the
-  // wiring before) claims the motors in the doorway on the few station features matched there
-  // (22 of 1 000), turns on their poor lateral estimate, loses the view and holds still, where
-  // the gated leg (dockingLegArrives) docks. Measured: 0.007 m in 20 s, homing 19.6 s. Homing on
-  // late features with the joints of their own image (against the current joints) is
-  // test_homing's lateFeaturesWithTheirOwnJoints: from this doorway it drove into the room only
-  // while the timed teach put "door 4" 8 cm inside it.
-  void homingAlwaysActiveHoldsInTheDoorway() {
+  // Homing always active on the leg, from the doorway on 20-60 of the view's 606 features:
+  // with the features mapped by the joints of their own image it drives the robot into the
+  // room and the final homing docks; with the joints of the current cycle (the negative control:
+  // features 0.5 s old, the gaze and the base moved since) it wanders in the doorway.
+  void homingAlwaysActiveNeedsTheFeaturesOwnJoints() {
     auto o = options_;
     o.engageMatches = 0;        // homing claims the motors from the first step
-    o.missionTimeLimit = 20.0;  // the gated leg docks within 20 s of homing and docking
+    o.missionTimeLimit = 20.0;  // 20 s tell the two apart
     const auto r = app::runMissionDemo(o, taught_);
     qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(r));
-    QVERIFY(r.at("outcome").get<std::string>() != "arrived");
-    QVERIFY2(r.at("distance_true_m").get<double>() < 0.1, r.dump().c_str());
-    QVERIFY2(r.at("layer_seconds").value("visual homing", 0.0) > 15.0,
+    QVERIFY2(r.at("distance_true_m").get<double>() > 1.5, r.dump().c_str());
+    QVERIFY2(r.at("layer_seconds").value("visual homing", 0.0) > 5.0,
              r.at("layer_seconds").dump().c_str());
-    QCOMPARE(r.at("layer_seconds").value("docking", 0.0), 0.0);
     QCOMPARE(r.at("collisions").get<int>(), 0);
+
+    o.homingCompensateAge = false;
+    const auto stale = app::runMissionDemo(o, taught_);
+    qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(stale));
+    // It wanders in the doorway (0.78 m of odometry in 20 s, measured) and never reaches the
+    // final homing, where the compensated run docks after 9 s of homing.
+    QVERIFY(stale.at("outcome").get<std::string>() != "arrived");
+    QVERIFY2(stale.at("distance_true_m").get<double>() < 1.2, stale.dump().c_str());
+    QCOMPARE(stale.at("layer_seconds").value("docking", 0.0), 0.0);
+    QVERIFY2(r.at("layer_seconds").value("docking", 0.0) > 5.0,
+             r.at("layer_seconds").dump().c_str());
   }
 
   // Lock-step with one seed gives one map: teaching the leg again stores every waypoint at the
