@@ -251,6 +251,15 @@ std::string outcomeName(mission::MissionState s) {
 TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesystem::path& dbPath) {
   if (o.demo != "docking")
     throw std::runtime_error("mission: unknown demo '" + o.demo + "' (known: docking)");
+  // The part of the route between --from and --to (all of it by default), checked before
+  // anything is written.
+  const auto route = dockingRoute();
+  const auto names = waypointNames(route);
+  const std::size_t first = waypointIndex(names, o.from, 0);
+  const std::size_t last = waypointIndex(names, o.to, route.size() - 1);
+  if (last <= first)
+    throw std::runtime_error("mission demo: '" + names[last] + "' is not after the start '" +
+                             names[first] + "' on the route");
   auto db = store::Database::open(dbPath);
   store::MapRepository maps(db);
   TaughtDemoRoute out;
@@ -264,18 +273,17 @@ TaughtDemoRoute teachMissionDemo(const MissionDemoOptions& o, const std::filesys
   // Images too: the docking reference is the template found in the goal's taught image.
   so.teach.storeImages = true;
   so.engine.stopAfter = hardware::fromSeconds(400.0);
-  auto s = openSimSession(so);
+  auto s = [&] {
+    try {
+      return openSimSession(so);
+    } catch (...) {  // a world that does not load keeps no empty map either
+      maps.deleteMap(out.mapId);
+      throw;
+    }
+  }();
   auto& eng = *s.engine;
   s.teach->startTeaching({out.mapId, name, std::nullopt});
   sim::SimulatorOracle oracle(*s.simulation);
-  // The part of the route between --from and --to (all of it by default).
-  const auto route = dockingRoute();
-  const auto names = waypointNames(route);
-  const std::size_t first = waypointIndex(names, o.from, 0);
-  const std::size_t last = waypointIndex(names, o.to, route.size() - 1);
-  if (last <= first)
-    throw std::runtime_error("mission demo: '" + names[last] + "' is not after the start '" +
-                             names[first] + "' on the route");
   std::vector<TeachLeg> legs{{driveTo(route, first), route[first].capture}};
   legs.insert(legs.end(), route.begin() + std::ptrdiff_t(first) + 1,
               route.begin() + std::ptrdiff_t(last) + 1);

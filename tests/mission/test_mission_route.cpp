@@ -122,6 +122,40 @@ class TestMissionRoute : public QObject {
     auto d = store::Database::open(db, store::OpenMode::MustExist);
     QVERIFY(store::MapRepository(d).listMaps().empty());
   }
+
+  void badRouteOrWorldKeepsNoMap() {
+    // A map the user already has in the database, which no failed teach may touch.
+    const auto db = dir_.filePath("kept.db").toStdString();
+    std::int64_t kept = 0;
+    {
+      auto d = store::Database::open(db);
+      kept = store::MapRepository(d).createMap("my map", "taught by hand");
+    }
+    const auto refused = [&](app::MissionDemoOptions o) {
+      try {
+        app::teachMissionDemo(o, db);
+      } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+      }
+      return QString();
+    };
+    app::MissionDemoOptions unknown;
+    unknown.from = "corridor z 3";
+    const auto e1 = refused(unknown);
+    QVERIFY2(e1.contains("no waypoint 'corridor z 3' on the route"), qPrintable(e1));
+    app::MissionDemoOptions backwards;
+    backwards.from = "corridor z 9", backwards.to = "door 0";
+    const auto e2 = refused(backwards);
+    QVERIFY2(e2.contains("'door 0' is not after the start 'corridor z 9'"), qPrintable(e2));
+    app::MissionDemoOptions noWorld;
+    noWorld.session.world = dir_.filePath("no such world.json").toStdString();
+    const auto e3 = refused(noWorld);
+    QVERIFY2(e3.contains("no such world.json"), qPrintable(e3));
+    auto d = store::Database::open(db, store::OpenMode::MustExist);
+    const auto maps = store::MapRepository(d).listMaps();
+    QCOMPARE(int(maps.size()), 1);
+    QCOMPARE(maps.front().id, kept);
+  }
 };
 
 QTEST_MAIN(TestMissionRoute)
