@@ -172,6 +172,21 @@ class TestLookThenMove : public QObject {
                        {{fsi.reference[0][0]}, {fsi.reference[1][0]}, {fsi.reference[2][0]}}};
     QVERIFY(!fixedScaleInterpolation(few, s).ok);
     QVERIFY(!scaleInvariantInterpolation(sii, {0.2}, s).ok);  // one radius
+    // SII's three unknowns need minScaleInvariantTriangles (10) triangles: 9 exact ones give
+    // no fit, 10 recover the viewpoint.
+    s.robust = true;
+    const auto firstTriangles = [&](int count) {
+      TriangleAngles t = sii;
+      for (int t0 = 0; t0 < n; t0 += 4) t.current[std::size_t(t0)](0) -= 15.0;  // uncorrupt
+      t.current.resize(std::size_t(count));
+      for (auto& r : t.reference) r.resize(std::size_t(count));
+      return t;
+    };
+    const auto nine = scaleInvariantInterpolation(firstTriangles(9), radii, s);
+    QVERIFY(!nine.ok);
+    QVERIFY2(nine.failure == "9 usable feature triangles (need 10)", nine.failure.c_str());
+    const auto ten = scaleInvariantInterpolation(firstTriangles(10), radii, s);
+    QVERIFY(ten.ok && (ten.lambda - truth).norm() < 1e-4 && std::abs(ten.radius - rq) < 1e-5);
   }
 
   void badInput() {

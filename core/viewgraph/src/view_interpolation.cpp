@@ -126,9 +126,10 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
     fit.failure = "scale-invariant interpolation needs reference views on at least two radii";
     return fit;
   }
-  if (int(nt) < s.minTriangles) {
-    fit.failure = std::to_string(nt) + " usable feature triangles (need " +
-                  std::to_string(s.minTriangles) + ")";
+  const int needed = std::max(s.minTriangles, s.minScaleInvariantTriangles);
+  if (int(nt) < needed) {
+    fit.failure =
+        std::to_string(nt) + " usable feature triangles (need " + std::to_string(needed) + ")";
     return fit;
   }
   // alpha_ia(r) = m exp(b r) per triangle, neighbour and angle: log-linear least squares.

@@ -45,10 +45,15 @@ struct PoseEstimationSettings {
   /// SII: the radius is searched over the reference radii in this many steps, then refined.
   int radiusSteps = 110;
   int minTriangles = 3;
+  /// SII fits three unknowns (two barycentric coordinates and the radius) where FSI fits two,
+  /// and it takes only the features shared by nine views. With fewer triangles than this it
+  /// gives no fit: on rendered images its estimates from 4 to 9 triangles were off by 3 to 12
+  /// degrees (docs/look-then-move.md "Rendered").
+  int minScaleInvariantTriangles = 10;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
-  /// SII: when its nine views share too few features for any triangle, take FSI's estimate on
-  /// the most similar hemisphere rather than WANN's (false: WANN's, the thesis's SII alone).
+  /// SII: when its nine views share too few features for a fit, take FSI's estimate on the
+  /// most similar hemisphere rather than WANN's (false: WANN's, the thesis's SII alone).
   bool fixedScaleFallback = true;
 };
 
