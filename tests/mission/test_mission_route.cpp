@@ -14,6 +14,9 @@
 // 0.2 deg against the pre-grasp view, ground truth), stored with the run. On the same docked
 // pose the step fails, by name, with the tea box or nothing on the table (the negative controls;
 // test_object_alignment has the rest).
+//
+// Bad input to the scripted teach (a blocked drive, an unknown waypoint, a backwards pair, a world
+// that does not load) is refused by name and leaves the database's maps as they were.
 #include <QtTest>
 #include <fstream>
 #include <nlohmann/json.hpp>
