@@ -208,6 +208,12 @@ class TestLookThenMove : public QObject {
   }
 
   void reducedExperiment() {
+#ifdef VISNAV_SANITIZER_TREE
+    // 48 views take about 145 s under ASan + UBSan (3 s in the release tree): a third of the
+    // sanitizer stage's test time. benchJsonAndChecks runs every estimator and variant on 12
+    // views in this tree; the release tree checks the bar here.
+    QSKIP("48 views are the release tree's check; benchJsonAndChecks runs the same code here");
+#endif
     QElapsedTimer timer;
     timer.start();
     QCOMPARE(int(scene_->references.size()), 3 * 192);

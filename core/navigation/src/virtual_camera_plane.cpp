@@ -22,8 +22,6 @@ Eigen::Matrix3d refFromCamera(double pan, double tilt) {
   return pMc.transpose() * pr * pMc;
 }
 
-constexpr double kParallel = 1e-6;
-
 }  // namespace
 
 VirtualPlaneKind choosePlane(double tilt) {
