@@ -296,6 +296,20 @@ void ViewGraphPanel::train() {
   updateEnabled();
 }
 
+void ViewGraphPanel::trainAndRun(const QString& name) {
+  if (training_ || running_) return;
+  if (scenes_->findData(name) < 0) return showError(tr("Unknown scene '%1'.").arg(name));
+  setScene(name);
+  connect(this, &ViewGraphPanel::trainingFinished, this, &ViewGraphPanel::run,
+          Qt::SingleShotConnection);
+  // A scene loaded before (when the panel was first shown) does not announce itself again.
+  if (scene_ && QString::fromStdString(scene_->name) == name)
+    train();
+  else
+    connect(this, &ViewGraphPanel::sceneLoaded, this, &ViewGraphPanel::train,
+            Qt::SingleShotConnection);
+}
+
 void ViewGraphPanel::run() {
   if (!model_ || running_) return;  // after a training still finishing: queued behind it
   running_ = true;

@@ -43,6 +43,11 @@ class ViewGraphPanel : public QWidget {
   void train();
   void run();
   void stop();
+  /// Loads `name` unless it is the scene already there, trains its cost model on the scene's
+  /// training runs, then runs the chosen strategy (visnav --viewgraph NAME). The scene may be
+  /// loaded already, or still loading: either way it is trained once it is there. Does nothing
+  /// while a training or a run is going on.
+  void trainAndRun(const QString& name);
 
   ViewGraphSession* session() const { return session_.get(); }
   QString sceneName() const;

@@ -123,17 +123,8 @@ int main(int argc, char** argv) {
   if (!options->viewgraphScene.isEmpty()) {  // train the scene, then run; grabbed at the end
     auto* dock = window.dock("viewgraphDock");
     auto* panel = window.viewgraphPanel();
-    // The window may have shown the panel, and so loaded its scene, while the session started:
-    // then the requested scene is already there and is trained at once.
-    QObject::connect(panel, &ui::ViewGraphPanel::trainingFinished, panel, &ui::ViewGraphPanel::run,
-                     Qt::SingleShotConnection);
-    panel->setScene(options->viewgraphScene);
     panel->setStrategy(viewgraph::parseSwitchStrategy(options->viewgraphStrategy.toStdString()));
-    if (panel->scene() && QString::fromStdString(panel->scene()->name) == options->viewgraphScene)
-      QTimer::singleShot(0, panel, &ui::ViewGraphPanel::train);
-    else
-      QObject::connect(panel, &ui::ViewGraphPanel::sceneLoaded, panel, &ui::ViewGraphPanel::train,
-                       Qt::SingleShotConnection);
+    panel->trainAndRun(options->viewgraphScene);
     dock->raise();
     if (!options->screenshot.isEmpty()) {
       dock->setFloating(true);

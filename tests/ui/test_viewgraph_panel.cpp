@@ -3,7 +3,7 @@
 // convergence through it and compare with a direct bench::runGlobalServo on the same model
 // (seeded and lock-step: the same iterations, switches and route), the timeline's one marker
 // per switch, the view graph's planned path and tooltips, and Stop ending a real-time run
-// within a second.
+// within a second; trainAndRun (visnav --viewgraph) with the scene loaded already or not.
 
 #include <QElapsedTimer>
 #include <QProgressBar>
@@ -152,6 +152,32 @@ class TestViewGraphPanel : public QObject {
     QVERIFY(p.result()->iterationsRun < 100);
     QTRY_VERIFY(p.runButton()->isEnabled());
     QVERIFY(!p.stopButton()->isEnabled());
+  }
+
+  // visnav --viewgraph NAME: train then run, whether the window has loaded the scene already
+  // (it does when the panel is first shown) or the scene is still to load. A loaded scene does
+  // not announce itself again, so waiting for sceneLoaded alone would wait forever (the bug
+  // of app/gui/main.cpp before 131b31f).
+  void trainAndRunWhetherTheSceneIsLoadedOrNot() {
+    const auto trainsAndRuns = [](ui::ViewGraphPanel& p, int expectLoads) {
+      QSignalSpy loaded(&p, &ui::ViewGraphPanel::sceneLoaded);
+      QSignalSpy trained(&p, &ui::ViewGraphPanel::trainingFinished);
+      QSignalSpy finished(&p, &ui::ViewGraphPanel::runFinished);
+      p.setPaced(false);
+      p.trainAndRun("globe");
+      QVERIFY(finished.wait(90000));
+      QCOMPARE(loaded.count(), expectLoads);
+      QCOMPARE(trained.count(), 1);
+      QVERIFY(p.model() && p.model()->training.stats.runs == 30);  // the runs kept for the globe
+      QVERIFY(p.result() && p.result()->converged);
+      QVERIFY(p.result()->switches >= 1);
+    };
+    QVERIFY(panel_->scene());  // loaded by initTestCase
+    trainsAndRuns(*panel_, 0);
+    ui::ViewGraphPanel fresh(*settings_);  // never shown: nothing loaded yet
+    QVERIFY(!fresh.scene());
+    trainsAndRuns(fresh, 1);
+    QCOMPARE(fresh.result()->iterations, panel_->result()->iterations);  // seeded, lock-step
   }
 
   void settingsPersist() {
