@@ -141,12 +141,13 @@ std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int r
 
 std::vector<PoseVariant> poseVariants() {
   using viewgraph::PoseMethod;
-  viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles;
+  viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles, equal;
   noCorrection.falseNeighbourCorrection = false;
   noM.robust = false;
   siiAlone.fixedScaleFallback = false;  // the thesis's SII alone: any fit from 3 triangles on
   siiAlone.minScaleInvariantTriangles = siiAlone.minTriangles;
   fewTriangles.minScaleInvariantTriangles = fewTriangles.minTriangles;  // SII's own 3..9 too
+  equal.weightByAngleVariance = false;  // every triangle the same, the thesis's
   return {{"snn", PoseMethod::Snn, plain},
           {"wann", PoseMethod::Wann, plain},
           {"fsi", PoseMethod::Fsi, plain},
@@ -154,7 +155,8 @@ std::vector<PoseVariant> poseVariants() {
           {"sii_no_correction", PoseMethod::Sii, noCorrection},
           {"sii_no_m_estimator", PoseMethod::Sii, noM},
           {"sii_no_fsi_fallback", PoseMethod::Sii, siiAlone},
-          {"sii_few_triangles", PoseMethod::Sii, fewTriangles}};
+          {"sii_few_triangles", PoseMethod::Sii, fewTriangles},
+          {"sii_equal_weights", PoseMethod::Sii, equal}};
 }
 
 std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& estimator,

@@ -1,8 +1,8 @@
 // Look-then-move pose estimation (sec. 6.5, issue 8 item 6): the M-estimator of eq. 6.10/6.11,
-// interior angles and triangles, the interpolation on a synthetic case with a known answer, bad
-// input; then a reduced experiment on the projected-feature box (four test views per radius)
-// with its negative control, two look-then-move runs against servoing directly, and the bench's
-// JSON and checks.
+// interior angles and triangles, the interpolation on a synthetic case with a known answer, the
+// angles' noise and SII weighted by it (against every triangle equal), bad input; then a reduced
+// experiment on the projected-feature box (four test views per radius) with its negative control,
+// two look-then-move runs against servoing directly, and the bench's JSON and checks.
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -24,6 +24,48 @@ Eigen::Isometry3d at(double az, double el, double r) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   p.translation() = r * viewDirection(az, el);
   return p;
+}
+
+/// Synthetic feature triangles whose angles are exactly the models: linear in the barycentric
+/// coordinates (eq. 6.9) and, per neighbour, m exp(b r) along the radius (SII). `fsi` is the
+/// current view at the middle radius over its three neighbours there, `sii` at `rq` over nine.
+struct SyntheticAngles {
+  std::vector<double> radii{0.18, 0.235, 0.29};
+  TriangleAngles sii, fsi;
+};
+
+SyntheticAngles syntheticAngles(int n, const Eigen::Vector3d& truth, double rq,
+                                std::uint64_t seed) {
+  SyntheticAngles out;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> m(40.0, 80.0), b(-1.5, 1.5);
+  const auto count = static_cast<std::size_t>(n);
+  std::vector<std::array<Eigen::Vector3d, 3>> ms(count), bs(count);
+  for (int t = 0; t < n; ++t)
+    for (int j = 0; j < 3; ++j) {
+      ms[std::size_t(t)][std::size_t(j)] = {m(rng), m(rng), m(rng)};
+      bs[std::size_t(t)][std::size_t(j)] = {b(rng), b(rng), b(rng)};
+    }
+  const auto model = [&](int t, int j, double r) {
+    return Eigen::Vector3d((ms[std::size_t(t)][std::size_t(j)].array() *
+                            (bs[std::size_t(t)][std::size_t(j)].array() * r).exp())
+                               .matrix());
+  };
+  const auto current = [&](int t, const Eigen::Vector3d& l, double r) {
+    return Eigen::Vector3d(l(0) * model(t, 0, r) + l(1) * model(t, 1, r) + l(2) * model(t, 2, r));
+  };
+  out.sii.reference.resize(9);
+  out.fsi.reference.resize(3);
+  for (int t = 0; t < n; ++t) {
+    out.sii.current.push_back(current(t, truth, rq));
+    out.fsi.current.push_back(current(t, truth, out.radii[1]));
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < 3; ++k)
+        out.sii.reference[std::size_t(j * 3 + k)].push_back(model(t, j, out.radii[std::size_t(k)]));
+      out.fsi.reference[std::size_t(j)].push_back(model(t, j, out.radii[1]));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -104,40 +146,13 @@ class TestLookThenMove : public QObject {
   }
 
   void interpolationRecoversAKnownViewpoint() {
-    // 40 triangles whose angles are exactly the models: linear in the barycentric coordinates
-    // (eq. 6.9) and, per neighbour, m exp(b r) along the radius (SII).
-    const std::vector<double> radii{0.18, 0.235, 0.29};
+    // 40 triangles whose angles are exactly the models.
     const Eigen::Vector3d truth(0.25, 0.45, 0.30);
     const double rq = 0.21;
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> m(40.0, 80.0), b(-1.5, 1.5);
     const int n = 40;
-    std::vector<std::array<Eigen::Vector3d, 3>> ms(n), bs(n);
-    for (int t = 0; t < n; ++t)
-      for (int j = 0; j < 3; ++j) {
-        ms[std::size_t(t)][std::size_t(j)] = {m(rng), m(rng), m(rng)};
-        bs[std::size_t(t)][std::size_t(j)] = {b(rng), b(rng), b(rng)};
-      }
-    const auto model = [&](int t, int j, double r) {
-      return Eigen::Vector3d((ms[std::size_t(t)][std::size_t(j)].array() *
-                              (bs[std::size_t(t)][std::size_t(j)].array() * r).exp())
-                                 .matrix());
-    };
-    const auto current = [&](int t, const Eigen::Vector3d& l, double r) {
-      return Eigen::Vector3d(l(0) * model(t, 0, r) + l(1) * model(t, 1, r) + l(2) * model(t, 2, r));
-    };
-    TriangleAngles sii, fsi;
-    sii.reference.resize(9);
-    fsi.reference.resize(3);
-    for (int t = 0; t < n; ++t) {
-      sii.current.push_back(current(t, truth, rq));
-      fsi.current.push_back(current(t, truth, radii[1]));
-      for (int j = 0; j < 3; ++j) {
-        for (int k = 0; k < 3; ++k)
-          sii.reference[std::size_t(j * 3 + k)].push_back(model(t, j, radii[std::size_t(k)]));
-        fsi.reference[std::size_t(j)].push_back(model(t, j, radii[1]));
-      }
-    }
+    auto synthetic = syntheticAngles(n, truth, rq, 3);
+    const auto& radii = synthetic.radii;
+    auto &sii = synthetic.sii, &fsi = synthetic.fsi;
     PoseEstimationSettings s;
     const auto f = fixedScaleInterpolation(fsi, s);
     QVERIFY(f.ok);
@@ -189,6 +204,75 @@ class TestLookThenMove : public QObject {
     QVERIFY(ten.ok && (ten.lambda - truth).norm() < 1e-4 && std::abs(ten.radius - rq) < 1e-5);
   }
 
+  void angleVarianceFollowsTheNoise() {
+    // The first-order variance against a Monte Carlo of 1 px corner noise: a 50 px equilateral
+    // triangle (9 / L^2 rad^2) and a thin 30-60-90 one.
+    std::mt19937_64 rng(5);
+    std::normal_distribution<float> px(0.0f, 1.0f);
+    const std::array<std::array<cv::Point2f, 3>, 2> shapes{
+        {{cv::Point2f(0, 0), {50, 0}, {25, float(25 * std::sqrt(3.0))}},
+         {cv::Point2f(0, 0), {60, 0}, {0, float(60 / std::sqrt(3.0))}}}};
+    for (const auto& tri : shapes) {
+      const auto clean = interiorAngles(tri[0], tri[1], tri[2]);
+      double summed = 0.0;
+      const int samples = 20000;
+      for (int i = 0; i < samples; ++i) {
+        const auto noisy = interiorAngles(tri[0] + cv::Point2f(px(rng), px(rng)),
+                                          tri[1] + cv::Point2f(px(rng), px(rng)),
+                                          tri[2] + cv::Point2f(px(rng), px(rng)));
+        summed += (noisy - clean).squaredNorm() / samples;
+      }
+      const double predicted = interiorAngleVariance(tri[0], tri[1], tri[2]);
+      qInfo("angle variance: predicted %.4f deg^2, measured %.4f", predicted, summed);
+      QVERIFY(std::abs(predicted - summed) < 0.05 * summed);
+    }
+    const double deg = 180.0 / M_PI;
+    QVERIFY(std::abs(interiorAngleVariance(shapes[0][0], shapes[0][1], shapes[0][2]) -
+                     9.0 / 2500.0 * deg * deg) < 1e-3);
+    QVERIFY(std::isnan(interiorAngleVariance({1, 1}, {1, 1}, {2, 3})));
+  }
+
+  void siiWeightsTrianglesByTheirAngleNoise() {
+    // Triangles from 12 to 120 px, their angles with the noise of 0.5 px corners. Plain least
+    // squares weighted by the angles' inverse variance beats every triangle counting the same
+    // (the control); with the M-estimator, whose Geman-McClure weights already discount the
+    // noisiest triangles, the weighting still gains.
+    const Eigen::Vector3d truth(0.25, 0.45, 0.30);
+    const double rq = 0.21;
+    const int trials = 20, n = 60;
+    std::array<double, 4> lambdaError{}, radiusMm{};  // plain weighted / equal, robust w / e
+    for (int trial = 0; trial < trials; ++trial) {
+      auto a = syntheticAngles(n, truth, rq, 100 + std::uint64_t(trial));
+      std::mt19937_64 rng(200 + std::uint64_t(trial));
+      std::uniform_real_distribution<double> side(12.0, 120.0);
+      std::normal_distribution<double> unit(0.0, 1.0);
+      for (int t = 0; t < n; ++t) {
+        const float l = float(side(rng));
+        const double v = 0.25 * interiorAngleVariance({0, 0}, {l, 0}, {0.5f * l, 0.866f * l});
+        a.sii.variance.push_back(v);
+        a.sii.current[std::size_t(t)] +=
+            std::sqrt(v / 3.0) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      }
+      for (int k = 0; k < 4; ++k) {
+        PoseEstimationSettings s;
+        s.robust = k >= 2;
+        s.weightByAngleVariance = k % 2 == 0;
+        const auto fit = scaleInvariantInterpolation(a.sii, a.radii, s);
+        QVERIFY(fit.ok);
+        lambdaError[std::size_t(k)] += (fit.lambda - truth).norm() / trials;
+        radiusMm[std::size_t(k)] += 1000 * std::abs(fit.radius - rq) / trials;
+      }
+    }
+    qInfo(
+        "noisy triangles, lambda error / radius: plain weighted %.4f / %.2f mm, equal %.4f / "
+        "%.2f mm; robust weighted %.4f / %.2f mm, equal %.4f / %.2f mm",
+        lambdaError[0], radiusMm[0], lambdaError[1], radiusMm[1], lambdaError[2], radiusMm[2],
+        lambdaError[3], radiusMm[3]);
+    QVERIFY(lambdaError[0] < 0.8 * lambdaError[1]);
+    QVERIFY(radiusMm[0] < radiusMm[1]);
+    QVERIFY(lambdaError[2] < lambdaError[3]);
+  }
+
   void badInput() {
     std::vector<ReferenceView> two(2);
     for (auto& v : two) v.pose = at(0, 45, 0.2);
@@ -231,9 +315,10 @@ class TestLookThenMove : public QObject {
     const auto& fsi = errors_.at("fsi");
     QCOMPARE(sii.views, 48);
     QVERIFY(sii.interpolated >= 46);
-    // Issue 8's bar on azimuth and radius (measured 0.39 deg, 7.4 mm on these views); elevation
-    // is above the bar on this simulator (measured 0.30 deg here, 0.29 deg on all 672 views: the
-    // linear interpolation's bias, docs/look-then-move.md), so it is held at 0.45 deg.
+    // Issue 8's bar on azimuth and radius (measured 0.39 deg, 8.4 mm on these views); elevation
+    // is above the bar on this simulator (measured 0.315 deg here, 0.263 deg on all 672 views:
+    // the linear interpolation's bias near the pole, docs/look-then-move.md), so it is held at
+    // 0.45 deg.
     QVERIFY(sii.azimuthDeg <= 0.82);
     QVERIFY(sii.radiusMm <= 20.0);
     QVERIFY(sii.elevationDeg <= 0.45);

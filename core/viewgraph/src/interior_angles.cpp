@@ -21,6 +21,19 @@ Eigen::Vector3d interiorAngles(const cv::Point2f& a, const cv::Point2f& b, const
   return {angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b)};
 }
 
+double interiorAngleVariance(const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c) {
+  const auto squared = [](const cv::Point2f& p, const cv::Point2f& q) {
+    const double dx = p.x - q.x, dy = p.y - q.y;
+    return dx * dx + dy * dy;
+  };
+  const double a2 = squared(b, c), b2 = squared(a, c), c2 = squared(a, b);
+  if (!(a2 > 0 && b2 > 0 && c2 > 0)) return std::numeric_limits<double>::quiet_NaN();
+  const double rad2 =
+      2.0 * (1.0 / a2 + 1.0 / b2 + 1.0 / c2) + (a2 * a2 + b2 * b2 + c2 * c2) / (a2 * b2 * c2);
+  const double deg = 180.0 / std::numbers::pi;
+  return rad2 * deg * deg;
+}
+
 namespace {
 
 void gridTriangles(const std::vector<cv::Point2f>& points, int cells, const TriangleSettings& s,

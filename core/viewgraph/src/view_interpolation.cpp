@@ -77,6 +77,8 @@ TriangleAngles triangleAngles(const ViewImage& current, const std::vector<const 
     }
     if (!finite) continue;
     out.current.push_back(aq);
+    out.variance.push_back(interiorAngleVariance(
+        points[std::size_t(tri[0])], points[std::size_t(tri[1])], points[std::size_t(tri[2])]));
     for (std::size_t r = 0; r < refs.size(); ++r) out.reference[r].push_back(ar[r]);
   }
   return out;
@@ -162,7 +164,17 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
     for (std::size_t t = 0; t < nt; ++t)
       for (int j = 0; j < 3; ++j) table[std::size_t(k)][t][std::size_t(j)] = model(t, j);
   }
-  std::vector<double> w(nt, 1.0), e(nt);
+  // Weighted least squares: each triangle by the inverse variance of its angles, relative to
+  // the median triangle's (so sigma_e below stays in degrees of a typical triangle).
+  std::vector<double> precision(nt, 1.0);
+  if (s.weightByAngleVariance && a.variance.size() == nt) {
+    std::vector<double> v = a.variance;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(nt / 2), v.end());
+    const double typical = v[nt / 2];
+    for (std::size_t t = 0; t < nt; ++t)
+      if (a.variance[t] > 0 && typical > 0) precision[t] = typical / a.variance[t];
+  }
+  std::vector<double> w = precision, e(nt);
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
   double r = 0.5 * (r0 + r1);
   const int iterations = s.robust ? s.mEstimator.maxIterations : 1;
@@ -200,9 +212,11 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
     const double step = (xNext - x).norm() + std::abs(rNext - r);
     x = xNext, r = rNext;
     if (!s.robust) break;
-    for (std::size_t t = 0; t < nt; ++t) e[t] = residual(a.current[t], model, t, x).norm();
+    for (std::size_t t = 0; t < nt; ++t)  // residuals scaled to the typical triangle's noise
+      e[t] = residual(a.current[t], model, t, x).norm() * std::sqrt(precision[t]);
     const double sigma = s.mEstimator.scale * robustSigma(e, s.mEstimator.minSigma);  // sigma_e
-    for (std::size_t t = 0; t < nt; ++t) w[t] = gemanMcClureWeight(e[t], sigma);      // eq. 6.11
+    for (std::size_t t = 0; t < nt; ++t)
+      w[t] = precision[t] * gemanMcClureWeight(e[t], sigma);  // eq. 6.11
     if (it > 0 && step < s.mEstimator.tolerance) break;
   }
   fit.lambda = lambdaOf(x);

@@ -14,6 +14,13 @@ namespace visnav::viewgraph {
 /// triangle (two corners coincide) gives NaN.
 Eigen::Vector3d interiorAngles(const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c);
 
+/// The summed variance (deg^2) of the three interior angles of abc when every corner moves by
+/// isotropic image noise of 1 px standard deviation, to first order. The angle at a, between
+/// sides c = |ab| and b = |ac| opposite side a = |bc|, has variance 1/b^2 + 1/c^2 + a^2/(b^2 c^2)
+/// (rad^2): the far corners move it across its sides, its own corner across both. Small
+/// triangles have noisy angles. NaN for a degenerate triangle.
+double interiorAngleVariance(const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c);
+
 struct TriangleSettings {
   /// The points' bounding box is cut into square cells, n along its longer side, for each n in
   /// gridCells (triangles of several sizes); the point nearest each cell's centre represents it.

@@ -50,6 +50,10 @@ struct PoseEstimationSettings {
   /// gives no fit: on rendered images its estimates from 4 to 9 triangles were off by 3 to 12
   /// degrees (docs/look-then-move.md "Rendered").
   int minScaleInvariantTriangles = 10;
+  /// SII: each triangle counts with the inverse variance of its current angles
+  /// (`TriangleAngles::variance`: small triangles have noisy angles), times its Geman-McClure
+  /// weight on the residual so scaled. false: every triangle counts the same, the thesis's.
+  bool weightByAngleVariance = true;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
   /// SII: when its nine views share too few features for a fit, take FSI's estimate on the

@@ -16,6 +16,9 @@ namespace visnav::viewgraph {
 struct TriangleAngles {
   std::vector<Eigen::Vector3d> current;                 ///< per triangle
   std::vector<std::vector<Eigen::Vector3d>> reference;  ///< [reference][triangle]
+  /// Per triangle: interiorAngleVariance of its current angles (deg^2 per px^2 of feature
+  /// noise). Empty: every triangle counts the same.
+  std::vector<double> variance;
 };
 
 /// The features matched in the current view and in every one of `references` (their matches from
