@@ -17,11 +17,13 @@
 
 #include "app_paths.h"
 #include "behaviour_task.h"
+#include "docking_route.h"
 #include "gripper_alignment.h"
 #include "mission_behaviours.h"
 #include "mission_host.h"
 #include "mission_task.h"
 #include "perception_task.h"
+#include "scripted_drive.h"
 #include "visnav/engine/drive_script.h"
 #include "visnav/geometry/planar_transform.h"
 #include "visnav/geometry/robot_pose.h"
@@ -33,192 +35,10 @@
 namespace visnav::app {
 namespace {
 
+using namespace route;
+
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kSpeed = 0.4;           // m/s while teaching
-constexpr double kTurnRate = 30.0;       // deg/s
 constexpr double kDoorClearance = 0.05;  // m: lateral start offset in a doorway, at most
-
-engine::DriveSegment forward(double metres) {
-  return {std::abs(metres) / kSpeed, {metres >= 0 ? kSpeed : -kSpeed, 0.0}, 0.0, 0.0};
-}
-engine::DriveSegment turn(double degrees) {
-  return {std::abs(degrees) / kTurnRate,
-          {0.0, (degrees >= 0 ? kTurnRate : -kTurnRate) * kDeg},
-          0.0,
-          0.0};
-}
-
-/// Tilts the pan-tilt head down by `radians` on the spot.
-engine::DriveSegment tiltDown(double radians) {
-  constexpr double kTiltRate = 0.3;  // rad/s
-  return {radians / kTiltRate, {0.0, 0.0}, 0.0, -kTiltRate};
-}
-
-/// One stretch of the teach drive, then (optionally) a waypoint capture.
-struct TeachLeg {
-  std::vector<engine::DriveSegment> drive;
-  std::optional<teach::CaptureRequest> capture;
-  /// A drive from the session's start pose straight to this waypoint (corridor waypoints lie
-  /// on the centre line the robot starts on); empty = only along the route.
-  std::vector<engine::DriveSegment> fromStart = {};
-};
-
-/// The docking route in the default world (resources/worlds/make_default_world.py): the robot
-/// starts at the origin facing +z (left = +x). Room 0 is behind door 0 (z = 2, left wall), the
-/// docking room behind door 4 (z = 16, left wall), the station against its far wall at x = 5.0.
-std::vector<TeachLeg> dockingRoute() {
-  using store::NodeType;
-  return {
-      // Into room 0 (not taught): 2 m up the corridor, left, through door 0, turn to face it.
-      {{forward(2.0), turn(90.0), forward(3.0), turn(180.0)},
-       teach::CaptureRequest{NodeType::Room, "room 0", {}}},
-      {{forward(1.8)}, teach::CaptureRequest{NodeType::Door, "door 0", {}}},
-      {{forward(1.2), turn(90.0)},
-       teach::CaptureRequest{NodeType::Corridor, "corridor z 2", {}},
-       {forward(2.0)}},
-      {{forward(7.0)},
-       teach::CaptureRequest{NodeType::Corridor, "corridor z 9", {}},
-       {forward(9.0)}},
-      {{forward(7.0), turn(90.0)},
-       teach::CaptureRequest{NodeType::Corridor, "corridor z 16", {}},
-       {forward(16.0), turn(90.0)}},
-      {{forward(1.2)},
-       teach::CaptureRequest{NodeType::Door, "door 4", {}},
-       {forward(16.0), turn(90.0), forward(1.2)}},
-      // The docking pose: about 0.95 m in front of the station's face (x 4.85; the drive
-      // overshoots by ~0.2 m), the head tilted down to the markers (0.15-0.45 m above the
-      // floor), so that the taught pan-tilt view shows the template for controller (a).
-      {{forward(2.5), tiltDown(0.48)},
-       teach::CaptureRequest{NodeType::Room, "docking station", {}}},
-  };
-}
-
-/// The index of waypoint `name` on `route` (`fallback` when empty); throws naming the known ones.
-std::size_t waypointIndex(const std::vector<std::string>& names, const std::string& name,
-                          std::size_t fallback) {
-  if (name.empty()) return fallback;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "'" : ", '") + n + "'";
-  throw std::runtime_error("mission demo: no waypoint '" + name + "' on the route (" + known + ")");
-}
-
-std::vector<std::string> waypointNames(const std::vector<TeachLeg>& route) {
-  std::vector<std::string> out;
-  for (const auto& l : route) out.push_back(l.capture ? l.capture->name : "");
-  return out;
-}
-
-/// The drive from the session's start pose to waypoint i of `route`.
-std::vector<engine::DriveSegment> driveTo(const std::vector<TeachLeg>& route, std::size_t i) {
-  if (!route[i].fromStart.empty()) return route[i].fromStart;
-  std::vector<engine::DriveSegment> d;
-  for (std::size_t k = 0; k <= i; ++k)
-    d.insert(d.end(), route[k].drive.begin(), route[k].drive.end());
-  return d;
-}
-
-/// The heading the segments command `t` s into them, relative to their start.
-double commandedHeading(const std::vector<engine::DriveSegment>& drive, double t) {
-  double h = 0.0, start = 0.0;
-  for (const auto& seg : drive) {
-    h += seg.twist.omega * std::clamp(t - start, 0.0, seg.duration);
-    start += seg.duration;
-  }
-  return h;
-}
-
-/// Drives legs of teleop segments; captures after each leg when a teach session is given.
-/// The operator it plays watches the robot (`truth`, the simulator's oracle: the demo's
-/// operator, never a controller): the heading follows the one the segments command, so that
-/// the diff drive's lag and slip do not add up over the turns of a long route (the full route
-/// was taught 6.6 deg off after three turns and ran into the corridor wall). Teaching, it stops
-/// with an error naming the waypoint when the robot hits something: a waypoint is never
-/// captured where the robot is pinned (from the spawn, the drive to "door 4" came out 0.24 m
-/// off the doorway's centre and pinned the robot on its post, where "docking station" was then
-/// captured; docs/missions.md, session 22).
-class ScriptedDrive {
- public:
-  ScriptedDrive(engine::Engine& eng, std::vector<TeachLeg> legs, teach::TeachSession* teach,
-                std::function<sim::GroundTruth()> truth)
-      : eng_(eng), legs_(std::move(legs)), teach_(teach), truth_(std::move(truth)) {}
-
-  /// One engine cycle; true once every leg is driven (and captured).
-  bool step(const engine::CycleContext& c) {
-    if (leg_ >= legs_.size()) return true;
-    const double t = hardware::toSeconds(c.now);
-    if (!legStart_) legStart_ = t;
-    const auto gt = truth_();
-    if (!heading_) heading_ = gt.pose.theta;
-    if (!collisions_) collisions_ = gt.collisions;
-    const auto& leg = legs_[leg_];
-    if (!waiting_) {
-      if (teach_ && gt.collisions > *collisions_) {
-        char where[64];
-        std::snprintf(where, sizeof where, " at x %.2f z %.2f", gt.pose.x, gt.pose.z);
-        error = "scripted drive" +
-                (leg.capture ? " to waypoint '" + leg.capture->name + "'" : std::string()) +
-                ": the robot hit something" + where;
-        eng_.post(engine::TeleopTwist{{0.0, 0.0}});
-        return false;
-      }
-      engine::DriveScript s{leg.drive};
-      // Heading error against the commanded course, corrected at up to 0.4 rad/s.
-      const double error = geometry::wrapAngle(
-          *heading_ + commandedHeading(leg.drive, t - *legStart_) - gt.pose.theta);
-      const double correction = std::clamp(1.5 * error, -0.4, 0.4);
-      if (auto seg = s.at(t - *legStart_)) {
-        eng_.post(engine::TeleopTwist{{seg->twist.v, seg->twist.omega + correction}});
-        if (seg->panRate != 0.0 || seg->tiltRate != 0.0)
-          eng_.post(engine::PanTiltRates{seg->panRate, seg->tiltRate});
-        return false;
-      }
-      // Settle on the course before the capture (then the dead-man stops the base).
-      if (t - *legStart_ < s.duration() + 1.5) {
-        if (std::abs(error) > 0.005) eng_.post(engine::TeleopTwist{{0.0, correction}});
-        return false;
-      }
-      if (!leg.capture || !teach_) return nextLeg();
-      captureId_ = teach_->requestCapture(*leg.capture);
-      waiting_ = true;
-      return false;
-    }
-    // Lock-step: the clock waits for the capture (extraction and commit on the teach worker),
-    // so the next leg starts at the same simulated time on every run and machine; polling
-    // status() let the wait, and with it the odometry's noise, depend on the machine's load.
-    // On the wall clock the engine must not block: poll.
-    const auto wait = eng_.clock().isSimulated() ? std::chrono::milliseconds(60'000)
-                                                 : std::chrono::milliseconds(0);
-    if (const auto outcome = teach_->awaitCapture(captureId_, wait)) {
-      if (!outcome->ok) error = "capture '" + leg.capture->name + "' failed: " + outcome->error;
-      captured.push_back(*outcome);
-      return nextLeg();
-    }
-    return false;
-  }
-  std::string error;
-  std::vector<teach::CaptureOutcome> captured;
-
- private:
-  bool nextLeg() {
-    *heading_ += commandedHeading(legs_[leg_].drive, 1e9);
-    ++leg_;
-    legStart_.reset();
-    waiting_ = false;
-    return leg_ >= legs_.size();
-  }
-  engine::Engine& eng_;
-  std::vector<TeachLeg> legs_;
-  teach::TeachSession* teach_;
-  std::function<sim::GroundTruth()> truth_;
-  std::optional<double> heading_;  ///< true heading the course started with, + the legs' turns
-  std::optional<std::uint64_t> collisions_;  ///< the oracle's count when the drive began
-  std::size_t leg_ = 0;
-  std::optional<double> legStart_;
-  bool waiting_ = false;
-  std::uint64_t captureId_ = 0;
-};
 
 /// Lock-step: a wall-clock device deadline would only measure the machine's load (the renderer
 /// and SIFT share the cores), not the simulated devices; 10 Hz cameras are plenty here.
