@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -24,7 +22,6 @@
 #include "mission_task.h"
 #include "perception_task.h"
 #include "scripted_drive.h"
-#include "visnav/engine/drive_script.h"
 #include "visnav/geometry/planar_transform.h"
 #include "visnav/geometry/robot_pose.h"
 #include "visnav/navigation/place_loader.h"
