@@ -4,7 +4,7 @@ add_library(visnav_appcommon STATIC common/app_paths.cpp common/session.cpp comm
   common/perception_control.cpp common/perception_task.cpp common/behaviour_task.cpp
   common/navigation_schedule.cpp
   common/mission_task.cpp common/mission_demo.cpp common/docking_route.cpp
-  common/scripted_drive.cpp
+  common/scripted_drive.cpp common/mission_demo_monitor.cpp
   common/mission_host.cpp common/mission_behaviours.cpp common/replay_session.cpp
   common/view_graph_storage.cpp common/gripper_alignment.cpp)
 target_include_directories(visnav_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)

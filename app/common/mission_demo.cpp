@@ -6,7 +6,6 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
@@ -18,6 +17,7 @@
 #include "docking_route.h"
 #include "gripper_alignment.h"
 #include "mission_behaviours.h"
+#include "mission_demo_monitor.h"
 #include "mission_host.h"
 #include "mission_task.h"
 #include "perception_task.h"
@@ -49,12 +49,6 @@ SimSessionOptions lockStep(SimSessionOptions so) {
 
 nlohmann::json poseJson(const geometry::RobotPose& p) {
   return {{"x", p.x}, {"z", p.z}, {"theta_deg", p.theta / kDeg}};
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
 }
 
 std::string outcomeName(mission::MissionState s) {
@@ -184,23 +178,21 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o) {
   return out;
 }
 
-nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute& taught) {
-  const auto& dbPath = taught.database;
+namespace {
 
-  const auto route = dockingRoute();
-  const std::size_t fromIndex = waypointIndex(taught.names, o.from, 0);
-  const std::size_t goalIndex = waypointIndex(taught.names, o.to, taught.nodes.size() - 1);
-  if (goalIndex <= fromIndex)
-    throw std::runtime_error("mission demo: '" + taught.names[goalIndex] +
-                             "' is not after the start '" + taught.names[fromIndex] +
-                             "' on the route");
-  const std::size_t routeFrom = waypointIndex(waypointNames(route), taught.names[fromIndex], 0);
+/// Where this seed's mission starts: an offset from the start waypoint, lateral (across its
+/// heading, + = left) and in heading, and the scripted drive that puts the robot there.
+struct DemoStart {
+  double lateral = 0.0, headingDeg = 0.0;
+  std::vector<TeachLeg> approach;
+};
 
-  // The start offset of this seed near the start waypoint: lateral (across its heading) and
-  // heading.
-  std::mt19937_64 rng(o.session.seed);
+DemoStart demoStart(const std::vector<TeachLeg>& route, std::size_t routeFrom, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> lateral(-0.5, 0.5), heading(-15.0, 15.0);
-  double dLat = lateral(rng), dHead = heading(rng);
+  DemoStart d;
+  d.lateral = lateral(rng);
+  d.headingDeg = heading(rng);
   // A start in a doorway (0.9 m wide, robot radius 0.25 m) cannot be 0.5 m off its centre or
   // 15 deg off its heading: the sidestep pushes the robot into a post, and the first metre
   // forward into the open door's leaf, and the simulator pins it there. There both offsets
@@ -208,47 +200,53 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   const bool doorStart = routeFrom > 0 && route[routeFrom].capture &&
                          route[routeFrom].capture->nodeType == store::NodeType::Door;
   if (doorStart) {
-    dLat *= kDoorClearance / 0.5;
-    dHead *= kDoorClearance / 0.5;
+    d.lateral *= kDoorClearance / 0.5;
+    d.headingDeg *= kDoorClearance / 0.5;
   }
-  std::vector<TeachLeg> approach;
+  const double dLat = d.lateral, dHead = d.headingDeg;
   if (routeFrom == 0) {
     // Into room 0 through the middle of door 0 (z 1.55-2.45: offset before the door, the robot
     // would drive into a post), then the lateral offset along z inside the room (+ = +z, the
     // left of the start heading -x), then the turn to face the door with the heading offset.
-    approach.push_back({{forward(2.0), turn(90.0), forward(3.0), turn(dLat >= 0 ? -90.0 : 90.0),
-                         forward(std::abs(dLat)), turn((dLat >= 0 ? 90.0 : -90.0) + 180.0 + dHead)},
-                        std::nullopt});
+    d.approach.push_back(
+        {{forward(2.0), turn(90.0), forward(3.0), turn(dLat >= 0 ? -90.0 : 90.0),
+          forward(std::abs(dLat)), turn((dLat >= 0 ? 90.0 : -90.0) + 180.0 + dHead)},
+         std::nullopt});
   } else {  // the taught drive up to the start waypoint, then a sidestep and the heading offset
     TeachLeg leg{driveTo(route, routeFrom), std::nullopt};
     for (const auto& seg : {turn(dLat >= 0 ? 90.0 : -90.0), forward(std::abs(dLat)),
                             turn((dLat >= 0 ? -90.0 : 90.0) + dHead)})
       leg.drive.push_back(seg);
-    approach.push_back(std::move(leg));
+    d.approach.push_back(std::move(leg));
   }
+  return d;
+}
 
-  auto db = store::Database::open(dbPath, store::OpenMode::MustExist);
+/// The mission's tasks on the session's engine: localization (2 Hz, once launched), the
+/// behaviours (10 Hz) with the registered layers, and the executor with its run recorder.
+struct MissionWiring {
+  std::shared_ptr<std::atomic<bool>> launched;  ///< localization runs once this is set
+  std::shared_ptr<mission::RegistryBehaviourFactory> factory;
+  std::shared_ptr<MissionTask> mission;
+  mission::MissionRunRecorder* recorder = nullptr;  ///< owned by `mission`
+};
+
+MissionWiring wireMission(SimSession& s, const MissionDemoOptions& o,
+                          const TaughtDemoRoute& taught) {
+  auto db = store::Database::open(taught.database, store::OpenMode::MustExist);
   const auto graph = store::MapRepository(db).graph(taught.mapId);
   auto places = navigation::loadPlaces(db, taught.mapId);
-  const auto goal = taught.nodes[goalIndex];
-
-  SimSessionOptions so = lockStep(o.session);
-  so.teachDatabase.clear();
-  // Nothing in a mission reads the pan-tilt flow (only the GUI's perception panel draws it):
-  // the headless mission does not compute it (about 7 ms of every perception run).
-  so.perception.products.panTiltFlow = false;
-  so.engine.stopAfter = hardware::fromSeconds(o.missionTimeLimit + 200.0);
-  auto s = openSimSession(so);
   auto& eng = *s.engine;
+  MissionWiring w;
   auto localization = std::make_shared<LocalizationTask>(missionLocalizer(
       graph, std::move(places.places),
       sim::loadWorld(o.session.world.empty() ? defaultWorldFile() : o.session.world).robot.omni));
   // Localization (omni features, on its own thread) at 2 Hz (NavigationSchedule), and only once
   // the mission is launched: during the scripted approach nobody needs it.
-  auto launched = std::make_shared<std::atomic<bool>>(false);
+  w.launched = std::make_shared<std::atomic<bool>>(false);
   localization->setLockStep(eng.clock().isSimulated());
   eng.addTask("localization", std::chrono::milliseconds(500),
-              [localization, launched](const engine::CycleContext& c) {
+              [localization, launched = w.launched](const engine::CycleContext& c) {
                 if (launched->load()) (*localization)(c);
               });
   eng.addTask(
@@ -259,145 +257,86 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       eng, std::make_shared<navigation::SubsumptionArbiter>(), "mission");
   eng.addTask("navigation", std::chrono::milliseconds(100),
               [behaviour](const engine::CycleContext& c) { (*behaviour)(c); });
-  auto factory =
+  w.factory =
       std::make_shared<mission::RegistryBehaviourFactory>(navigation::TopologicalGraph(graph));
   if (o.navigationBehaviours) {
-    auto context = missionBehaviourContext(o.session.world, dbPath, taught.mapId, s.perception);
+    auto context =
+        missionBehaviourContext(o.session.world, taught.database, taught.mapId, s.perception);
     context.leaveOut = o.leaveOut;
     context.homingController = o.homingController;
     context.homingCompensateAge = o.homingCompensateAge;
     if (o.engageMatches) context.engageMatches = *o.engageMatches;
     if (o.engageFraction) context.engageFraction = *o.engageFraction;
-    missionBehaviours(context)(*factory);
+    missionBehaviours(context)(*w.factory);
   }
-  if (o.behaviours) o.behaviours(*factory);
+  if (o.behaviours) o.behaviours(*w.factory);
   auto executor =
-      std::make_unique<mission::MissionExecutor>(navigation::TopologicalGraph(graph), factory);
+      std::make_unique<mission::MissionExecutor>(navigation::TopologicalGraph(graph), w.factory);
   auto recorder = std::make_unique<mission::MissionRunRecorder>(
-      store::Database::open(dbPath, store::OpenMode::MustExist), taught.mapId);
-  auto* recorderPtr = recorder.get();
-  auto missionTask = std::make_shared<MissionTask>(eng, behaviour, localization,
-                                                   std::move(executor), std::move(recorder));
+      store::Database::open(taught.database, store::OpenMode::MustExist), taught.mapId);
+  w.recorder = recorder.get();
+  w.mission = std::make_shared<MissionTask>(eng, behaviour, localization, std::move(executor),
+                                            std::move(recorder));
   eng.addTask("mission", std::chrono::milliseconds(100),
-              [missionTask](const engine::CycleContext& c) { (*missionTask)(c); });
+              [mission = w.mission](const engine::CycleContext& c) { (*mission)(c); });
+  return w;
+}
+
+}  // namespace
+
+nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute& taught) {
+  const auto route = dockingRoute();
+  const std::size_t fromIndex = waypointIndex(taught.names, o.from, 0);
+  const std::size_t goalIndex = waypointIndex(taught.names, o.to, taught.nodes.size() - 1);
+  if (goalIndex <= fromIndex)
+    throw std::runtime_error("mission demo: '" + taught.names[goalIndex] +
+                             "' is not after the start '" + taught.names[fromIndex] +
+                             "' on the route");
+  const auto start = demoStart(
+      route, waypointIndex(waypointNames(route), taught.names[fromIndex], 0), o.session.seed);
+  const auto goal = taught.nodes[goalIndex];
+
+  SimSessionOptions so = lockStep(o.session);
+  so.teachDatabase.clear();
+  // Nothing in a mission reads the pan-tilt flow (only the GUI's perception panel draws it):
+  // the headless mission does not compute it (about 7 ms of every perception run).
+  so.perception.products.panTiltFlow = false;
+  so.engine.stopAfter = hardware::fromSeconds(o.missionTimeLimit + 200.0);
+  auto s = openSimSession(so);
+  auto& eng = *s.engine;
+  const auto wiring = wireMission(s, o, taught);
 
   sim::SimulatorOracle oracle(*s.simulation);
-  ScriptedDrive drive(eng, approach, nullptr, [&oracle] { return oracle.groundTruth(); });
-  enum class Phase { Approach, Running, Finished } phase = Phase::Approach;
-  double launchedAt = 0.0;
-  std::uint64_t collisions0 = 0;
-  double trueDistance0 = 0.0;
-  sim::GroundTruth final;
-  std::shared_ptr<const mission::MissionStatus> status;
-  bool limitHit = false;
-  std::size_t eventsPrinted = 0;
-  std::vector<double> cycleMs;  // engine work per cycle while the mission runs
-  std::vector<double> taskMs;   // of it, the scheduled tasks (no device reads, no rendering)
-  // Which layer holds the motors: seconds per layer (from the 10 Hz decisions) and one row per
-  // second of clock time (the winner, its reason, every layer's reason, the true pose).
-  std::map<std::string, double> layerSeconds;
-  nlohmann::json layerTrace = nlohmann::json::array();
-  double lastDecision = -1.0, nextTrace = 0.0;
-  const auto* interrupted = o.interrupted;
-  eng.addTask("mission-demo", hardware::Duration(0), [&](const engine::CycleContext& c) {
-    if (phase == Phase::Finished) return;
-    const double t = hardware::toSeconds(c.now);
-    if (interrupted && interrupted->load() && phase == Phase::Approach) {
-      eng.emergencyStop();
-      eng.post(engine::Shutdown{});
-      phase = Phase::Finished;
-      return;
-    }
-    if (phase == Phase::Approach) {
-      if (!drive.step(c)) return;
-      const auto gt = oracle.groundTruth();
-      collisions0 = gt.collisions;
-      trueDistance0 = gt.distanceDriven;
-      s.perception->require("mission", true);
-      launched->store(true);
-      missionTask->launch({goal});
-      launchedAt = t;
-      phase = Phase::Running;
-      return;
-    }
-    if (const auto tm = eng.telemetry()) {
-      cycleMs.push_back(tm->cycleMs);
-      taskMs.push_back(tm->taskMs);
-    }
-    if (const auto nav = c.products.get<NavigationDecision>(kNavigationProduct);
-        nav && nav->time != lastDecision) {
-      const auto& d = nav->decision;
-      const std::string winner = !d.fault.empty() ? "fault"
-                                 : d.winner >= 0  ? d.layers[std::size_t(d.winner)].name
-                                                  : "none";
-      if (lastDecision >= 0.0) layerSeconds[winner] += nav->time - lastDecision;
-      lastDecision = nav->time;
-      if (t - launchedAt >= nextTrace) {
-        nextTrace = std::floor(t - launchedAt) + 1.0;
-        const auto gt = oracle.groundTruth().pose;  // the trace only; no layer sees it
-        // How much of the target's view the pan-tilt features match (homing's engagement).
-        int matches = 0, referenceFeatures = 0;
-        if (const auto pf = c.products.get<vision::PerceptionFrame>(kPerceptionProduct);
-            pf && pf->features) {
-          matches = int(pf->features->matches.size());
-          if (pf->features->reference) referenceFeatures = int(pf->features->reference->size());
-        }
-        nlohmann::json layers = nlohmann::json::object();
-        for (const auto& l : d.layers) layers[l.name] = (l.active ? "* " : "") + l.reason;
-        layerTrace.push_back({{"t", std::round((t - launchedAt) * 10.0) / 10.0},
-                              {"winner", winner},
-                              {"why", d.describe()},
-                              {"true_pose", poseJson(gt)},
-                              {"matches", matches},
-                              {"reference_features", referenceFeatures},
-                              {"layers", layers}});
-        if (o.traceLayers)
-          std::cerr << "layers: t " << std::fixed << std::setprecision(1) << t - launchedAt
-                    << " s  (x " << std::setprecision(2) << gt.x << ", z " << gt.z << ", "
-                    << std::setprecision(0) << gt.theta / kDeg << " deg, " << matches << "/"
-                    << referenceFeatures << " matched)  " << d.describe() << "\n";
-      }
-    }
-    if (interrupted && interrupted->load()) missionTask->abort("interrupted (SIGINT)");
-    if (!limitHit && t - launchedAt > o.missionTimeLimit) {
-      limitHit = true;
-      missionTask->abort("demo time limit of " + std::to_string(o.missionTimeLimit) + " s");
-    }
-    status = c.products.get<mission::MissionStatus>(kMissionProduct);
-    if (status && status->goal == goal) {  // progress on stderr
-      for (; eventsPrinted < status->events.size(); ++eventsPrinted)
-        std::cerr << "mission: " << status->events[eventsPrinted].line() << "\n";
-    }
-    // No operator in the CLI: relocalization that gave up ends the run.
-    if (status && status->state == mission::MissionState::AwaitingOperator && !limitHit) {
-      limitHit = true;
-      missionTask->abort("awaiting the operator after failed relocalization (none in the CLI)");
-    }
-    if (status && status->goal == goal && mission::isTerminal(status->state) &&
-        !missionTask->storedRuns().empty()) {
-      final = oracle.groundTruth();
-      phase = Phase::Finished;
-      eng.post(engine::Shutdown{});
-    }
-  });
+  ScriptedDrive drive(eng, start.approach, nullptr, [&oracle] { return oracle.groundTruth(); });
+  MissionDemoMonitor monitor(eng, drive, oracle, *wiring.mission, goal,
+                             [&] {
+                               s.perception->require("mission", true);
+                               wiring.launched->store(true);
+                               wiring.mission->launch({goal});
+                             },
+                             {o.missionTimeLimit, o.traceLayers, o.interrupted});
+  eng.addTask("mission-demo", hardware::Duration(0),
+              [&monitor](const engine::CycleContext& c) { monitor(c); });
   const auto wall0 = std::chrono::steady_clock::now();
   eng.start();
   eng.waitUntilStopped();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() +
       taught.wallSeconds;
-  if (phase != Phase::Finished || !status)
+  const auto& status = monitor.status();
+  if (!monitor.finished() || !status)
     throw std::runtime_error("mission demo: the mission did not end (" + eng.report().stopReason +
                              ")");
 
   // Ground truth (SimulatorOracle only): the final pose against the pose the goal was taught at.
+  const auto& final = monitor.final();
   const auto& g = taught.truths[goalIndex];
   // Lateral = across the taught heading (x of the final pose in the goal's frame, docs/frames.md).
   const auto residual = geometry::relativePose(g, final.pose);
   const double lateralError = std::abs(residual.x);
   const double headingError = std::abs(residual.theta) / kDeg;
-  const auto collisions = final.collisions - collisions0;
-  const auto runId = missionTask->storedRuns().back();
+  const auto collisions = final.collisions - monitor.collisionsAtLaunch();
+  const auto runId = wiring.mission->storedRuns().back();
   store::MissionRunNumbers measured;
   measured.finalLateralErrorMetres = lateralError;
   measured.finalHeadingErrorDegrees = headingError;
@@ -410,7 +349,7 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
     a.object = o.alignObject;
     a.onTable = o.onTable;
     a.seed = o.session.seed;
-    alignment = alignAfterRun(*recorderPtr, runId, a, final.pose);
+    alignment = alignAfterRun(*wiring.recorder, runId, a, final.pose);
     const std::string line = gripperAlignmentLine(alignment);
     std::cerr << "mission: " << line << "\n";
     if (alignment["outcome"] != "aligned") {
@@ -418,7 +357,7 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
       reason = line;
     }
   }
-  recorderPtr->addMeasuredNumbers(runId, measured);
+  wiring.recorder->addMeasuredNumbers(runId, measured);
 
   nlohmann::json out;
   out["demo"] = o.demo;
@@ -429,13 +368,13 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   out["alignment"] = alignment;
   out["duration_s"] = status->numbers.durationSeconds;
   out["distance_m"] = status->numbers.distanceMetres;
-  out["distance_true_m"] = final.distanceDriven - trueDistance0;
+  out["distance_true_m"] = final.distanceDriven - monitor.distanceAtLaunch();
   out["final_lateral_error_m"] = lateralError;
   out["final_heading_error_deg"] = headingError;
   out["collisions"] = collisions;
   out["min_ttc_s"] = status->numbers.minTtcSeconds ? nlohmann::json(*status->numbers.minTtcSeconds)
                                                    : nlohmann::json(nullptr);
-  out["start_offset"] = {{"lateral_m", dLat}, {"heading_deg", dHead}};
+  out["start_offset"] = {{"lateral_m", start.lateral}, {"heading_deg", start.headingDeg}};
   out["edges"] = status->legs;
   // A mission that failed in its final homing has traversed every edge (its leg is -1 then).
   out["edges_done"] =
@@ -445,20 +384,15 @@ nlohmann::json runMissionDemo(const MissionDemoOptions& o, const TaughtDemoRoute
   out["to"] = taught.names[goalIndex];
   out["goal_taught_pose"] = poseJson(g);
   out["final_pose"] = poseJson(final.pose);
-  out["behaviours_available"] = factory->names();
-  out["layer_seconds"] = layerSeconds;
-  out["layer_trace"] = layerTrace;
+  out["behaviours_available"] = wiring.factory->names();
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : status->events) events.push_back(e.line());
   out["events"] = events;
   out["run_id"] = runId;
   out["stored"] = status->storeError.empty();
   out["wall_time_s"] = wall;
-  out["database"] = dbPath.string();
-  out["cycle_ms_p95"] = percentile(cycleMs, 0.95);
-  out["cycle_ms_median"] = percentile(cycleMs, 0.5);
-  out["task_ms_p95"] = percentile(taskMs, 0.95);
-  out["task_ms_median"] = percentile(taskMs, 0.5);
+  out["database"] = taught.database.string();
+  monitor.addTo(out);
   // Each scheduled task's share (the whole session, approach included): which one misses the
   // cycle-time target.
   nlohmann::json byTask = nlohmann::json::object();
