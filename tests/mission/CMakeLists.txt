@@ -30,10 +30,11 @@ visnav_qtest(test_mission_behaviours SOURCES test_mission_behaviours.cpp
 # door passing towards a door node; without it the stack is refused by name.
 visnav_qtest(test_mission_registration SOURCES test_mission_registration.cpp
   LIBS visnav_appcommon LABELS mission navigation TIMEOUT 30)
-# A rendered mission with the real behaviours (sim-osg, lock-step, seed 1): the docking demo's
-# last leg, door 4 -> docking station, with controller (a) at the station, and its negative
-# control (homing always active: holds in the doorway). Two rendered cameras and SIFT: 178-265 s
-# of wall time at load 7-9 (docs/missions.md); label "render" to leave it out (ctest -LE render).
+# A rendered mission leg with the real behaviours (sim-osg, lock-step, seed 1): the docking
+# demo's last leg, door 4 -> docking station, with homing always active (it docks) and its
+# negative control (features mapped with the current joints: holds in the doorway), and the
+# teach repeated to the last bit. Two rendered cameras and SIFT: about 105 s of wall time alone
+# (docs/missions.md); label "render" to leave it out (ctest -LE render).
 if(TARGET visnav_osg_render)
   visnav_qtest(test_mission_render SOURCES test_mission_render.cpp LIBS visnav_appcommon
     LABELS mission navigation render TIMEOUT 600)

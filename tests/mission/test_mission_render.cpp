@@ -1,20 +1,18 @@
-// A rendered mission with the real behaviours (issue 7 "Missions"): the last leg of the docking
-// demo route, "door 4" -> "docking station", taught by the scripted drive and run with the
-// registration of app/common/mission_behaviours.h in the default world (sim-osg, lock-step,
-// seed 1): constant velocity drives into the docking room below the homing layer (the station's
-// taught pan-tilt view has too few features to home on), localization recognises the goal, and
-// the final homing docks with controller (a) on the station's four markers. Asserts arrival, the
-// final lateral and heading errors against ground truth (SimulatorOracle, through
-// runMissionDemo: the issue's 2 cm and 2 deg), no collision, and the run stored with its
-// numbers. With the homing layer always active on the leg, homing drives into the room; its
-// negative control maps the late features with the current joints and holds in the doorway.
+// A rendered mission leg with the real behaviours (issue 7 "Missions"): the last leg of the
+// docking demo route, "door 4" -> "docking station", taught by the scripted drive and run with
+// the registration of app/common/mission_behaviours.h in the default world (sim-osg, lock-step,
+// seed 1). With the homing layer always active on the leg, homing drives the robot into the
+// docking room and the final homing docks with controller (a); its negative control maps the
+// late features with the current joints and holds in the doorway. Teaching the leg twice stores
+// every waypoint at the same pose. The leg with the registration's default wiring (homing
+// engaged only on enough matches), its arrival, final errors and stored run are asserted by
+// test_mission_route, whose route ends with this leg.
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
 #include "mission_demo.h"
 #include "visnav/store/database.h"
 #include "visnav/store/map_repository.h"
-#include "visnav/store/mission_repository.h"
 
 using namespace visnav;
 
@@ -33,35 +31,6 @@ class TestMissionRender : public QObject {
     options_.session.seed = 1;
     taught_ = app::teachMissionDemo(options_, dir_.filePath("mission.db").toStdString());
     QCOMPARE(taught_.names, (std::vector<std::string>{"door 4", "docking station"}));
-  }
-
-  void dockingLegArrives() {
-    const auto r = app::runMissionDemo(options_, taught_);
-    qInfo().noquote() << QString::fromStdString(app::missionDemoSummary(r));
-    QCOMPARE(r.at("outcome").get<std::string>(), std::string("arrived"));
-    QCOMPARE(r.at("edges_done").get<int>(), 1);
-    const double lateral = r.at("final_lateral_error_m").get<double>();
-    const double heading = r.at("final_heading_error_deg").get<double>();
-    QVERIFY2(lateral <= 0.02, std::to_string(lateral).c_str());
-    QVERIFY2(heading <= 2.0, std::to_string(heading).c_str());
-    QCOMPARE(r.at("collisions").get<std::uint64_t>(), std::uint64_t(0));
-    // It drove into the room (about 3 m), not a short cut, and the final homing docked.
-    QVERIFY2(r.at("distance_true_m").get<double>() > 2.0, r.dump().c_str());
-    QVERIFY2(r.at("layer_seconds").contains("docking"), r.at("layer_seconds").dump().c_str());
-    // The run is stored with its outcome and numbers.
-    QVERIFY(r.at("stored").get<bool>());
-    auto db = store::Database::open(taught_.database, store::OpenMode::MustExist);
-    store::MissionRepository missions(db);
-    std::optional<store::MissionRunRecord> run;
-    for (const auto& m : missions.missions(taught_.mapId))
-      for (const auto& x : missions.runs(m.id))
-        if (x.id == r.at("run_id").get<std::int64_t>()) run = x;
-    QVERIFY(run.has_value());
-    QVERIFY(run->outcome == store::MissionOutcome::Succeeded);
-    QVERIFY(run->numbers.finalLateralErrorMetres.has_value());
-    QCOMPARE(*run->numbers.finalLateralErrorMetres, lateral);
-    QCOMPARE(run->numbers.collisions.value_or(-1), std::int64_t(0));
-    QVERIFY(run->numbers.distanceMetres.value_or(0.0) > 2.0);
   }
 
   // Homing always active on the leg, from the doorway on 20-60 of the view's 606 features:

@@ -75,6 +75,10 @@ class TestMissionRoute : public QObject {
     QVERIFY(std::abs(runs[0].numbers.alignmentErrorMm.value_or(-1) -
                      a.at("final_error_mm").get<double>()) < 1e-9);
     QVERIFY(runs[0].outcome == store::MissionOutcome::Succeeded);
+    // The run's numbers, as the mission console shows them.
+    QCOMPARE(runs[0].numbers.finalLateralErrorMetres.value_or(-1.0), lateral);
+    QCOMPARE(runs[0].numbers.collisions.value_or(-1), std::int64_t(0));
+    QVERIFY(runs[0].numbers.distanceMetres.value_or(0.0) > 20.0);
     QVERIFY(QString::fromStdString(runs[0].log).contains("aligned the gripper with 'cereal box'"));
 
     // Negative controls on the same docked pose: the other product, and nothing, on the table.
