@@ -19,7 +19,7 @@ endfunction()
 
 # visnav_qtest(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
 function(visnav_qtest name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST;SANITIZER_COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
@@ -52,5 +52,14 @@ function(visnav_qtest name)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENCV_FOR_THREADS_NUM=1;VISNAV_PLUGIN_PATH=")
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+  # COST / SANITIZER_COST: the test's seconds under `ctest -j` in the release / sanitizer tree
+  # (docs/benchmarks.md). CTest starts the costliest tests first; without a cost (a fresh clone
+  # has no CTestCostData.txt) it keeps the declared order, and a 170 s test declared late made
+  # the whole stage wait for it.
+  if(VISNAV_SANITIZER_FLAGS AND T_SANITIZER_COST)
+    set_tests_properties(${name} PROPERTIES COST ${T_SANITIZER_COST})
+  elseif(NOT VISNAV_SANITIZER_FLAGS AND T_COST)
+    set_tests_properties(${name} PROPERTIES COST ${T_COST})
   endif()
 endfunction()

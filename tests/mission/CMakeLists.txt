@@ -19,7 +19,7 @@ visnav_qtest(test_mission_store SOURCES test_mission_store.cpp mission_doubles.h
 # test-double behaviours: launch, progress, pause, resume, completion, the stored run.
 if(TARGET visnav_ui)
   visnav_qtest(test_mission_console SOURCES test_mission_console.cpp LIBS visnav_ui Qt6::Widgets
-    LABELS mission ui TIMEOUT 240)
+    LABELS mission ui TIMEOUT 240 COST 49)
   add_dependencies(test_mission_console visnav-plugin-sim-osg)
 endif()
 # The behaviours' mission plumbing (issue 7): the homing layer's reference hand-over to
@@ -37,14 +37,14 @@ visnav_qtest(test_mission_registration SOURCES test_mission_registration.cpp
 # (docs/missions.md); label "render" to leave it out (ctest -LE render).
 if(TARGET visnav_osg_render)
   visnav_qtest(test_mission_render SOURCES test_mission_render.cpp LIBS visnav_appcommon
-    LABELS mission navigation render TIMEOUT 600)
+    LABELS mission navigation render TIMEOUT 600 COST 150)
   set_property(TEST test_mission_render APPEND PROPERTY ENVIRONMENT
     "QTEST_FUNCTION_TIMEOUT=550000")
   add_dependencies(test_mission_render visnav-plugin-sim-osg)
   # The whole docking route, seed 1 (teach + a 108 s mission; 157 s of wall time with two
   # rendered runs at once).
   visnav_qtest(test_mission_route SOURCES test_mission_route.cpp LIBS visnav_appcommon
-    LABELS mission navigation render TIMEOUT 900)
+    LABELS mission navigation render TIMEOUT 900 COST 198)
   set_property(TEST test_mission_route APPEND PROPERTY ENVIRONMENT
     "QTEST_FUNCTION_TIMEOUT=850000")
   add_dependencies(test_mission_route visnav-plugin-sim-osg)

@@ -10,7 +10,7 @@ visnav_qtest(test_similarity_products SOURCES test_similarity_products.cpp synth
   LIBS visnav::navigation LABELS navigation TIMEOUT 60)
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
   visnav_qtest(test_localization_render SOURCES test_localization_render.cpp
-    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 600)
+    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 600 COST 141)
 endif()
 # The heading against a taught omni view from shared features' azimuths (projected features).
 visnav_qtest(test_omni_heading SOURCES test_omni_heading.cpp synthetic_places.h
@@ -25,7 +25,7 @@ visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_app
 # Visual homing (thesis sec. 4.2-4.4) on the projected-feature simulator: virtual camera plane,
 # gaze control, controllers (b) and (c), reference-view switch. A few seconds.
 visnav_qtest(test_homing SOURCES test_homing.cpp LIBS visnav_homing_episode
-  LABELS navigation TIMEOUT 60)
+  LABELS navigation TIMEOUT 60 COST 22 SANITIZER_COST 46)
 visnav_qtest(test_homing_gaze SOURCES test_homing_gaze.cpp LIBS visnav_homing_episode
   LABELS navigation TIMEOUT 60)
 if(TARGET visnav_osg_render AND TARGET visnav_bench)
@@ -34,7 +34,7 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   # stall start (about 110 s on the loaded 2-core machine; 2 s without the rendered runs).
   visnav_qtest(test_docking SOURCES test_docking.cpp docking_kinematics.h
     LIBS visnav::navigation visnav_bench LABELS navigation render
-    TIMEOUT 240)
+    TIMEOUT 240 COST 49)
   add_dependencies(test_docking visnav-plugin-sim-osg)
 endif()
 # Reactive layers (issue 7 items 4, 6): rendered closed-loop runs in the default world (sim-osg,
@@ -61,7 +61,7 @@ if(TARGET visnav_osg_render AND TARGET visnav_bench)
   # Door passing closed-loop in the rendered default world: corridor -> room, room -> corridor,
   # a closed door, negative controls (each run 10-40 s of simulated time).
   visnav_qtest(test_door_passing SOURCES test_door_passing.cpp
-    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 300)
+    LIBS visnav::navigation visnav_bench LABELS navigation render TIMEOUT 300 COST 58)
   add_dependencies(test_door_passing visnav-plugin-sim-osg)
 endif()
 visnav_qtest(test_door_opening_check SOURCES test_door_opening_check.cpp LIBS visnav::navigation
