@@ -31,7 +31,7 @@ export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 
 # Debian 12 packages the build, the tests and the run need.
 packages=(
-  cmake g++ make ccache pkg-config git
+  cmake g++ make ninja-build ccache pkg-config git
   qt6-base-dev libqt6svg6 libopencv-dev libeigen3-dev libopenscenegraph-dev libsqlite3-dev nlohmann-json3-dev
   qt6-charts-dev libqt6charts6 libqt6opengl6-dev qt6-websockets-dev libqt6websockets6 dpkg-dev libsdl2-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
@@ -67,7 +67,7 @@ summary() {
 
 configure_and_build() {
   local t0=$SECONDS
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  configure_tree "$build"
   cmake --build "$build" -j "$jobs"
   stage_done build $((SECONDS - t0))
 }
@@ -79,7 +79,7 @@ sanitizer_stage() {
   shift 3
   local dir=$root/build-$name t0=$SECONDS
   # Explicit `|| return 1`: the stages also run as `stage || failed+=...` (errexit is off there).
-  configure_sanitizer_tree "$dir" "$@" || return 1
+  configure_tree "$dir" "$@" || return 1
   # shellcheck disable=SC2086 # targets is a list
   cmake --build "$dir" -j "$jobs" --target $targets || return 1
   local build_s=$((SECONDS - t0)) regex
@@ -93,15 +93,19 @@ sanitizer_stage() {
   stage_done "stage $name (build $build_s s, tests $((SECONDS - t0 - build_s)) s)" $((SECONDS - t0))
 }
 
-configure_sanitizer_tree() {
+# Every tree is built by Ninja: its no-op check of the ~100 test targets takes a second where
+# Make's took 16 s, and `--target package` checks them twice (docs/benchmarks.md, CI time).
+configure_tree() {
   local dir=$1
   shift
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null 2>&1 && return 0
-  # A tree configured before with another compiler cannot switch in place: configure it afresh
-  # (ccache still has the objects).
+  cmake -G Ninja -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null 2>&1 &&
+    return 0
+  # A tree configured before with another compiler or generator cannot switch in place:
+  # configure it afresh (ccache still has the objects of the same compiler and generator).
   echo "dev.sh: configuring $dir afresh" >&2
   rm -rf "$dir/CMakeCache.txt" "$dir/CMakeFiles"
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null || return 1
+  cmake -G Ninja -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null ||
+    return 1
 }
 
 # One clang tree for AddressSanitizer + UBSan and for the fuzzers, so core is compiled once for
@@ -127,7 +131,7 @@ tsan_stage() {
 #     (build-asan/corpus/<t>/): the long runs that find new crashes (docs/safety.md).
 fuzz_stage() {
   local seconds=$1 mode=${2:-explore} dir=$asan_dir t0=$SECONDS
-  configure_sanitizer_tree "$dir" "${asan_options[@]}" || return 1
+  configure_tree "$dir" "${asan_options[@]}" || return 1
   cmake --build "$dir" -j "$jobs" --target visnav_fuzzers || return 1
   local build_s=$((SECONDS - t0))
   mkdir -p "$dir/artifacts" || return 1
