@@ -63,7 +63,11 @@ void TestLocalizationRender::globalIndexAtScale() {
   bench::ScaleOptions o;
   o.worldFile = worldFile();
   o.nodeCounts = {500};
-  o.baseViews = 40;
+  // 20 rendered base views, 25 nodes drawn from each (the bench: 200). Rendering and describing
+  // them is most of the check's time (about 1.6 s per view here); the fewer base views, the more
+  // nodes the shortlist must tell apart that share one view's features (40 views: recall 1.000,
+  // 20: 1.000 on 2026-12-16).
+  o.baseViews = 20;
   o.queries = 30;
   o.recallNodes = 500;
   o.recallQueries = 15;
