@@ -135,50 +135,70 @@ fuzz_stage() {
   cmake --build "$dir" -j "$jobs" --target visnav_fuzzers || return 1
   local build_s=$((SECONDS - t0))
   mkdir -p "$dir/artifacts" || return 1
-  local t fuzz_tmp=${TMPDIR:-/tmp}
+  local fuzz_tmp=${TMPDIR:-/tmp}
   [ -d /dev/shm ] && [ -w /dev/shm ] && fuzz_tmp=/dev/shm
+  # Each fuzzer is one process on one core: `jobs` of them at once, each with its own log and
+  # scratch folder; their reports are printed in the targets' order once all have ended.
+  local t targets=() failed_targets=()
   while read -r t; do
     [ -n "$t" ] || continue
-    local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
-    local grown=$dir/corpus/$t scratch=$fuzz_tmp
-    if [ "$mode" = gate ]; then
-      grown=$dir/gate-corpus/$t scratch=$fuzz_tmp/visnav-fuzz-gate
-      rm -rf "$grown" "$scratch"
-      mkdir -p "$scratch" || return 1
-    fi
-    mkdir -p "$grown" || return 1
-    [ -d "$seeds" ] || seeds=$grown
-    if compgen -G "$regressions/*" >/dev/null; then
-      "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
-        { cat "$dir/artifacts/$t.regressions.log"; echo "dev.sh: $t: a fixed crash is back" >&2; return 1; }
-    fi
-    # Scratch files (the parsers take paths; map import writes SQLite with synchronous=FULL) in
-    # memory when /dev/shm is there: 3-4x the executions of a disk-backed /tmp.
-    local asan=halt_on_error=1:abort_on_error=1:detect_leaks=1 ubsan=halt_on_error=1:print_stacktrace=1
-    local common=(-timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
-    if [ "$mode" = gate ]; then
-      # The same inputs in the same order in every run and every checkout: a fixed seed; no
-      # periodic corpus reload (a timer); no ASLR, and the same environment and argument
-      # strings (paths relative to build-asan), because libFuzzer's comparison dictionary
-      # records operand values, pointers among them, and stack addresses move with the
-      # environment; scratch files under one fixed name (tests/fuzz/scratch_file.h).
-      (cd "$dir" && env -i PATH=/usr/local/bin:/usr/bin:/bin TMPDIR="$scratch" VISNAV_FUZZ_GATE=1 \
-        ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
-        setarch -R "./bin/$t" "gate-corpus/$t" "../tests/fuzz/corpus/${t#fuzz_}" -seed=1 -reload=0 \
-        -max_total_time="$(printf %05d "$seconds")" "${common[@]}" -artifact_prefix="artifacts/$t-" \
-        </dev/null >"artifacts/$t.log" 2>&1)
-    else
-      TMPDIR=$scratch ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
-        "$dir/bin/$t" "$grown" "$seeds" -max_total_time="$seconds" "${common[@]}" \
-        -artifact_prefix="$dir/artifacts/$t-" </dev/null >"$dir/artifacts/$t.log" 2>&1
-    fi || { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
-    local runs cov
-    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/artifacts/$t.log")
-    cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1 | tr -dc 0-9)
-    echo "dev.sh: $t: $runs executions in $seconds s, $cov edges, no crash"
-    [ "$mode" != gate ] || rm -rf "$scratch"
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
+    targets+=("$t")
+    rm -f "$dir/artifacts/$t.status"
+    (fuzz_one "$t" "$seconds" "$mode" "$dir" "$fuzz_tmp"; echo $? >"$dir/artifacts/$t.status") \
+      >"$dir/artifacts/$t.report" 2>&1 &
   done <"$dir/fuzz-targets.txt"
-  stage_done "stage fuzz $mode (build $build_s s, $seconds s per target)" $((SECONDS - t0))
+  wait
+  for t in "${targets[@]}"; do
+    cat "$dir/artifacts/$t.report"
+    [ "$(cat "$dir/artifacts/$t.status" 2>/dev/null)" = 0 ] || failed_targets+=("$t")
+  done
+  [ ${#failed_targets[@]} -eq 0 ] || { echo "dev.sh: fuzz failed: ${failed_targets[*]}" >&2; return 1; }
+  stage_done "stage fuzz $mode (build $build_s s, $seconds s per target, $jobs at once)" \
+    $((SECONDS - t0))
+}
+
+# One fuzz target of fuzz_stage: its regressions, then `seconds` of fuzzing.
+fuzz_one() {
+  local t=$1 seconds=$2 mode=$3 dir=$4 fuzz_tmp=$5
+  local seeds=$root/tests/fuzz/corpus/${t#fuzz_} regressions=$root/tests/fuzz/regressions/${t#fuzz_}
+  local grown=$dir/corpus/$t scratch=$fuzz_tmp
+  if [ "$mode" = gate ]; then
+    grown=$dir/gate-corpus/$t scratch=$fuzz_tmp/visnav-fuzz-gate-$t
+    rm -rf "$grown" "$scratch"
+    mkdir -p "$scratch" || return 1
+  fi
+  mkdir -p "$grown" || return 1
+  [ -d "$seeds" ] || seeds=$grown
+  if compgen -G "$regressions/*" >/dev/null; then
+    "$dir/bin/$t" "$regressions"/* </dev/null >"$dir/artifacts/$t.regressions.log" 2>&1 ||
+      { cat "$dir/artifacts/$t.regressions.log"; echo "dev.sh: $t: a fixed crash is back" >&2; return 1; }
+  fi
+  # Scratch files (the parsers take paths; map import writes SQLite with synchronous=FULL) in
+  # memory when /dev/shm is there: 3-4x the executions of a disk-backed /tmp.
+  local asan=halt_on_error=1:abort_on_error=1:detect_leaks=1 ubsan=halt_on_error=1:print_stacktrace=1
+  local common=(-timeout=10 -rss_limit_mb=2048 -print_final_stats=1)
+  if [ "$mode" = gate ]; then
+    # The same inputs in the same order in every run and every checkout: a fixed seed; no
+    # periodic corpus reload (a timer); no ASLR, and the same environment and argument
+    # strings (paths relative to build-asan), because libFuzzer's comparison dictionary
+    # records operand values, pointers among them, and stack addresses move with the
+    # environment; scratch files under one fixed name (tests/fuzz/scratch_file.h).
+    (cd "$dir" && env -i PATH=/usr/local/bin:/usr/bin:/bin TMPDIR="$scratch" VISNAV_FUZZ_GATE=1 \
+      ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
+      setarch -R "./bin/$t" "gate-corpus/$t" "../tests/fuzz/corpus/${t#fuzz_}" -seed=1 -reload=0 \
+      -max_total_time="$(printf %05d "$seconds")" "${common[@]}" -artifact_prefix="artifacts/$t-" \
+      </dev/null >"artifacts/$t.log" 2>&1)
+  else
+    TMPDIR=$scratch ASAN_OPTIONS=$asan UBSAN_OPTIONS=$ubsan \
+      "$dir/bin/$t" "$grown" "$seeds" -max_total_time="$seconds" "${common[@]}" \
+      -artifact_prefix="$dir/artifacts/$t-" </dev/null >"$dir/artifacts/$t.log" 2>&1
+  fi || { tail -60 "$dir/artifacts/$t.log"; echo "dev.sh: $t found a crash (input in $dir/artifacts)" >&2; return 1; }
+  local runs cov
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/artifacts/$t.log")
+  cov=$(grep -o 'cov: [0-9]*' "$dir/artifacts/$t.log" | tail -1 | tr -dc 0-9)
+  echo "dev.sh: $t: $runs executions in $seconds s, $cov edges, no crash"
+  [ "$mode" != gate ] || rm -rf "$scratch"
 }
 
 # All three, each even when an earlier one failed, so one run reports every finding.
