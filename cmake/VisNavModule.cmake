@@ -23,10 +23,8 @@ function(visnav_qtest name)
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE
-    VISNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    VISNAV_TEST_PLUGIN_DIR="${VISNAV_TEST_PLUGIN_OUTPUT_DIR}"
-    VISNAV_PLUGIN_DIR="${VISNAV_PLUGIN_OUTPUT_DIR}")
+  # The build's paths come from "visnav_build_paths.h" (CMakeLists.txt), not from definitions.
+  target_include_directories(${name} PRIVATE ${VISNAV_GENERATED_DIR})
   if(VISNAV_SANITIZER_FLAGS)
     # A test may skip a pure performance assertion in a sanitizer tree, never a functional one:
     # the instrumentation alone makes code several times slower (docs/safety.md).

@@ -12,6 +12,7 @@
 #include "osg_render_service.h"
 #include "visnav/calibration/image_circle.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

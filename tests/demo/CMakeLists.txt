@@ -2,5 +2,4 @@
 # signals and bad input.
 visnav_qtest(test_demo SOURCES test_demo.cpp LIBS visnav_appcommon TIMEOUT 180)
 add_dependencies(test_demo visnav-cli visnav-plugin-sim-osg)
-target_compile_definitions(test_demo PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 set_tests_properties(test_demo PROPERTIES RUN_SERIAL TRUE)  # --realtime case measures time

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demo.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 
@@ -37,7 +38,8 @@ CliResult runCli(const QStringList& args, const QString& dataHome, int interrupt
     ::kill(static_cast<pid_t>(p.processId()), SIGINT);
   }
   p.waitForFinished(60000);
-  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
 }
 
 }  // namespace
@@ -75,12 +77,13 @@ class TestDemo : public QObject {
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains("visnav-cli ") && r.out.contains("OpenCV"));
     const QString json = tmp_.filePath("out.json");
-    r = runCli({"demo", "--drive-script", QString::fromStdString(kShortScript), "--json", json}, tmp_.path());
+    r = runCli({"demo", "--drive-script", QString::fromStdString(kShortScript), "--json", json},
+               tmp_.path());
     QCOMPARE(r.exitCode, 0);
     std::ifstream in(json.toStdString());
     const auto j = nlohmann::json::parse(in);
-    for (const char* key : {"final_odometry", "final_ground_truth", "distance_driven_m", "frames_rendered",
-                            "mean_cycle_ms", "p99_cycle_ms"})
+    for (const char* key : {"final_odometry", "final_ground_truth", "distance_driven_m",
+                            "frames_rendered", "mean_cycle_ms", "p99_cycle_ms"})
       QVERIFY2(j.contains(key), key);
     // The default database was created on first start under XDG_DATA_HOME.
     QVERIFY(QFile::exists(tmp_.filePath("VisNav/visnav/visnav.db")));
@@ -105,7 +108,8 @@ class TestDemo : public QObject {
     f.close();
     const auto r = runCli({"demo", "--world", world, "--no-render"}, tmp_.path());
     QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.err.contains("broken-world.json") && r.err.contains("walls[0].b"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("broken-world.json") && r.err.contains("walls[0].b"),
+             qPrintable(r.err));
   }
 
   void foreignDatabaseIsRefusedUnmodified() {
@@ -128,7 +132,8 @@ class TestDemo : public QObject {
     const QString script = tmp_.filePath("bad-script.json");
     QFile f(script);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(R"({"format": "visnav-drive-script", "version": 1, "segments": [{"duration": 1, "v": 40}]})");
+    f.write(
+        R"({"format": "visnav-drive-script", "version": 1, "segments": [{"duration": 1, "v": 40}]})");
     f.close();
     const auto r = runCli({"demo", "--drive-script", script, "--no-render"}, tmp_.path());
     QCOMPARE(r.exitCode, 1);

@@ -7,6 +7,7 @@
 
 #include "scratch_file.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The fixed-seed gate (dev.sh) runs in build-asan/ and must not see the checkout's path in

@@ -7,6 +7,7 @@
 #include "visnav/engine/engine.h"
 #include "visnav/hardware/hardware_profile.h"
 #include "visnav/hardware/plugin_registry.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

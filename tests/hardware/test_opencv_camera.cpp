@@ -6,6 +6,7 @@
 #include "recording_fixture.h"
 #include "visnav/engine/engine.h"
 #include "visnav/hardware/plugin_registry.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

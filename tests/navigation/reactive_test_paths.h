@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include "reactive_scenes.h"
+#include "visnav_build_paths.h"
 
 namespace visnav::test {
 

@@ -21,6 +21,7 @@
 #include "visnav/navigation/docking_behaviour.h"
 #include "visnav/navigation/homing_jacobian_controller.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

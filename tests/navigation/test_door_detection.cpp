@@ -14,6 +14,7 @@
 #include "osg_render_service.h"
 #include "visnav/navigation/door_detector.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace visnav::bench;

@@ -12,6 +12,7 @@
 #include "visnav/navigation/door_passing.h"
 #include "visnav/navigation/subsumption_arbiter.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace visnav::bench;

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include "map_localization.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

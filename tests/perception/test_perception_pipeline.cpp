@@ -19,6 +19,7 @@
 #include "session.h"
 #include "visnav/sim/simulation.h"
 #include "visnav/vision/vision_error.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

@@ -9,6 +9,7 @@
 #include "visnav/engine/engine.h"
 #include "visnav/hardware/plugin_abi.h"
 #include "visnav/hardware/plugin_registry.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

@@ -14,6 +14,7 @@
 
 #include "recorded_docking.h"
 #include "visnav/recording/recording.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 namespace fs = std::filesystem;

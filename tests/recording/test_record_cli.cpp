@@ -13,6 +13,7 @@
 #include <csignal>
 
 #include "../support/cli_run.h"
+#include "visnav_build_paths.h"
 
 using visnav::testing::runCli;
 

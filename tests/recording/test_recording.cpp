@@ -18,6 +18,7 @@
 #include "visnav/recording/recording.h"
 #include "visnav/recording/replay_clock.h"
 #include "visnav/recording/replay_provider.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

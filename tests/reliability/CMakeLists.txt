@@ -12,7 +12,6 @@ if(TARGET visnav-cli)
   visnav_qtest(test_cli_signals SOURCES test_cli_signals.cpp LIBS nlohmann_json::nlohmann_json
     LABELS reliability TIMEOUT 60)
   add_dependencies(test_cli_signals visnav-cli)
-  target_compile_definitions(test_cli_signals PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 endif()
 # Plugins that throw or block in every call, a telemetry consumer blocked for 2 s (wall clock).
 visnav_qtest(test_plugin_faults SOURCES test_plugin_faults.cpp LIBS visnav::engine visnav::faults

@@ -80,3 +80,4 @@ class TestCliSignals : public QObject {
 
 QTEST_GUILESS_MAIN(TestCliSignals)
 #include "test_cli_signals.moc"
+#include "visnav_build_paths.h"

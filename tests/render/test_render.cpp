@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "osg_render_service.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

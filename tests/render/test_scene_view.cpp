@@ -16,6 +16,7 @@
 #include "osg_render_service.h"
 #include "visnav/geometry/look_at.h"
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

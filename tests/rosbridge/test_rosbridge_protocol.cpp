@@ -2,6 +2,7 @@
 // to the thesis's axes), images decoded, the inbox's frame checks and acquisition times, the
 // settings' checks. Every bad input is refused naming the topic / setting and the field.
 #include "test_rosbridge_protocol.h"
+#include "visnav_build_paths.h"
 
 #include <QtTest>
 #include <cmath>

@@ -5,6 +5,7 @@
 // Resume; malformed input and bad settings give clear messages and no crash.
 #include "test_rosbridge_robot.h"
 #include <QTemporaryDir>
+#include "visnav_build_paths.h"
 
 #include <unistd.h>
 #include <QtTest>

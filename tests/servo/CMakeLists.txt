@@ -8,12 +8,10 @@ visnav_qtest(test_servo SOURCES test_moments.cpp test_sensitivity.cpp test_close
 # `visnav-cli servo` on the shipped scenarios, JSON numbers checked.
 visnav_qtest(test_servo_cli SOURCES test_servo_cli.cpp LABELS servo TIMEOUT 120)
 add_dependencies(test_servo_cli visnav-cli)
-target_compile_definitions(test_servo_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 
 # `visnav-cli servo` with the camera on a simulated arm (camera.mount arm6 | katana5).
 visnav_qtest(test_servo_arm_cli SOURCES test_servo_arm_cli.cpp LABELS servo TIMEOUT 120)
 add_dependencies(test_servo_arm_cli visnav-cli)
-target_compile_definitions(test_servo_arm_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 
 # The gain-tuning optimiser (core/tuning): CMA-ES and its model-assisted pre-selection.
 visnav_qtest(test_tuning SOURCES test_cma_es.cpp LIBS visnav::tuning LABELS servo TIMEOUT 300 COST 13

@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include "tune_problem.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

@@ -123,3 +123,4 @@ class TestServoArmCli : public QObject {
 
 QTEST_GUILESS_MAIN(TestServoArmCli)
 #include "test_servo_arm_cli.moc"
+#include "visnav_build_paths.h"

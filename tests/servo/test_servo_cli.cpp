@@ -128,3 +128,4 @@ class TestServoCli : public QObject {
 
 QTEST_GUILESS_MAIN(TestServoCli)
 #include "test_servo_cli.moc"
+#include "visnav_build_paths.h"

@@ -9,5 +9,4 @@ if(TARGET visnav-cli)
   visnav_qtest(test_map_cli SOURCES test_map_cli.cpp map_fixtures.h ../support/cli_run.h
                LIBS visnav::store SQLite::SQLite3 LABELS store TIMEOUT 120)
   add_dependencies(test_map_cli visnav-cli)
-  target_compile_definitions(test_map_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 endif()

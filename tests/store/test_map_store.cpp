@@ -16,6 +16,7 @@
 #include "map_fixtures.h"
 #include "visnav/store/map_exchange.h"
 #include "visnav/store/view_graph_repository.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav::store;
 using fixtures::Counts;

@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "visnav_build_paths.h"
+
 namespace visnav::testing {
 
 struct CliRun {

@@ -15,6 +15,7 @@
 #include "visnav/store/view_repository.h"
 #include "visnav/teach/edge_rules.h"
 #include "visnav/teach/teach_session.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

@@ -15,6 +15,7 @@
 #include "visnav/store/view_repository.h"
 #include "visnav/teach/edge_rules.h"
 #include "visnav/vision/feature_extractor.h"
+#include "visnav_build_paths.h"
 
 namespace mapfixtures {
 

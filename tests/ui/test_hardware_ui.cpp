@@ -28,6 +28,7 @@
 #include "recording_control.h"
 #include "visnav/hardware/plugin_registry.h"
 #include "visnav/recording/recording.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 namespace fs = std::filesystem;

@@ -22,6 +22,7 @@
 #include "replay_runs.h"
 #include "session.h"
 #include "visnav/recording/recording.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 namespace fs = std::filesystem;

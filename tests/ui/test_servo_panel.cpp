@@ -23,6 +23,7 @@
 #include "servo_reference_store.h"
 #include "visnav/store/database.h"
 #include "visnav/store/view_repository.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

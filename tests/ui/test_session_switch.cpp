@@ -26,6 +26,7 @@
 #include "rosbridge_rig.h"
 #include "visnav/hardware/plugin_registry.h"
 #include "visnav/store/database.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 namespace fs = std::filesystem;

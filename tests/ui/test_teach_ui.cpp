@@ -27,6 +27,7 @@
 #include "teach_thresholds_page.h"
 #include "visnav/store/map_repository.h"
 #include "visnav/store/view_repository.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

@@ -24,6 +24,7 @@
 #include "session.h"
 #include "shortcut_sheet.h"
 #include "teleop_panel.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 using namespace std::chrono_literals;

@@ -12,7 +12,6 @@ visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp ../support/cli_ru
   visnav_viewgraph_episode visnav_appcommon
   LABELS viewgraph TIMEOUT 120)
 add_dependencies(test_viewgraph_cli visnav-cli)
-target_compile_definitions(test_viewgraph_cli PRIVATE VISNAV_CLI="$<TARGET_FILE:visnav-cli>")
 
 # Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
 # bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.

@@ -12,6 +12,7 @@
 #include "viewgraph_rendered.h"
 #include "visnav/servo/moments_controller.h"
 #include "visnav/sim/free_flying_camera.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

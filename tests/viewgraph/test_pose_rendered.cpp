@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pose_rendered.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "viewgraph_rendered.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

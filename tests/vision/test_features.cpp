@@ -18,6 +18,7 @@
 #include "visnav/vision/pinhole_camera.h"
 #include "visnav/vision/reference_feature_selection.h"
 #include "visnav/vision/vision_error.h"
+#include "visnav_build_paths.h"
 
 QObject* makeCalibrationTests();
 QObject* makeTimeToContactTests();

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "perception_bench.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav;
 

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "visnav/sim/world_loader.h"
+#include "visnav_build_paths.h"
 
 using namespace visnav::sim;
 using Eigen::Vector2d;
