@@ -14,6 +14,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "visnav_build_paths.h"
+
 class TestCliSignals : public QObject {
   Q_OBJECT
   QTemporaryDir tmp_;
@@ -80,4 +82,3 @@ class TestCliSignals : public QObject {
 
 QTEST_GUILESS_MAIN(TestCliSignals)
 #include "test_cli_signals.moc"
-#include "visnav_build_paths.h"

@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "visnav_build_paths.h"
+
 namespace {
 
 struct CliRun {
@@ -123,4 +125,3 @@ class TestServoArmCli : public QObject {
 
 QTEST_GUILESS_MAIN(TestServoArmCli)
 #include "test_servo_arm_cli.moc"
-#include "visnav_build_paths.h"

@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "visnav_build_paths.h"
+
 namespace {
 
 struct CliRun {
@@ -128,4 +130,3 @@ class TestServoCli : public QObject {
 
 QTEST_GUILESS_MAIN(TestServoCli)
 #include "test_servo_cli.moc"
-#include "visnav_build_paths.h"
