@@ -12,8 +12,8 @@
 
 namespace fuzz {
 
-/// $TMPDIR/visnav-fuzz-<pid><suffix>. The fixed-seed gate (dev.sh fuzz-gate) runs one fuzzer
-/// at a time in a private $TMPDIR and sets VISNAV_FUZZ_GATE=1: the name is then the same in
+/// $TMPDIR/visnav-fuzz-<pid><suffix>. The fixed-seed gate (dev.sh fuzz-gate) gives each fuzzer
+/// a private $TMPDIR of its own and sets VISNAV_FUZZ_GATE=1: the name is then the same in
 /// every run, so nothing the parsers see (an error message's length, SQLite's journal name)
 /// differs between two runs with the same seed.
 inline bool inGate() {
