@@ -33,7 +33,7 @@ if(TARGET visnav_ui)
   target_link_libraries(visnav_gui_sessions PUBLIC visnav_ui visnav_appcommon
     PRIVATE visnav_osg_render visnav_bench)
   add_executable(visnav gui/main.cpp gui/gui_options.cpp)
-  set_target_properties(visnav PROPERTIES AUTOMOC ON)
+  visnav_moc(visnav)
   target_link_libraries(visnav PRIVATE visnav_gui_sessions)
   target_compile_definitions(visnav PRIVATE VISNAV_VERSION="${PROJECT_VERSION}")
   # The simulator plugin is loaded at run time; build it with the GUI.

@@ -1,3 +1,5 @@
+include(${CMAKE_CURRENT_LIST_DIR}/VisNavMoc.cmake)
+
 # visnav_core_module(NAME SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
 # A core module lives in core/<name>/{include/visnav/<name>,src}; its headers are visible
 # only to targets that link it, so the compiler enforces the layering of docs/architecture.md.
@@ -21,7 +23,7 @@ endfunction()
 function(visnav_qtest name)
   cmake_parse_arguments(T "" "TIMEOUT;COST;SANITIZER_COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  visnav_moc(${name})
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
   # The build's paths come from "visnav_build_paths.h" (CMakeLists.txt), not from definitions.
   target_include_directories(${name} PRIVATE ${VISNAV_GENERATED_DIR})

@@ -56,7 +56,8 @@ add_library(visnav_ui STATIC
   viewgraph_timeline.cpp
   window_layout_store.cpp
   ${CMAKE_SOURCE_DIR}/resources/icons/icons.qrc)
-set_target_properties(visnav_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+set_target_properties(visnav_ui PROPERTIES AUTORCC ON)
+visnav_moc(visnav_ui)
 target_include_directories(visnav_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visnav_ui PUBLIC visnav_appcommon Qt6::Widgets)
 # The servo panel: Qt Charts plots, the servo scenario files, Perception's features and selection.
