@@ -41,9 +41,6 @@ set(VISNAV_RESOURCE_SUBDIR ${CMAKE_INSTALL_DATADIR}/visnav)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(VISNAV_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${VISNAV_PLUGIN_SUBDIR})
 set(VISNAV_TEST_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-plugins)
-# The tests' paths (VISNAV_SOURCE_DIR, VISNAV_CLI, ...): "visnav_build_paths.h".
-set(VISNAV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
-configure_file(cmake/visnav_build_paths.h.in ${VISNAV_GENERATED_DIR}/visnav_build_paths.h @ONLY)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR})
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/resources ${CMAKE_BINARY_DIR}/${VISNAV_RESOURCE_SUBDIR}
      SYMBOLIC RESULT _visnav_link_result)
@@ -57,7 +54,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # servo panel's Charts, the rosbridge plugin's WebSockets).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test Charts WebSockets)
 # Qt defines QT_TESTCASE_BUILDDIR / _SOURCEDIR as each test's own directory, for QFINDTESTDATA,
-# which no test here uses (they name files from VISNAV_SOURCE_DIR). Without them, tests of equal
+# which no test here uses (they name files from visnav::build_paths). Without them, tests of equal
 # flags can share one precompiled header (cmake/VisNavTestPch.cmake).
 get_target_property(_visnav_qttest_defs Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
 list(FILTER _visnav_qttest_defs EXCLUDE REGEX "^QT_TESTCASE_")
@@ -65,6 +62,12 @@ set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${_vis
 
 include(cmake/VisNavModule.cmake)
 include(cmake/VisNavSanitize.cmake)
+# The tests' paths (the checkout, visnav-cli, the plugins): tests/support/visnav_build_paths.h,
+# defined in one generated file that only this library compiles.
+configure_file(cmake/visnav_build_paths.cpp.in ${CMAKE_BINARY_DIR}/build_paths/visnav_build_paths.cpp
+               @ONLY)
+add_library(visnav_build_paths STATIC ${CMAKE_BINARY_DIR}/build_paths/visnav_build_paths.cpp)
+target_include_directories(visnav_build_paths PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
 
 enable_testing()
 add_subdirectory(core)

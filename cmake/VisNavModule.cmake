@@ -24,9 +24,8 @@ function(visnav_qtest name)
   cmake_parse_arguments(T "" "TIMEOUT;COST;SANITIZER_COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   visnav_moc(${name})
-  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
-  # The build's paths come from "visnav_build_paths.h" (CMakeLists.txt), not from definitions.
-  target_include_directories(${name} PRIVATE ${VISNAV_GENERATED_DIR})
+  # visnav_build_paths: where the checkout, visnav-cli and the plugins are (CMakeLists.txt).
+  target_link_libraries(${name} PRIVATE Qt6::Test visnav_build_paths ${T_LIBS})
   if(VISNAV_SANITIZER_FLAGS)
     # A test may skip a pure performance assertion in a sanitizer tree, never a functional one:
     # the instrumentation alone makes code several times slower (docs/safety.md).

@@ -113,8 +113,8 @@ class TestImageCircle : public QObject {
 };
 
 void TestImageCircle::initTestCase() {
-  world_ =
-      sim::loadWorld(std::filesystem::path(VISNAV_SOURCE_DIR) / "resources/worlds/default.json");
+  world_ = sim::loadWorld(std::filesystem::path(visnav::build_paths::sourceDir()) /
+                          "resources/worlds/default.json");
   render_ = simosg::createOsgRenderService(world_);
 }
 

@@ -13,7 +13,7 @@ using namespace visnav;
 
 namespace {
 
-const std::string kSource = VISNAV_SOURCE_DIR;
+const std::string kSource = visnav::build_paths::sourceDir();
 const std::string kShortScript = kSource + "/tests/demo/short_drive.json";
 
 nlohmann::json deterministicPart(nlohmann::json j) {
@@ -31,7 +31,7 @@ CliResult runCli(const QStringList& args, const QString& dataHome, int interrupt
   auto env = QProcessEnvironment::systemEnvironment();
   env.insert("XDG_DATA_HOME", dataHome);
   p.setProcessEnvironment(env);
-  p.start(VISNAV_CLI, args);
+  p.start(visnav::build_paths::cli(), args);
   p.waitForStarted();
   if (interruptAfterMs >= 0) {
     QTest::qWait(interruptAfterMs);

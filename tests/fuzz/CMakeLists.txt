@@ -13,7 +13,7 @@ function(visnav_fuzz_target name)
   endif()
   add_executable(${name} ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
-  target_include_directories(${name} PRIVATE ${VISNAV_GENERATED_DIR})  # visnav_build_paths.h
+  target_link_libraries(${name} PRIVATE visnav_build_paths)  # tests/support/visnav_build_paths.h
   if(VISNAV_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endif()

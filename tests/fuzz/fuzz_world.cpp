@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The fixed-seed gate (dev.sh) runs in build-asan/ and must not see the checkout's path in
   // any string (error messages name the file): there the path is relative.
   static const std::filesystem::path file =
-      std::filesystem::path(fuzz::inGate() ? ".." : VISNAV_SOURCE_DIR) /
+      std::filesystem::path(fuzz::inGate() ? ".." : visnav::build_paths::sourceDir()) /
       "resources/worlds/fuzz-input.json";
   try {
     const auto world =

@@ -30,12 +30,12 @@ nlohmann::json entry(const std::string& plugin, nlohmann::json provides = nullpt
 }
 
 std::string worldFile() {
-  return std::string(VISNAV_SOURCE_DIR) + "/resources/worlds/default.json";
+  return std::string(visnav::build_paths::sourceDir()) + "/resources/worlds/default.json";
 }
 
 hardware::ProviderHandle plugin(const std::string& name, const std::string& settings) {
   return hardware::PluginRegistry::createFromFile(
-      fs::path(VISNAV_PLUGIN_DIR) / ("libvisnav-plugin-" + name + ".so"), settings);
+      fs::path(visnav::build_paths::pluginDir()) / ("libvisnav-plugin-" + name + ".so"), settings);
 }
 }  // namespace
 

@@ -13,7 +13,8 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kPlugin = fs::path(VISNAV_PLUGIN_DIR) / "libvisnav-plugin-opencv-camera.so";
+const fs::path kPlugin =
+    fs::path(visnav::build_paths::pluginDir()) / "libvisnav-plugin-opencv-camera.so";
 
 std::shared_ptr<hardware::Camera> open(const std::string& settings,
                                        hardware::ProviderHandle& keep) {

@@ -10,8 +10,8 @@
 namespace visnav::test {
 
 inline bench::ReactivePaths reactivePaths(const QTemporaryDir& dir) {
-  return {VISNAV_SOURCE_DIR "/resources/worlds/default.json",
-          VISNAV_SOURCE_DIR "/resources/textures", dir.path().toStdString()};
+  return {visnav::build_paths::sourcePath("/resources/worlds/default.json"),
+          visnav::build_paths::sourcePath("/resources/textures"), dir.path().toStdString()};
 }
 
 /// One line per navigation step with a layer change, for the log of a failing run.

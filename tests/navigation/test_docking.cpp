@@ -28,8 +28,8 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const std::filesystem::path kWorld =
-    std::filesystem::path(VISNAV_SOURCE_DIR) / "resources" / "worlds" / "default.json";
+const std::filesystem::path kWorld = std::filesystem::path(visnav::build_paths::sourceDir()) /
+                                     "resources" / "worlds" / "default.json";
 constexpr double kStandoff = 0.95;  // docking pose: axle 0.95 m in front of the face
 
 navigation::DockingTemplate worldTemplate(const sim::World& w) {

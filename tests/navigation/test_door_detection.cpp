@@ -26,7 +26,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kMaxFp = 0.06, kMaxFn = 0.06;
 
 std::filesystem::path resources() {
-  return std::filesystem::path(VISNAV_SOURCE_DIR) / "resources";
+  return std::filesystem::path(visnav::build_paths::sourceDir()) / "resources";
 }
 
 sim::Material plain(float r, float g, float b) {

@@ -22,7 +22,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::filesystem::path resources() {
-  return std::filesystem::path(VISNAV_SOURCE_DIR) / "resources";
+  return std::filesystem::path(visnav::build_paths::sourceDir()) / "resources";
 }
 
 /// A door of the default world: its plane x = planeX (the corridor wall), centre z.

@@ -12,7 +12,8 @@ using namespace visnav;
 
 namespace {
 std::filesystem::path worldFile() {
-  return std::filesystem::path(VISNAV_SOURCE_DIR) / "resources" / "worlds" / "default.json";
+  return std::filesystem::path(visnav::build_paths::sourceDir()) / "resources" / "worlds" /
+         "default.json";
 }
 std::string describe(const bench::ReplayRun& r) {
   std::string s = bench::toString(r.variant) + ": recognised " + std::to_string(r.recognised) +

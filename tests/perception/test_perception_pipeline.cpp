@@ -27,7 +27,7 @@ using hardware::Time;
 
 namespace {
 
-const std::string kTextures = VISNAV_SOURCE_DIR "/resources/textures";
+const std::string kTextures = visnav::build_paths::sourcePath("/resources/textures");
 
 /// A random texture blurred to the scale LK and SIFT like.
 cv::Mat texture(cv::Size size, int seed, bool textured = true) {

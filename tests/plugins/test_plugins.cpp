@@ -17,7 +17,8 @@ using namespace std::chrono_literals;
 namespace {
 
 std::filesystem::path testPlugin(const std::string& mode) {
-  return std::filesystem::path(VISNAV_TEST_PLUGIN_DIR) / ("libvisnav-plugin-fault-" + mode + ".so");
+  return std::filesystem::path(visnav::build_paths::testPluginDir()) /
+         ("libvisnav-plugin-fault-" + mode + ".so");
 }
 
 QString errorOf(const std::function<void()>& fn) {
@@ -67,7 +68,7 @@ class TestPlugins : public QObject {
 
  private slots:
   void discoverListsManifestsAndSkipsWrongAbi() {
-    hardware::PluginRegistry reg({VISNAV_TEST_PLUGIN_DIR});
+    hardware::PluginRegistry reg({visnav::build_paths::testPluginDir()});
     const auto found = reg.discover();
     QStringList names;
     for (const auto& p : found) names << QString::fromStdString(p.name);
@@ -91,7 +92,7 @@ class TestPlugins : public QObject {
   }
 
   void factoryThrowsOrFailsWithMessage() {
-    hardware::PluginRegistry reg({VISNAV_TEST_PLUGIN_DIR});
+    hardware::PluginRegistry reg({visnav::build_paths::testPluginDir()});
     QString msg = errorOf([&] { reg.create("fault-factory-throws", "{}"); });
     QVERIFY2(msg.contains("factory threw") && msg.contains("/dev/ttyUSB7"), qPrintable(msg));
     msg = errorOf([&] { reg.create("fault-factory-fails", "{}"); });
@@ -99,9 +100,10 @@ class TestPlugins : public QObject {
   }
 
   void missingPluginAndNonPluginFiles() {
-    hardware::PluginRegistry reg({VISNAV_TEST_PLUGIN_DIR});
+    hardware::PluginRegistry reg({visnav::build_paths::testPluginDir()});
     QString msg = errorOf([&] { reg.create("no-such-plugin", "{}"); });
-    QVERIFY2(msg.contains("'no-such-plugin' not found") && msg.contains(VISNAV_TEST_PLUGIN_DIR),
+    QVERIFY2(msg.contains("'no-such-plugin' not found") &&
+                 msg.contains(visnav::build_paths::testPluginDir()),
              qPrintable(msg));
     QTemporaryDir dir;
     const auto bogus =
@@ -143,13 +145,13 @@ class TestPlugins : public QObject {
   }
 
   void simPluginLoadsThroughRegistry() {
-    hardware::PluginRegistry reg({VISNAV_PLUGIN_DIR});
+    hardware::PluginRegistry reg({visnav::build_paths::pluginDir()});
     const auto found = reg.discover();
     const auto sim =
         std::find_if(found.begin(), found.end(), [](const auto& p) { return p.name == "sim-osg"; });
     QVERIFY2(sim != found.end(), "sim-osg not found");
-    const std::string settings =
-        simSettings(std::string(VISNAV_SOURCE_DIR) + "/resources/worlds/default.json");
+    const std::string settings = simSettings(std::string(visnav::build_paths::sourceDir()) +
+                                             "/resources/worlds/default.json");
     auto provider = reg.create("sim-osg", settings);
     QVERIFY(provider->mobileBase());
     QVERIFY(provider->simulation());

@@ -55,7 +55,7 @@ class TestDockingReplay : public QObject {
     folder_ = fs::path(tmp_.path().toStdString()) / "docking";
     bench::DockingRecordOptions o;
     o.folder = folder_;
-    o.worldFile = VISNAV_SOURCE_DIR "/resources/worlds/default.json";
+    o.worldFile = visnav::build_paths::sourcePath("/resources/worlds/default.json");
     o.workDir = fs::path(tmp_.path().toStdString()) / "work";
     o.seed = 2;
     o.lateral = 0.12;

@@ -98,7 +98,7 @@ class TestRecordCli : public QObject {
   std::pair<QJsonObject, int> interruptedRecording(const QString& name, int signal) {
     const QString folder = dir_.filePath(name);
     QProcess p;
-    p.start(VISNAV_CLI, {"record", folder, "--seconds", "600"});
+    p.start(visnav::build_paths::cli(), {"record", folder, "--seconds", "600"});
     if (!p.waitForStarted(10000)) return {{}, -1};
     QFile index(folder + "/index.jsonl");
     QElapsedTimer t;

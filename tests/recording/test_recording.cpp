@@ -75,8 +75,8 @@ class TestRecording : public QObject {
     folder_ = fs::path(tmp_.path().toStdString()) / "corridor";
     bench::CorridorRecordOptions o;
     o.folder = folder_;
-    o.paths = {VISNAV_SOURCE_DIR "/resources/worlds/default.json",
-               VISNAV_SOURCE_DIR "/resources/textures", tmp_.path().toStdString()};
+    o.paths = {visnav::build_paths::sourcePath("/resources/worlds/default.json"),
+               visnav::build_paths::sourcePath("/resources/textures"), tmp_.path().toStdString()};
     o.offset = 0.4;
     o.seconds = 3.0;
     o.seed = 3;
@@ -180,7 +180,8 @@ class TestRecording : public QObject {
     const nlohmann::json settings{
         {"name", "omni"}, {"kind", "omni"}, {"source", (folder_ / "cameras/omni").string()}};
     auto provider = hardware::PluginRegistry::createFromFile(
-        fs::path(VISNAV_PLUGIN_DIR) / "libvisnav-plugin-opencv-camera.so", settings.dump());
+        fs::path(visnav::build_paths::pluginDir()) / "libvisnav-plugin-opencv-camera.so",
+        settings.dump());
     QCOMPARE(provider->cameras().size(), std::size_t(1));
     auto camera = provider->cameras()[0];
     const auto& frames = rec->frames("omni");

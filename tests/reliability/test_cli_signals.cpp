@@ -26,7 +26,7 @@ class TestCliSignals : public QObject {
     auto env = QProcessEnvironment::systemEnvironment();
     env.insert("XDG_DATA_HOME", tmp_.path());
     p.setProcessEnvironment(env);
-    p.start(VISNAV_CLI, args);
+    p.start(visnav::build_paths::cli(), args);
     if (!p.waitForStarted()) return -1;
     QTest::qWait(settleMs);
     if (p.state() != QProcess::Running) return -1;

@@ -362,7 +362,8 @@ void TestRender::goldenImages() {
       {"office_perspective", render_->renderPerspective(cameraAt(-1.0, 1.2, -2.0, 0.35), k_)},
       {"office_omni", render_->renderOmni(omniAt(0.5, 1.4, -0.5, 0.5), office_.robot.omni)}};
   for (const auto& [name, image] : images) {
-    const std::string path = VISNAV_SOURCE_DIR "/tests/render/golden/" + name + ".png";
+    const std::string path =
+        visnav::build_paths::sourcePath("/tests/render/golden/") + name + ".png";
     if (update) {
       QVERIFY(cv::imwrite(path, image));
       qInfo("wrote golden image %s", path.c_str());

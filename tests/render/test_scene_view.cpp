@@ -124,7 +124,7 @@ class TestSceneView : public QObject {
 };
 
 void TestSceneView::initTestCase() {
-  world_ = sim::loadWorld(VISNAV_SOURCE_DIR "/resources/worlds/default.json");
+  world_ = sim::loadWorld(visnav::build_paths::sourcePath("/resources/worlds/default.json"));
   render_ = simosg::createOsgRenderService(world_);
   wMc_ = panTiltCamera(world_.robot, kRobot, kPan, kTilt);
   render_->setRobotPose(kRobot);

@@ -399,7 +399,8 @@ void TestRosbridgeProtocol::shippedProfileIsValid() {
   // resources/profiles/rosbridge-robot.json: every setting valid; only the calibration file,
   // which each robot brings, is missing, and that is named.
   const auto profile = visnav::hardware::loadHardwareProfile(
-      std::filesystem::path(VISNAV_SOURCE_DIR) / "resources/profiles/rosbridge-robot.json");
+      std::filesystem::path(visnav::build_paths::sourceDir()) /
+      "resources/profiles/rosbridge-robot.json");
   QCOMPARE(profile.devices.at(0).plugin, std::string("rosbridge"));
   const auto error = errorOf([&] { parseRosbridgeSettings(profile.devices[0].settingsJson); });
   QVERIFY2(error.startsWith("settings.cameras[0].calibration: ") && error.contains("camera.yaml"),

@@ -25,7 +25,8 @@ namespace {
 
 const std::string kWs = "ws://";
 
-const fs::path kPlugin = fs::path(VISNAV_PLUGIN_DIR) / "libvisnav-plugin-rosbridge.so";
+const fs::path kPlugin =
+    fs::path(visnav::build_paths::pluginDir()) / "libvisnav-plugin-rosbridge.so";
 
 hardware::ProviderHandle openPlugin(const std::string& settings) {
   return hardware::PluginRegistry::createFromFile(kPlugin, settings);
@@ -230,7 +231,7 @@ void TestRosbridgeRobot::badSettingsAndNoServer() {
                e.contains("within 300 ms (settings.connect_timeout_ms)"),
            qPrintable(e));
   // A profile naming a plugin that is not installed.
-  hardware::PluginRegistry registry({VISNAV_PLUGIN_DIR});
+  hardware::PluginRegistry registry({visnav::build_paths::pluginDir()});
   QString missing;
   try {
     registry.create("rosbridge2", "{}");

@@ -17,7 +17,7 @@ class TestGainTuning : public QObject {
 
  private slots:
   void shortRunCutsTheCost() {
-    auto s = bench::loadServoScenario(std::string(VISNAV_SOURCE_DIR) +
+    auto s = bench::loadServoScenario(std::string(visnav::build_paths::sourceDir()) +
                                       "/resources/scenarios/tune-6dof.json");
     s.features = 60;
     s.tuning.horizon = 2.0;
@@ -49,7 +49,7 @@ class TestGainTuning : public QObject {
   void costBreakdownBoundsTheRatio() {
     // eq. 5.24 split up: the parts add to the cost; the first image of every start (no gain can
     // change it) and the noise floor (the same gains at the desired pose) bound the ratio
-    auto s = bench::loadServoScenario(std::string(VISNAV_SOURCE_DIR) +
+    auto s = bench::loadServoScenario(std::string(visnav::build_paths::sourceDir()) +
                                       "/resources/scenarios/tune-6dof.json");
     s.features = 60;
     s.tuning.horizon = 2.0;
@@ -111,7 +111,7 @@ class TestGainTuning : public QObject {
   void depthMomentIsSelectable() {
     // f_zd (eq. 5.7) instead of the mean scale (eq. 5.6): the 4-DOF thesis case still converges;
     // a bad value is refused naming the field
-    auto s = bench::loadServoScenario(std::string(VISNAV_SOURCE_DIR) +
+    auto s = bench::loadServoScenario(std::string(visnav::build_paths::sourceDir()) +
                                       "/resources/scenarios/thesis-4dof.json");
     s.depthMoment = "mean_distance";
     s.episode.keepTrace = false;

@@ -20,7 +20,7 @@ struct CliRun {
 
 CliRun runCli(const QStringList& args, const QString& jsonOut) {
   QProcess p;
-  p.start(VISNAV_CLI, args);
+  p.start(visnav::build_paths::cli(), args);
   CliRun r;
   if (!p.waitForFinished(60000)) return r;
   r.exitCode = p.exitCode();
@@ -32,7 +32,7 @@ CliRun runCli(const QStringList& args, const QString& jsonOut) {
 }
 
 QString scenario(const char* name) {
-  return QString(VISNAV_SOURCE_DIR) + "/resources/scenarios/" + name;
+  return QString(visnav::build_paths::sourceDir()) + "/resources/scenarios/" + name;
 }
 
 }  // namespace

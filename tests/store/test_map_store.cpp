@@ -488,7 +488,7 @@ class TestMapStore : public QObject {
   // build-asan/bin/make_map_seed when the schema changes (docs/safety.md).
   void fuzzSeedStillImports() {
     const fs::path seed =
-        fs::path(VISNAV_SOURCE_DIR) / "tests/fuzz/corpus/map_import/seed.visnav-map";
+        fs::path(visnav::build_paths::sourceDir()) / "tests/fuzz/corpus/map_import/seed.visnav-map";
     QVERIFY2(fs::exists(seed), seed.c_str());
     auto target = Database::open(p(file("seed-dst.db")));
     const auto imported = importMap(target, seed);

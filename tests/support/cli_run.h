@@ -1,6 +1,6 @@
 #pragma once
-// Runs the visnav-cli executable (VISNAV_CLI, the build's path) with arguments and collects its
-// exit code and output, for the tests of its commands.
+// Runs the build's visnav-cli executable (visnav::build_paths::cli()) with arguments and collects
+// its exit code and output, for the tests of its commands.
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -16,7 +16,7 @@ struct CliRun {
 
 inline CliRun runCli(const QStringList& args, int timeoutMs = 120000) {
   QProcess p;
-  p.start(VISNAV_CLI, args);
+  p.start(visnav::build_paths::cli(), args);
   CliRun r;
   if (!p.waitForFinished(timeoutMs)) return r;
   r.exitCode = p.exitCode();

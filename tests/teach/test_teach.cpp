@@ -24,7 +24,7 @@ using store::NodeType;
 
 namespace {
 
-const std::string kWorld = VISNAV_SOURCE_DIR "/resources/worlds/default.json";
+const std::string kWorld = visnav::build_paths::sourcePath("/resources/worlds/default.json");
 
 /// A scripted operator: one step per engine cycle, in clock time, on the engine thread.
 struct Script {

@@ -92,7 +92,8 @@ inline SmallMap buildSmallMap(Database& db, const std::string& name) {
 
 /// A texture of resources/textures scaled to 640x480, as a BGR image.
 inline QImage texture(const QString& file) {
-  QImage img(QStringLiteral(VISNAV_SOURCE_DIR "/resources/textures/") + file);
+  QImage img(QString::fromStdString(visnav::build_paths::sourcePath("/resources/textures/")) +
+             file);
   return img.scaled(640, 480, Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
       .convertToFormat(QImage::Format_BGR888);
 }

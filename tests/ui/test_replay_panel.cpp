@@ -58,8 +58,8 @@ class TestReplayPanel : public QObject {
     folder_ = fs::path(tmp_.path().toStdString()) / "corridor";
     bench::CorridorRecordOptions o;
     o.folder = folder_;
-    o.paths = {VISNAV_SOURCE_DIR "/resources/worlds/default.json",
-               VISNAV_SOURCE_DIR "/resources/textures", tmp_.path().toStdString()};
+    o.paths = {visnav::build_paths::sourcePath("/resources/worlds/default.json"),
+               visnav::build_paths::sourcePath("/resources/textures"), tmp_.path().toStdString()};
     o.offset = 0.4;
     o.seconds = 3.0;
     bench::recordCorridorRun(o);
@@ -162,9 +162,10 @@ class TestReplayPanel : public QObject {
   // a recording of another controller is refused naming the manifest.
   void aRecordingDrivenByHandReplaysWithDefaultGains() {
     const fs::path work = fs::path(tmp_.path().toStdString());
-    auto sc = bench::centeringScenario({VISNAV_SOURCE_DIR "/resources/worlds/default.json",
-                                        VISNAV_SOURCE_DIR "/resources/textures", work.string()},
-                                       0.4, bench::CenteringVariant::Centering, 3.0);
+    auto sc = bench::centeringScenario(
+        {visnav::build_paths::sourcePath("/resources/worlds/default.json"),
+         visnav::build_paths::sourcePath("/resources/textures"), work.string()},
+        0.4, bench::CenteringVariant::Centering, 3.0);
     auto options = bench::reactiveSessionOptions(sc);
     options.recordTo.clear();
     options.engine.stopAfter = std::chrono::seconds(3);
@@ -222,7 +223,7 @@ class TestReplayPanel : public QObject {
     const fs::path work = fs::path(tmp_.path().toStdString());
     bench::DockingRecordOptions o;
     o.folder = work / "dock";
-    o.worldFile = VISNAV_SOURCE_DIR "/resources/worlds/default.json";
+    o.worldFile = visnav::build_paths::sourcePath("/resources/worlds/default.json");
     o.workDir = work / "dock-work";
     o.seconds = 4.0;
     bench::recordDockingRun(o);

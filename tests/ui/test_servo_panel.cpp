@@ -29,7 +29,8 @@ using namespace visnav;
 
 namespace {
 
-const QString k4Dof = QStringLiteral(VISNAV_SOURCE_DIR "/resources/scenarios/thesis-4dof.json");
+const QString k4Dof = QString::fromStdString(
+    visnav::build_paths::sourcePath("/resources/scenarios/thesis-4dof.json"));
 
 ui::RendererFactory osgFactory() {
   return [](const sim::World& w) {

@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kShipped = VISNAV_SOURCE_DIR "/resources/profiles";
+const fs::path kShipped = visnav::build_paths::sourcePath("/resources/profiles");
 
 /// The shipped simulator profile without rendering (fast, no GL).
 QString simulatorText(const QString& world = "worlds/default.json") {

@@ -35,7 +35,8 @@ using store::EdgeType;
 using store::NodeType;
 
 namespace {
-const QString kWorld = QStringLiteral(VISNAV_SOURCE_DIR "/resources/worlds/default.json");
+const QString kWorld =
+    QString::fromStdString(visnav::build_paths::sourcePath("/resources/worlds/default.json"));
 }
 
 class TestTeachUi : public QObject {

@@ -31,7 +31,8 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const QString kWorld = QStringLiteral(VISNAV_SOURCE_DIR "/resources/worlds/default.json");
+const QString kWorld =
+    QString::fromStdString(visnav::build_paths::sourcePath("/resources/worlds/default.json"));
 
 double stdDev(const QImage& image) {
   const QImage g = image.convertToFormat(QImage::Format_Grayscale8);

@@ -54,8 +54,8 @@ class TestGlobeRendered : public QObject {
 
  private slots:
   void initTestCase() {  // 199 rendered views, once for every test
-    scenario_ = bench::renderedGlobeScenario(std::filesystem::path(VISNAV_SOURCE_DIR) /
-                                             "resources" / "textures");
+    scenario_ = bench::renderedGlobeScenario(
+        std::filesystem::path(visnav::build_paths::sourceDir()) / "resources" / "textures");
   }
 
   void verifiedMatchesKeepNeighboursAndRefuseTheFarSide() {

@@ -19,7 +19,7 @@ class TestPoseRendered : public QObject {
     bench::RenderedPoseSettings s;
     s.viewsPerRadius = 2;
     const auto out = bench::runRenderedPoseBench(
-        std::filesystem::path(VISNAV_SOURCE_DIR) / "resources" / "textures", s);
+        std::filesystem::path(visnav::build_paths::sourceDir()) / "resources" / "textures", s);
     QVERIFY2(!out.contains("error"), out.dump().c_str());
     const auto& scene = out.at("scene");
     QCOMPARE(scene.at("reference_views").get<int>(), 576);

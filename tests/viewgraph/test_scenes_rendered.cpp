@@ -16,8 +16,8 @@ class TestScenesRendered : public QObject {
 
  private slots:
   void panoramaViewsMatchTheirNeighboursOnly() {
-    const auto s = bench::renderedCylinderScenario(std::filesystem::path(VISNAV_SOURCE_DIR) /
-                                                   "resources" / "textures");
+    const auto s = bench::renderedCylinderScenario(
+        std::filesystem::path(visnav::build_paths::sourceDir()) / "resources" / "textures");
     QCOMPARE(int(s.views.size()), 90);
     QVERIFY(s.scene.features.empty());
     std::size_t fewest = 100000;
@@ -44,8 +44,8 @@ class TestScenesRendered : public QObject {
   }
 
   void productBoxFacesAreDistinct() {
-    const auto s = bench::renderedCuboidScenario(std::filesystem::path(VISNAV_SOURCE_DIR) /
-                                                 "resources" / "textures");
+    const auto s = bench::renderedCuboidScenario(
+        std::filesystem::path(visnav::build_paths::sourceDir()) / "resources" / "textures");
     QCOMPARE(int(s.views.size()), 49);
     const auto start = bench::viewCamera(s, 1).view(s.start);
     const auto& top = s.views[std::size_t(s.goal)].image;

@@ -28,7 +28,8 @@ using namespace visnav;
 namespace {
 
 cv::Mat poster() {
-  const cv::Mat img = cv::imread(VISNAV_SOURCE_DIR "/resources/textures/poster_astronaut.jpg");
+  const cv::Mat img =
+      cv::imread(visnav::build_paths::sourcePath("/resources/textures/poster_astronaut.jpg"));
   if (img.empty()) qFatal("cannot read poster_astronaut.jpg");
   return img;
 }

@@ -13,7 +13,7 @@
 using namespace visnav;
 
 namespace {
-const std::filesystem::path kTextures = VISNAV_SOURCE_DIR "/resources/textures";
+const std::filesystem::path kTextures = visnav::build_paths::sourcePath("/resources/textures");
 }
 
 class PerceptionTests : public QObject {

@@ -17,7 +17,7 @@ using Eigen::Vector2d;
 
 namespace {
 
-const char* kDefaultWorld = VISNAV_SOURCE_DIR "/resources/worlds/default.json";
+const std::string kDefaultWorld = visnav::build_paths::sourcePath("/resources/worlds/default.json");
 
 double pointSegment(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
   const Vector2d ab = b - a;
