@@ -34,6 +34,14 @@ if(VISNAV_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${_visnav_launcher})
 endif()
 
+# gold (binutils, beside GNU ld) links the ~130 executables about 3x faster: 0.23 s instead of
+# 0.63 s for test_global_servo (docs/benchmarks.md, "Test command stages").
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=gold VISNAV_LINKER_GOLD)
+if(VISNAV_LINKER_GOLD)
+  add_link_options(-fuse-ld=gold)
+endif()
+
 # The build tree mirrors the install tree: bin/, lib/visnav/plugins/, share/visnav/.
 include(GNUInstallDirs)
 set(VISNAV_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/visnav/plugins)
