@@ -35,11 +35,14 @@ if(VISNAV_CCACHE)
 endif()
 
 # gold (binutils, beside GNU ld) links the ~130 executables about 3x faster: 0.23 s instead of
-# 0.63 s for test_global_servo (docs/benchmarks.md, "Test command stages").
-include(CheckLinkerFlag)
-check_linker_flag(CXX -fuse-ld=gold VISNAV_LINKER_GOLD)
-if(VISNAV_LINKER_GOLD)
-  add_link_options(-fuse-ld=gold)
+# 0.63 s for test_global_servo (docs/benchmarks.md, "Test command stages"). GCC trees only:
+# with clang's AddressSanitizer runtime gold warns about 130 symbols for every executable.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=gold VISNAV_LINKER_GOLD)
+  if(VISNAV_LINKER_GOLD)
+    add_link_options(-fuse-ld=gold)
+  endif()
 endif()
 
 # The build tree mirrors the install tree: bin/, lib/visnav/plugins/, share/visnav/.
