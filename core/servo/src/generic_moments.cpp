@@ -68,17 +68,15 @@ MomentErrors momentErrors(const MatchedPairs& pairs, const GenericMomentsSetting
 
   if (s.dofs == MomentDofs::Six) {
     // f_alpha, f_beta (eq. 5.3-5.5), in radians through their sensitivity at the reference
-    const auto m = tiltMoments(cur, ref);
-    const auto mRef = tiltMoments(ref, ref);
-    const auto sens = tiltSensitivity(ref, s.focal);
+    const auto m = tiltMoments(cur, ref, s.focal);
     const double minSens = 1e-3 * s.focal;  // px/rad: below this the tilt is unobservable
-    if (!m || !mRef || !sens || std::abs(sens->x()) < minSens || std::abs(sens->y()) < minSens) {
+    if (!m || std::abs(m->sensitivity.x()) < minSens || std::abs(m->sensitivity.y()) < minSens) {
       out.reason = "tilt moments unobservable (features nearly collinear)";
       if (!s.servoWithoutTilt) return out;
       out.tiltObservable = false;  // alpha and beta stay 0: the other four DOFs servo
     } else {
-      out.e[kAlpha] = (m->alpha - mRef->alpha) / sens->x();
-      out.e[kBeta] = (m->beta - mRef->beta) / sens->y();
+      out.e[kAlpha] = (m->alpha - m->alphaRef) / m->sensitivity.x();
+      out.e[kBeta] = (m->beta - m->betaRef) / m->sensitivity.y();
     }
   }
   for (double x : out.e)

@@ -10,21 +10,23 @@
 
 namespace visnav::servo {
 
+/// Everything the tilt errors need for one (current, reference) pair, from one pass over the
+/// feature pairs (each O(n^2) sum once, not once per quantity).
 struct TiltMoments {
-  double alpha = 0.0;  ///< f_alpha, pixels (eq. 5.3)
-  double beta = 0.0;   ///< f_beta, pixels (eq. 5.4)
+  double alpha = 0.0;     ///< f_alpha of the current features, pixels (eq. 5.3)
+  double beta = 0.0;      ///< f_beta of the current features, pixels (eq. 5.4)
+  double alphaRef = 0.0;  ///< f_alpha of the reference features
+  double betaRef = 0.0;   ///< f_beta of the reference features
+  /// d f_alpha / d theta_x and d f_beta / d theta_y (pixels per radian) at the reference view:
+  /// the diagonal of eq. B.8 / B.9 evaluated exactly with the rotational part of the point
+  /// interaction matrix (eq. 2.16), which needs no depth. Expresses the tilt errors in radians.
+  Eigen::Vector2d sensitivity = Eigen::Vector2d::Zero();
 };
 
-/// eq. 5.3-5.5 for the line lengths of `points` (centred pixels) and the pair weights of
-/// `reference` (same order); nullopt when fewer than 2 points or every length is 0.
-std::optional<TiltMoments> tiltMoments(const std::vector<Eigen::Vector2d>& points,
-                                       const std::vector<Eigen::Vector2d>& reference);
-
-/// d f_alpha / d theta_x and d f_beta / d theta_y (pixels per radian) at the reference view:
-/// the diagonal of eq. B.8 / B.9 evaluated exactly with the rotational part of the point
-/// interaction matrix (eq. 2.16), which needs no depth. Used to express the tilt errors in
-/// radians. nullopt when degenerate.
-std::optional<Eigen::Vector2d> tiltSensitivity(const std::vector<Eigen::Vector2d>& reference,
-                                               double focal);
+/// eq. 5.3-5.5 for the line lengths of `current` and of `reference` (centred pixels, the same
+/// order) with the pair weights of `reference`, and the sensitivity for `focal` (pixels).
+/// nullopt when fewer than 3 points, every length is 0 or the sensitivity is not finite.
+std::optional<TiltMoments> tiltMoments(const std::vector<Eigen::Vector2d>& current,
+                                       const std::vector<Eigen::Vector2d>& reference, double focal);
 
 }  // namespace visnav::servo
