@@ -25,7 +25,7 @@ visnav_qtest(test_behaviour_task SOURCES test_behaviour_task.cpp LIBS visnav_app
 # Visual homing (thesis sec. 4.2-4.4) on the projected-feature simulator: virtual camera plane,
 # gaze control, controllers (b) and (c), reference-view switch. A few seconds.
 visnav_qtest(test_homing SOURCES test_homing.cpp LIBS visnav_homing_episode
-  LABELS navigation TIMEOUT 60 COST 22 SANITIZER_COST 46)
+  LABELS navigation TIMEOUT 60 COST 22 SANITIZER_COST 42)
 visnav_qtest(test_homing_gaze SOURCES test_homing_gaze.cpp LIBS visnav_homing_episode
   LABELS navigation TIMEOUT 60)
 if(TARGET visnav_osg_render AND TARGET visnav_bench)

@@ -5,7 +5,7 @@
 visnav_qtest(test_viewgraph SOURCES test_viewgraph.cpp LIBS visnav::viewgraph
   LABELS viewgraph TIMEOUT 60)
 visnav_qtest(test_global_servo SOURCES test_global_servo.cpp LIBS visnav_viewgraph_episode
-  LABELS viewgraph TIMEOUT 300 COST 94 SANITIZER_COST 45)
+  LABELS viewgraph TIMEOUT 300 COST 94 SANITIZER_COST 34)
 
 # `visnav-cli viewgraph train`: the JSON, the stored model, bad options.
 visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp ../support/cli_run.h LIBS visnav::viewgraph
@@ -16,13 +16,13 @@ add_dependencies(test_viewgraph_cli visnav-cli)
 # Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
 # bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
 visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
-  LABELS viewgraph TIMEOUT 300 COST 8 SANITIZER_COST 105)  # 8 s; 105 s under ASan + UBSan
+  LABELS viewgraph TIMEOUT 300 COST 8 SANITIZER_COST 77)  # 8 s; 77 s under ASan + UBSan
 
 # Mobile manipulation's align step (item 7) on the projected-feature camera: the katana5 on the
 # docked robot, recognition of the stored objects, ORVS to the pre-grasp view from docking
 # errors, against joint replay (the negative control) and the wrong or no object on the table.
 visnav_qtest(test_object_alignment SOURCES test_object_alignment.cpp LIBS visnav_viewgraph_episode
-  LABELS viewgraph TIMEOUT 300 COST 12 SANITIZER_COST 172)
+  LABELS viewgraph TIMEOUT 300 COST 12 SANITIZER_COST 62)
 
 # Look-then-move on rendered images (bench/pose_rendered.h): 576 rendered reference views of a
 # textured can, ORB matched by descriptor, 24 test views; FSI against SNN (about 20 s).
