@@ -6,32 +6,15 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/cli_run.h"
 #include "visnav_build_paths.h"
 
+using visnav::testing::runCliWithJson;
+
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  QString err;
-  QJsonObject json;
-};
-
-CliRun runCli(const QStringList& args, const QString& jsonOut) {
-  QProcess p;
-  p.start(visnav::build_paths::cli(), args);
-  CliRun r;
-  if (!p.waitForFinished(60000)) return r;
-  r.exitCode = p.exitCode();
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  QFile f(jsonOut);
-  if (!jsonOut.isEmpty() && f.open(QIODevice::ReadOnly))
-    r.json = QJsonDocument::fromJson(f.readAll()).object();
-  return r;
-}
 
 QString scenario(const char* name) {
   return QString(visnav::build_paths::sourceDir()) + "/resources/scenarios/" + name;
@@ -54,8 +37,8 @@ class TestServoArmCli : public QObject {
   void arm6ExecutesEverything() {
     QTemporaryDir dir;
     const QString out = dir.filePath("arm6.json");
-    const auto r =
-        runCli({"servo", "--scenario", scenario("thesis-4dof-arm6.json"), "--json", out}, out);
+    const auto r = runCliWithJson(
+        {"servo", "--scenario", scenario("thesis-4dof-arm6.json"), "--json", out}, out);
     QCOMPARE(r.exitCode, 0);
     const auto& j = r.json;
     const auto ne = j["non_executable"].toObject();
@@ -75,8 +58,8 @@ class TestServoArmCli : public QObject {
   void katana5ReportsMissingDof() {
     QTemporaryDir dir;
     const QString out = dir.filePath("katana.json");
-    const auto r =
-        runCli({"servo", "--scenario", scenario("thesis-4dof-katana5.json"), "--json", out}, out);
+    const auto r = runCliWithJson(
+        {"servo", "--scenario", scenario("thesis-4dof-katana5.json"), "--json", out}, out);
     const auto& j = r.json;
     const auto ne = j["non_executable"].toObject();
     qInfo(
@@ -116,7 +99,7 @@ class TestServoArmCli : public QObject {
           Case{R"("camera": "arm6", "arm": {"latency_ms": -1}})", "field 'arm.latency_ms'"},
           Case{R"("camera": "arm6", "arm": {"lag": 1}})", "field 'arm.lag'"}}) {
       const QString file = writeScenario(dir, "bad.json", base + c.body);
-      const auto r = runCli({"servo", "--scenario", file}, {});
+      const auto r = runCliWithJson({"servo", "--scenario", file}, {});
       QCOMPARE(r.exitCode, 1);
       QVERIFY2(r.err.contains(c.field), qPrintable(r.err));
     }

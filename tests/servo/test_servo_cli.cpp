@@ -4,32 +4,15 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/cli_run.h"
 #include "visnav_build_paths.h"
 
+using visnav::testing::runCliWithJson;
+
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  QString err;
-  QJsonObject json;
-};
-
-CliRun runCli(const QStringList& args, const QString& jsonOut) {
-  QProcess p;
-  p.start(visnav::build_paths::cli(), args);
-  CliRun r;
-  if (!p.waitForFinished(60000)) return r;
-  r.exitCode = p.exitCode();
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  QFile f(jsonOut);
-  if (!jsonOut.isEmpty() && f.open(QIODevice::ReadOnly))
-    r.json = QJsonDocument::fromJson(f.readAll()).object();
-  return r;
-}
 
 QString scenario(const char* name) {
   return QString(visnav::build_paths::sourceDir()) + "/resources/scenarios/" + name;
@@ -44,9 +27,9 @@ class TestServoCli : public QObject {
   void thesis6Dof() {
     QTemporaryDir dir;
     const QString out = dir.filePath("6dof.json");
-    const auto r = runCli({"servo", "--scenario", scenario("thesis-6dof.json"), "--controller",
-                           "moments", "--json", out},
-                          out);
+    const auto r = runCliWithJson({"servo", "--scenario", scenario("thesis-6dof.json"),
+                                   "--controller", "moments", "--json", out},
+                                  out);
     QCOMPARE(r.exitCode, 0);
     const auto& j = r.json;
     qInfo("thesis-6dof moments: converged %d at %d, residual %.3f mm %.3f deg",
@@ -68,9 +51,9 @@ class TestServoCli : public QObject {
     QVERIFY(std::abs(first["task"].toArray()[1].toDouble() - 400.0) < 1e-6 * 400.0 + 1e-3);
 
     const QString vp = dir.filePath("vp.json");
-    const auto v = runCli({"servo", "--scenario", scenario("thesis-6dof.json"), "--controller",
-                           "virtual-plane", "--json", vp, "--no-trace"},
-                          vp);
+    const auto v = runCliWithJson({"servo", "--scenario", scenario("thesis-6dof.json"),
+                                   "--controller", "virtual-plane", "--json", vp, "--no-trace"},
+                                  vp);
     qInfo("thesis-6dof virtual plane: converged %d at %d, residual %.3f mm %.4f deg",
           v.json["converged"].toBool(), v.json["iterations"].toInt(),
           v.json["residual_mm"].toDouble(), v.json["residual_deg"].toDouble());
@@ -84,16 +67,17 @@ class TestServoCli : public QObject {
   void retreat170() {
     QTemporaryDir dir;
     const QString m = dir.filePath("m.json");
-    const auto r = runCli({"servo", "--scenario", scenario("retreat-170.json"), "--json", m}, m);
+    const auto r =
+        runCliWithJson({"servo", "--scenario", scenario("retreat-170.json"), "--json", m}, m);
     qInfo("retreat-170 moments: converged %d, growth %.3f", r.json["converged"].toBool(),
           r.json["max_distance_growth"].toDouble());
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.json["converged"].toBool());
     QVERIFY(r.json["max_distance_growth"].toDouble() <= 0.05);
     const QString i = dir.filePath("i.json");
-    const auto b = runCli({"servo", "--scenario", scenario("retreat-170.json"), "--controller",
-                           "ibvs", "--ibvs-depth", "current", "--json", i},
-                          i);
+    const auto b = runCliWithJson({"servo", "--scenario", scenario("retreat-170.json"),
+                                   "--controller", "ibvs", "--ibvs-depth", "current", "--json", i},
+                                  i);
     qInfo("retreat-170 IBVS current depth: converged %d, growth %.3f", b.json["converged"].toBool(),
           b.json["max_distance_growth"].toDouble());
     QCOMPARE(b.json["controller"].toString(), QString("ibvs-current-depth"));
@@ -111,19 +95,20 @@ class TestServoCli : public QObject {
       return f.fileName();
     };
     const auto unknown = write("unknown.json", R"({"start": {"offset": [0,0,0]}, "gian": {}})");
-    auto r = runCli({"servo", "--scenario", unknown}, {});
+    auto r = runCliWithJson({"servo", "--scenario", unknown}, {});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("unknown.json") && r.err.contains("'gian'"), qPrintable(r.err));
     const auto badType =
         write("type.json", R"({"start": {"offset": [0,0,"x"]}, "noise": {"pixel_std": -1}})");
-    r = runCli({"servo", "--scenario", badType}, {});
+    r = runCliWithJson({"servo", "--scenario", badType}, {});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("type.json") && r.err.contains("start.offset[2]"), qPrintable(r.err));
     const auto noStart = write("nostart.json", R"({"seed": 3})");
-    r = runCli({"servo", "--scenario", noStart}, {});
+    r = runCliWithJson({"servo", "--scenario", noStart}, {});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(r.err.contains("'start'"), qPrintable(r.err));
-    r = runCli({"servo", "--scenario", scenario("thesis-6dof.json"), "--controller", "pid"}, {});
+    r = runCliWithJson({"servo", "--scenario", scenario("thesis-6dof.json"), "--controller", "pid"},
+                       {});
     QCOMPARE(r.exitCode, 2);
   }
 };
