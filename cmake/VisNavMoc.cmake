@@ -5,7 +5,7 @@
 # Its output for our classes does not depend on those headers: moc knows Qt's macros itself,
 # and none of our classes uses a macro from another header. For the 131 files of this tree the
 # generated code is the same line for line, and moc takes 1.4 s instead of 226 s (docs/
-# benchmarks.md, "CI time"). So moc runs here on the file alone.
+# benchmarks.md, "Test command stages"). So moc runs here on the file alone.
 #
 # Like AUTOMOC, it looks at every source of the target and at the header of the same name beside
 # a .cpp: a .cpp with a Q_OBJECT class includes "<name>.moc" at its end; a header's moc output is

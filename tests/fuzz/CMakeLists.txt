@@ -12,8 +12,8 @@ function(visnav_fuzz_target name)
     list(APPEND F_SOURCES replay_main.cpp)
   endif()
   add_executable(${name} ${F_SOURCES})
-  target_link_libraries(${name} PRIVATE ${F_LIBS})
-  target_link_libraries(${name} PRIVATE visnav_build_paths)  # tests/support/visnav_build_paths.h
+  # visnav_build_paths: tests/support/visnav_build_paths.h
+  target_link_libraries(${name} PRIVATE ${F_LIBS} visnav_build_paths)
   if(VISNAV_FUZZ)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endif()
