@@ -141,13 +141,17 @@ std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int r
 
 std::vector<PoseVariant> poseVariants() {
   using viewgraph::PoseMethod;
-  viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles, equal;
+  viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles, equal,
+      exponential, quadratic, anyRadius;
   noCorrection.falseNeighbourCorrection = false;
   noM.robust = false;
   siiAlone.fixedScaleFallback = false;  // the thesis's SII alone: any fit from 3 triangles on
   siiAlone.minScaleInvariantTriangles = siiAlone.minTriangles;
   fewTriangles.minScaleInvariantTriangles = fewTriangles.minTriangles;  // SII's own 3..9 too
   equal.weightByAngleVariance = false;  // every triangle the same, the thesis's
+  exponential.radiusModel = viewgraph::RadiusModel::Exponential;  // the thesis's m exp(b r)
+  quadratic.radiusModel = viewgraph::RadiusModel::InverseQuadratic;
+  anyRadius.requireObservableRadius = false;  // SII's fit counts however loose its radius
   return {{"snn", PoseMethod::Snn, plain},
           {"wann", PoseMethod::Wann, plain},
           {"fsi", PoseMethod::Fsi, plain},
@@ -156,7 +160,10 @@ std::vector<PoseVariant> poseVariants() {
           {"sii_no_m_estimator", PoseMethod::Sii, noM},
           {"sii_no_fsi_fallback", PoseMethod::Sii, siiAlone},
           {"sii_few_triangles", PoseMethod::Sii, fewTriangles},
-          {"sii_equal_weights", PoseMethod::Sii, equal}};
+          {"sii_equal_weights", PoseMethod::Sii, equal},
+          {"sii_exponential_radius", PoseMethod::Sii, exponential},
+          {"sii_inverse_quadratic", PoseMethod::Sii, quadratic},
+          {"sii_unobserved_radius", PoseMethod::Sii, anyRadius}};
 }
 
 std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& estimator,

@@ -127,8 +127,7 @@ struct PoseBenchOptions {
   std::function<void(const std::string&, int, int)> progress;
 };
 
-/// The `pose` object: per variant (snn, wann, fsi, sii, sii_no_correction, sii_no_m_estimator,
-/// sii_no_fsi_fallback)
+/// The `pose` object: per variant of poseVariants() (snn, wann, fsi, sii and the sii_* controls)
 /// azimuth_deg, elevation_deg, radius_mm, great_circle_deg, ...; the scene; look_then_move.
 nlohmann::json runPoseEstimationBench(const PoseBenchOptions& options);
 /// Misses of `pose`'s SII against a bar (azimuth, elevation, radius) and SII no better than SNN

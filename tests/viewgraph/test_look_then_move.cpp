@@ -6,12 +6,14 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "look_then_move.h"
+#include "visnav/sim/view_hemisphere.h"
 #include "visnav/viewgraph/view_interpolation.h"
 #include "visnav/viewgraph/viewgraph_error.h"
 
@@ -34,8 +36,9 @@ struct SyntheticAngles {
   TriangleAngles sii, fsi;
 };
 
-SyntheticAngles syntheticAngles(int n, const Eigen::Vector3d& truth, double rq,
-                                std::uint64_t seed) {
+/// Angles exactly on `model`'s curves: m exp(b r), or m (1 + 0.02 b / r) for the 1 / r models.
+SyntheticAngles syntheticAngles(int n, const Eigen::Vector3d& truth, double rq, std::uint64_t seed,
+                                RadiusModel curve = RadiusModel::InverseRadius) {
   SyntheticAngles out;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> m(40.0, 80.0), b(-1.5, 1.5);
@@ -47,9 +50,11 @@ SyntheticAngles syntheticAngles(int n, const Eigen::Vector3d& truth, double rq,
       bs[std::size_t(t)][std::size_t(j)] = {b(rng), b(rng), b(rng)};
     }
   const auto model = [&](int t, int j, double r) {
-    return Eigen::Vector3d((ms[std::size_t(t)][std::size_t(j)].array() *
-                            (bs[std::size_t(t)][std::size_t(j)].array() * r).exp())
-                               .matrix());
+    const auto& m0 = ms[std::size_t(t)][std::size_t(j)];
+    const auto& b0 = bs[std::size_t(t)][std::size_t(j)];
+    if (curve == RadiusModel::Exponential)
+      return Eigen::Vector3d((m0.array() * (b0.array() * r).exp()).matrix());
+    return Eigen::Vector3d((m0.array() * (1.0 + 0.02 / r * b0.array())).matrix());
   };
   const auto current = [&](int t, const Eigen::Vector3d& l, double r) {
     return Eigen::Vector3d(l(0) * model(t, 0, r) + l(1) * model(t, 1, r) + l(2) * model(t, 2, r));
@@ -150,6 +155,14 @@ class TestLookThenMove : public QObject {
     const Eigen::Vector3d truth(0.25, 0.45, 0.30);
     const double rq = 0.21;
     const int n = 40;
+    // Either radius model recovers angles that follow it exactly.
+    for (const auto curve : {RadiusModel::Exponential, RadiusModel::InverseRadius}) {
+      const auto own = syntheticAngles(n, truth, rq, 3, curve);
+      PoseEstimationSettings c;
+      c.radiusModel = curve;
+      const auto e = scaleInvariantInterpolation(own.sii, own.radii, c);
+      QVERIFY(e.ok && (e.lambda - truth).norm() < 1e-4 && std::abs(e.radius - rq) < 1e-5);
+    }
     auto synthetic = syntheticAngles(n, truth, rq, 3);
     const auto& radii = synthetic.radii;
     auto &sii = synthetic.sii, &fsi = synthetic.fsi;
@@ -202,6 +215,67 @@ class TestLookThenMove : public QObject {
     QVERIFY2(nine.failure == "9 usable feature triangles (need 10)", nine.failure.c_str());
     const auto ten = scaleInvariantInterpolation(firstTriangles(10), radii, s);
     QVERIFY(ten.ok && (ten.lambda - truth).norm() < 1e-4 && std::abs(ten.radius - rq) < 1e-5);
+  }
+
+  void radiusCurveFollowsPerspective() {
+    // 1.5 cm triangles on the box's top face and on its +x side, seen from cameras looking at
+    // the centre at 20-80 deg of elevation: each RadiusCurve fitted through the reference radii
+    // 180 / 235 / 290 mm, then compared with the true angles at four radii in between. The
+    // angles depart from their affine values with the triangle's size over the distance, so
+    // m + c / r follows them where the thesis's m exp(b r) (the negative control) bends away.
+    const std::vector<double> radii{0.18, 0.235, 0.29};
+    const auto project = [](const sim::HemispherePose& view, const Eigen::Vector3d& p) {
+      const Eigen::Vector3d c = sim::hemisphereCamera(view).inverse() * p;
+      return cv::Point2f(float(350.0 * c.x() / c.z()), float(350.0 * c.y() / c.z()));
+    };
+    std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+    for (const double x : {-0.06, 0.0, 0.06})
+      for (const double y : {-0.01, 0.01}) {
+        std::array<Eigen::Vector3d, 3> top, side;
+        for (int k = 0; k < 3; ++k) {
+          const double a = 0.3 + 2.1 * k;
+          top[std::size_t(k)] = {x + 0.015 * std::cos(a), y + 0.015 * std::sin(a), 0.0225};
+          side[std::size_t(k)] = {0.095, y + 0.5 * x + 0.01 * std::cos(a), 0.01 * std::sin(a)};
+        }
+        triangles.push_back(top), triangles.push_back(side);
+      }
+    std::map<RadiusModel, double> error;
+    int samples = 0;
+    for (const double el : {20.0, 35.0, 50.0, 65.0, 80.0})
+      for (const auto& tri : triangles) {
+        const auto angles = [&](double r) {
+          const sim::HemispherePose view{10.0, el, r};
+          return interiorAngles(project(view, tri[0]), project(view, tri[1]),
+                                project(view, tri[2]));
+        };
+        std::vector<Eigen::Vector3d> reference;
+        for (const double r : radii) reference.push_back(angles(r));
+        for (const double r : {0.2, 0.215, 0.255, 0.275}) {
+          for (const auto model : {RadiusModel::Exponential, RadiusModel::InverseRadius,
+                                   RadiusModel::InverseQuadratic}) {
+            const RadiusCurve curve(model, radii);
+            error[model] += (curve.at(curve.fit(reference), r) - angles(r)).cwiseAbs().sum();
+          }
+          samples += 3;
+        }
+      }
+    for (auto& [model, e] : error) e /= samples;
+    qInfo("mean angle error between the reference radii: exp %.3f, 1/r %.3f, 1/r^2 %.4f deg",
+          error[RadiusModel::Exponential], error[RadiusModel::InverseRadius],
+          error[RadiusModel::InverseQuadratic]);
+    QVERIFY(error[RadiusModel::InverseRadius] <
+            0.85 * error[RadiusModel::Exponential]);  // 0.64 vs 0.82
+    // Through three radii the second order is exact at them and closer still between them.
+    QVERIFY(error[RadiusModel::InverseQuadratic] < error[RadiusModel::InverseRadius]);
+    // Both fits reproduce angles that follow their own model exactly.
+    const RadiusCurve inverse(RadiusModel::InverseRadius, radii);
+    std::vector<Eigen::Vector3d> exact;
+    for (const double r : radii)
+      exact.push_back(Eigen::Vector3d(60, 50, 70) + Eigen::Vector3d(1, -2, 1) * (0.01 / r));
+    QVERIFY((inverse.at(inverse.fit(exact), 0.25) -
+             (Eigen::Vector3d(60, 50, 70) + Eigen::Vector3d(1, -2, 1) * 0.04))
+                .norm() < 1e-9);
+    QVERIFY_THROWS_EXCEPTION(ViewGraphError, RadiusCurve(RadiusModel::InverseRadius, {0.2}));
   }
 
   void angleVarianceFollowsTheNoise() {
@@ -271,6 +345,49 @@ class TestLookThenMove : public QObject {
     QVERIFY(lambdaError[0] < 0.8 * lambdaError[1]);
     QVERIFY(radiusMm[0] < radiusMm[1]);
     QVERIFY(lambdaError[2] < lambdaError[3]);
+  }
+
+  void siiReportsHowWellTheAnglesFixTheRadius() {
+    // The fit's radius standard error against the spread of its radius over noisy trials: the
+    // angles of the synthetic triangles change by up to 16 % over the radii, and 0.2 deg of
+    // angle noise leaves the radius a few mm loose. When every angle is the same on all three
+    // radii (a fronto-parallel face: the image only scales) the radius is not observed, and the
+    // standard error says so (the estimator then takes FSI's estimate, `requireObservableRadius`).
+    const Eigen::Vector3d truth(0.25, 0.45, 0.30);
+    const double rq = 0.21;
+    const int trials = 30, n = 30;
+    double squares = 0.0, stdError = 0.0, flatStdError = 0.0;
+    for (int trial = 0; trial < trials; ++trial) {
+      auto a = syntheticAngles(n, truth, rq, 400 + std::uint64_t(trial));
+      auto flat = a;
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          flat.sii.reference[std::size_t(j * 3 + k)] = a.sii.reference[std::size_t(j * 3 + 1)];
+      std::mt19937_64 rng(500 + std::uint64_t(trial));
+      std::normal_distribution<double> noise(0.0, 0.2);
+      for (int t = 0; t < n; ++t) {
+        const Eigen::Vector3d e(noise(rng), noise(rng), noise(rng));
+        a.sii.current[std::size_t(t)] += e;
+        flat.sii.current[std::size_t(t)] = truth(0) * flat.sii.reference[1][std::size_t(t)] +
+                                           truth(1) * flat.sii.reference[4][std::size_t(t)] +
+                                           truth(2) * flat.sii.reference[7][std::size_t(t)] + e;
+      }
+      PoseEstimationSettings s;
+      const auto fit = scaleInvariantInterpolation(a.sii, a.radii, s);
+      const auto loose = scaleInvariantInterpolation(flat.sii, flat.radii, s);
+      QVERIFY(fit.ok && loose.ok);
+      squares += (fit.radius - rq) * (fit.radius - rq) / trials;
+      stdError += fit.radiusStdError / trials;
+      flatStdError += std::min(1.0, loose.radiusStdError) / trials;
+    }
+    const double rms = std::sqrt(squares), nearest = 0.055 / std::sqrt(12.0);
+    qInfo(
+        "radius: rms error %.2f mm, mean standard error %.2f mm; angles flat in r: %.0f mm "
+        "(the nearest hemisphere's %.1f mm)",
+        1000 * rms, 1000 * stdError, 1000 * flatStdError, 1000 * nearest);
+    QVERIFY(stdError > 0.5 * rms && stdError < 2.0 * rms);  // calibrated
+    QVERIFY(stdError < 0.5 * nearest);
+    QVERIFY(flatStdError > 3.0 * nearest);
   }
 
   void badInput() {

@@ -182,10 +182,25 @@ PoseEstimate PoseEstimator::estimate(const ViewImage& current, const CurrentMatc
                          " views, the estimator has " + std::to_string(views_.size()));
   if (method == PoseMethod::Snn || method == PoseMethod::Wann) return nearest(m, method);
   PoseEstimate e = interpolate(current, m, method, s);
-  if (method != PoseMethod::Sii || e.interpolated || !s.fixedScaleFallback) return e;
+  if (method != PoseMethod::Sii || !s.fixedScaleFallback) return e;
+  // FSI on the nearest hemisphere misses the radius by spacing / sqrt(12) RMS: an SII radius
+  // that the angles determine no better than that is not observed.
+  const double nearest = (radii_.back() - radii_.front()) /
+                         double(std::max<std::size_t>(1, radii_.size() - 1)) / std::sqrt(12.0);
+  if (e.interpolated && s.requireObservableRadius && !(e.radiusStdError <= nearest)) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "the radius is not observed: standard error %.1f mm, the nearest "
+                  "hemisphere's %.1f mm",
+                  1000 * e.radiusStdError, 1000 * nearest);
+    e.interpolated = false;
+    e.failure = why;
+  }
+  if (e.interpolated) return e;
   // Real features: the nine views of SII may share too few features for a triangle (the scale
-  // changes by the hemispheres' ratio) while the most similar hemisphere's three share enough.
-  // FSI's estimate there beats WANN's (docs/look-then-move.md "Rendered").
+  // changes by the hemispheres' ratio) while the most similar hemisphere's three share enough;
+  // or they share triangles whose angles hardly change with the distance. FSI's estimate there
+  // beats WANN's and SII's (docs/look-then-move.md "Rendered").
   PoseEstimate f = interpolate(current, m, PoseMethod::Fsi, s);
   if (!f.interpolated) return e;
   f.method = PoseMethod::Sii;
@@ -257,6 +272,7 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
     out.interpolated = true;
     out.failure.clear();
     out.triangles = fit.triangles;
+    out.radiusStdError = fit.radiusStdError;
     out.corrections = attempt;
     for (int j = 0; j < 3; ++j)
       out.neighbours[std::size_t(j)] =

@@ -1,5 +1,7 @@
 #include "visnav/viewgraph/view_interpolation.h"
 
+#include "visnav/viewgraph/viewgraph_error.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -38,11 +40,71 @@ std::pair<Eigen::Vector2d, double> solveLambda(const std::vector<Eigen::Vector3d
   return {x, x.allFinite() ? cost : std::numeric_limits<double>::infinity()};
 }
 
+/// The radius's standard error at the fit (x, r) of eq. 6.12: the weighted least-squares
+/// covariance sigma^2 (J^T W J)^-1 over (x_0, x_1, r), sigma^2 from the weighted residuals with
+/// two independent angles per triangle (they sum to 180 deg) less the three unknowns.
+template <class ModelAt>
+double radiusStandardError(const std::vector<Eigen::Vector3d>& current,
+                           const std::vector<double>& w, const ModelAt& modelAt,
+                           const Eigen::Vector2d& x, double r) {
+  constexpr double h = 1e-4;  // m, central differences of the angle curves
+  const auto at = modelAt(r), up = modelAt(r + h), down = modelAt(r - h);
+  Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
+  double weighted = 0.0, squares = 0.0;
+  for (std::size_t t = 0; t < current.size(); ++t) {
+    const auto dr = [&](int j) -> Eigen::Vector3d { return (up(t, j) - down(t, j)) / (2 * h); };
+    Eigen::Matrix3d jac;
+    jac.col(0) = at(t, 1) - at(t, 0);
+    jac.col(1) = at(t, 2) - at(t, 0);
+    jac.col(2) = dr(0) + x(0) * (dr(1) - dr(0)) + x(1) * (dr(2) - dr(0));
+    fisher += w[t] * jac.transpose() * jac;
+    squares += w[t] * residual(current[t], at, t, x).squaredNorm();
+    weighted += w[t];
+  }
+  const double dof = 2.0 * double(current.size()) - 3.0;
+  if (!(dof > 0) || !(weighted > 0)) return std::numeric_limits<double>::infinity();
+  const Eigen::Matrix3d cov = (squares / dof) * fisher.inverse();
+  return cov(2, 2) > 0 ? std::sqrt(cov(2, 2)) : std::numeric_limits<double>::infinity();
+}
+
 Eigen::Vector3d lambdaOf(const Eigen::Vector2d& x) {
   return {1.0 - x(0) - x(1), x(0), x(1)};
 }
 
 }  // namespace
+
+RadiusCurve::RadiusCurve(RadiusModel model, const std::vector<double>& radii)
+    : exponential_(model == RadiusModel::Exponential),
+      degree_(model == RadiusModel::InverseQuadratic && radii.size() >= 3 ? 2 : 1) {
+  if (radii.size() < 2)
+    throw ViewGraphError("an angle's curve over the radius needs at least two radii");
+  Eigen::MatrixXd design(Eigen::Index(radii.size()), degree_ + 1);
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    design.row(Eigen::Index(k)) = powers(radii[k]).head(degree_ + 1);
+  solve_ = (design.transpose() * design).ldlt().solve(design.transpose());
+}
+
+Eigen::RowVector3d RadiusCurve::powers(double r) const {
+  const double x = exponential_ ? r : 1.0 / r;
+  return {1.0, x, degree_ == 2 ? x * x : 0.0};
+}
+
+Eigen::Matrix3d RadiusCurve::fit(const std::vector<Eigen::Vector3d>& angles) const {
+  Eigen::MatrixXd y(solve_.cols(), 3);
+  for (Eigen::Index k = 0; k < y.rows(); ++k) {
+    const Eigen::Vector3d& a = angles[std::size_t(k)];
+    y.row(k) = exponential_ ? Eigen::RowVector3d(a.array().log().matrix()) : a.transpose();
+  }
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  c.topRows(degree_ + 1) = solve_ * y;
+  return c;
+}
+
+Eigen::Vector3d RadiusCurve::at(const Eigen::Matrix3d& coefficients,
+                                const Eigen::RowVector3d& powers) const {
+  const Eigen::Vector3d v = (powers * coefficients).transpose();
+  return exponential_ ? Eigen::Vector3d(v.array().exp().matrix()) : v;
+}
 
 TriangleAngles triangleAngles(const ViewImage& current, const std::vector<const ViewImage*>& refs,
                               const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
@@ -134,24 +196,18 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
         std::to_string(nt) + " usable feature triangles (need " + std::to_string(needed) + ")";
     return fit;
   }
-  // alpha_ia(r) = m exp(b r) per triangle, neighbour and angle: log-linear least squares.
-  double mr = 0.0, vr = 0.0;
-  for (const double r : radii) mr += r / double(nr);
-  for (const double r : radii) vr += (r - mr) * (r - mr);
-  std::vector<std::array<Eigen::Vector3d, 3>> logM(nt), b(nt);
+  // Per triangle, neighbour and angle, the angle over the radius (eq. 6.12's model).
+  const RadiusCurve curve(s.radiusModel, radii);
+  std::vector<std::array<Eigen::Matrix3d, 3>> coef(nt);
+  std::vector<Eigen::Vector3d> samples(nr);
   for (std::size_t t = 0; t < nt; ++t)
     for (std::size_t j = 0; j < 3; ++j) {
-      Eigen::Vector3d my = Eigen::Vector3d::Zero(), cov = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < nr; ++k) my += a.reference[j * nr + k][t].array().log().matrix();
-      my /= double(nr);
-      for (std::size_t k = 0; k < nr; ++k)
-        cov += (radii[k] - mr) * (a.reference[j * nr + k][t].array().log().matrix() - my);
-      b[t][j] = cov / vr;
-      logM[t][j] = my - mr * b[t][j];
+      for (std::size_t k = 0; k < nr; ++k) samples[k] = a.reference[j * nr + k][t];
+      coef[t][j] = curve.fit(samples);
     }
   const auto modelAt = [&](double r) {
-    return [&, r](std::size_t t, int j) -> Eigen::Vector3d {
-      return (logM[t][std::size_t(j)] + r * b[t][std::size_t(j)]).array().exp().matrix();
+    return [&, p = curve.powers(r)](std::size_t t, int j) -> Eigen::Vector3d {
+      return curve.at(coef[t][std::size_t(j)], p);
     };
   };
   // The radius grid's model angles, computed once for every reweighting.
@@ -221,6 +277,7 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
   }
   fit.lambda = lambdaOf(x);
   fit.radius = r;
+  fit.radiusStdError = radiusStandardError(a.current, w, modelAt, x, r);
   fit.ok = true;
   return fit;
 }

@@ -25,6 +25,13 @@
 namespace visnav::viewgraph {
 
 enum class PoseMethod { Snn, Wann, Fsi, Sii };
+
+/// SII's model of an interior angle over the radius, fitted per triangle, neighbour and angle
+/// through the reference radii by least squares: the thesis's two-parameter exponential
+/// m exp(b r); the first order of perspective, m + c / r (a planar triangle's angles depart from
+/// their affine values in proportion to its size over the distance); or the second order,
+/// m + c / r + d / r^2 (exact through three radii; first order with two).
+enum class RadiusModel { Exponential, InverseRadius, InverseQuadratic };
 std::string toString(PoseMethod method);  ///< "snn", "wann", "fsi", "sii"
 
 struct PoseEstimationSettings {
@@ -54,6 +61,12 @@ struct PoseEstimationSettings {
   /// (`TriangleAngles::variance`: small triangles have noisy angles), times its Geman-McClure
   /// weight on the residual so scaled. false: every triangle counts the same, the thesis's.
   bool weightByAngleVariance = true;
+  /// SII's angle over the radius; Exponential is the thesis's (docs/thesis-errata.md, eq. 6.12).
+  RadiusModel radiusModel = RadiusModel::InverseRadius;
+  /// SII's estimate counts only when its radius's standard error is below that of taking the
+  /// nearest hemisphere (the reference radii's spacing / sqrt 12): else the angles barely change
+  /// with the distance, and the fixed-scale fallback takes the view (false: the control).
+  bool requireObservableRadius = true;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
   /// SII: when its nine views share too few features for a fit, take FSI's estimate on the
@@ -80,6 +93,8 @@ struct PoseEstimate {
   /// SII only: its nine views shared too few features and the estimate is FSI's on the most
   /// similar hemisphere (`failure` says why SII could not interpolate).
   bool fixedScale = false;
+  /// SII's own fit: its radius's standard error (m; 0 for the other methods).
+  double radiusStdError = 0.0;
   std::string failure;
 };
 

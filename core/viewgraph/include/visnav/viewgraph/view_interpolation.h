@@ -27,10 +27,34 @@ TriangleAngles triangleAngles(const ViewImage& current, const std::vector<const 
                               const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
                               const TriangleSettings& settings);
 
+/// One interior angle's three values over the radius (eq. 6.12's model, `RadiusModel`): a
+/// polynomial of degree 1 or 2 in x fitted by least squares through the reference radii, x = r
+/// on the angles' logarithms (the thesis's m exp(b r)) or x = 1 / r on the angles.
+class RadiusCurve {
+ public:
+  /// ViewGraphError with fewer than two radii.
+  RadiusCurve(RadiusModel model, const std::vector<double>& radii);
+  /// The coefficients (row d: x^d's, a column per angle) from the angles on each radius.
+  Eigen::Matrix3d fit(const std::vector<Eigen::Vector3d>& anglesPerRadius) const;
+  /// 1, x(r), x(r)^2 (0 at degree 1): computed once per radius for many evaluations.
+  Eigen::RowVector3d powers(double r) const;
+  Eigen::Vector3d at(const Eigen::Matrix3d& coefficients, const Eigen::RowVector3d& powers) const;
+  Eigen::Vector3d at(const Eigen::Matrix3d& coefficients, double r) const {
+    return at(coefficients, powers(r));
+  }
+
+ private:
+  bool exponential_;
+  int degree_;
+  Eigen::MatrixXd solve_;  ///< (degree + 1) x radii: the least-squares solution's operator
+};
+
 struct InterpolationFit {
   bool ok = false;
   Eigen::Vector3d lambda = Eigen::Vector3d::Constant(1.0 / 3.0);  ///< barycentric, sums to 1
   double radius = 0.0;
+  /// SII: the radius's standard error from the fit's covariance, m.
+  double radiusStdError = 0.0;
   int triangles = 0;
   std::string failure;
 };
