@@ -74,6 +74,7 @@ PoseScene poseScene(const PoseSceneSettings& settings) {
   s.camera = geometry::CameraIntrinsics::centred(640, 480, 350.0);
   s.scene = sim::texturedCuboid(settings.box, settings.featuresPerFace, settings.seed);
   s.noise.pixelStd = 0.3;
+  s.noise.scaleStdRelative = settings.scaleNoise;
   s.recognition =
       affineRecognition(s.scene, settings.minTilt, settings.maxTilt, settings.seed + 17);
   s.matcher = affineRecognitionMatcher(int(s.recognition.tolerance.size()));
@@ -142,7 +143,7 @@ std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int r
 std::vector<PoseVariant> poseVariants() {
   using viewgraph::PoseMethod;
   viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles, equal,
-      exponential, quadratic, anyRadius;
+      exponential, quadratic, anyRadius, anglesOnly;
   noCorrection.falseNeighbourCorrection = false;
   noM.robust = false;
   siiAlone.fixedScaleFallback = false;  // the thesis's SII alone: any fit from 3 triangles on
@@ -152,6 +153,7 @@ std::vector<PoseVariant> poseVariants() {
   exponential.radiusModel = viewgraph::RadiusModel::Exponential;  // the thesis's m exp(b r)
   quadratic.radiusModel = viewgraph::RadiusModel::InverseQuadratic;
   anyRadius.requireObservableRadius = false;  // SII's fit counts however loose its radius
+  anglesOnly.radiusFromFeatureScale = false;  // the radius from the angles alone, the thesis's
   return {{"snn", PoseMethod::Snn, plain},
           {"wann", PoseMethod::Wann, plain},
           {"fsi", PoseMethod::Fsi, plain},
@@ -163,7 +165,8 @@ std::vector<PoseVariant> poseVariants() {
           {"sii_equal_weights", PoseMethod::Sii, equal},
           {"sii_exponential_radius", PoseMethod::Sii, exponential},
           {"sii_inverse_quadratic", PoseMethod::Sii, quadratic},
-          {"sii_unobserved_radius", PoseMethod::Sii, anyRadius}};
+          {"sii_unobserved_radius", PoseMethod::Sii, anyRadius},
+          {"sii_angles_only", PoseMethod::Sii, anglesOnly}};
 }
 
 std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& estimator,
@@ -315,7 +318,28 @@ nlohmann::json runPoseEstimationBench(const PoseBenchOptions& o) {
                    {"grid_step_deg", ss.gridStepDeg},
                    {"min_elevation_deg", ss.minElevationDeg},
                    {"azimuth_pole_limit_deg", kAzimuthPoleLimit},
-                   {"pixel_noise_px", scene.noise.pixelStd}};
+                   {"pixel_noise_px", scene.noise.pixelStd},
+                   {"scale_noise_relative", scene.noise.scaleStdRelative}};
+  // How far the radius from the features' scale carries: the same views with noisier scales.
+  for (const double noise : o.scaleNoiseSensitivity) {
+    progress("scale noise", 0, 1);
+    PoseSceneSettings noisy = ss;
+    noisy.scaleNoise = noise;
+    const auto ns = poseScene(noisy);
+    const viewgraph::PoseEstimator ne(ns.references, ns.matcher);
+    const auto nv = poseTestViews(ns, o.viewsPerRadius, o.testRadii, o.seed + 100);
+    std::vector<PoseVariant> two;
+    for (const auto& v : poseVariants())
+      if (v.name == "sii" || v.name == "sii_angles_only") two.push_back(v);
+    nlohmann::json row = {{"scale_noise_relative", noise}};
+    for (const auto& [name, e] : evaluatePose(ne, nv, two)) {
+      row[name] = {{"azimuth_deg", e.azimuthDeg},
+                   {"elevation_deg", e.elevationDeg},
+                   {"radius_mm", e.radiusMm},
+                   {"great_circle_deg", e.greatCircleDeg}};
+    }
+    pose["scale_noise"].push_back(row);
+  }
   // Move: seeded starts 40-80 deg from the goal view.
   const int goal = lookThenMoveGoal(scene);
   std::mt19937_64 rng(o.seed + 200);

@@ -28,6 +28,9 @@ struct PoseSceneSettings {
   /// The features' recognition tolerances (transition tilts): SIFT copes with up to about 2
   /// (Morel and Yu, ASIFT, 2009); each feature draws its own from [minTilt, maxTilt].
   double minTilt = 1.05, maxTilt = 2.0;
+  /// Relative noise of the keypoint scale sigma (the projected camera's default 1 %; SIFT's
+  /// scale repeats less well, hence the bench's sensitivity runs at 5 and 10 %).
+  double scaleNoise = 0.01;
 };
 
 struct PoseScene {
@@ -124,6 +127,9 @@ struct PoseBenchOptions {
   int viewsPerRadius = 56;
   int testRadii = 12;
   int lookThenMoveStarts = 4;
+  /// The keypoint-scale noises of the sensitivity runs (`scale_noise` in the JSON: SII with and
+  /// without the radius from the features' scale); empty: none.
+  std::vector<double> scaleNoiseSensitivity{0.05, 0.10};
   std::function<void(const std::string&, int, int)> progress;
 };
 

@@ -390,6 +390,58 @@ class TestLookThenMove : public QObject {
     QVERIFY(flatStdError > 3.0 * nearest);
   }
 
+  void radiusFromTheFeaturesScale() {
+    // 200 features of one direction at depths r - z, up to 6 cm nearer than the centre (a
+    // camera sees an object's near side), their scale sigma = f R / depth with 5 % noise, on
+    // the three reference radii and at the current 247 mm. The per-feature line of 1 / sigma
+    // over the radius recovers the radius; the plain ratio r_k sigma_k / sigma on the 180 mm
+    // view (every feature at the centre's depth) is the control: off by the depth offsets.
+    const std::vector<double> radii{0.18, 0.235, 0.29};
+    const double rq = 0.247;
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> depth(0.0, 0.06), size(1.0, 4.0);
+    std::normal_distribution<double> noise(0.0, 0.05);
+    std::vector<ViewImage> refs(3);
+    ViewImage current;
+    std::vector<std::vector<vision::FeatureMatch>> matches(3);
+    std::vector<double> ratio;
+    for (int i = 0; i < 200; ++i) {
+      const double z = depth(rng), r = 0.002 * size(rng);
+      const auto feature = [&](double radius) {
+        vision::AugmentedFeature f;
+        f.sigma = float(350.0 * r / (radius - z) * (1.0 + noise(rng)));
+        return f;
+      };
+      current.features.features.push_back(feature(rq));
+      for (int k = 0; k < 3; ++k) {
+        refs[std::size_t(k)].features.features.push_back(feature(radii[std::size_t(k)]));
+        matches[std::size_t(k)].push_back({i, i, 0.f, 0.f});
+      }
+      ratio.push_back(radii[0] * refs[0].features.features.back().sigma /
+                      current.features.features.back().sigma);
+    }
+    const std::vector<const ViewImage*> r{&refs[0], &refs[1], &refs[2]};
+    const std::vector<const std::vector<vision::FeatureMatch>*> m{&matches[0], &matches[1],
+                                                                  &matches[2]};
+    const auto est = scaleRadius(current, r, m, radii);
+    std::nth_element(ratio.begin(), ratio.begin() + 100, ratio.end());
+    qInfo(
+        "radius from scale %.2f mm (standard error %.2f mm, %d features), plain ratio %.2f mm; "
+        "true 247 mm",
+        1000 * est.radius, 1000 * est.stdError, est.features, 1000 * ratio[100]);
+    QVERIFY(est.ok && est.features == 200);
+    QVERIFY(std::abs(est.radius - rq) < 3 * est.stdError + 1e-4);
+    QVERIFY(est.stdError < 0.003);
+    QVERIFY(std::abs(ratio[100] - rq) > 5 * std::abs(est.radius - rq));
+    // ORB's scale is its pyramid level's: no estimate from it.
+    current.features.kind = vision::ExtractorKind::Orb;
+    QVERIFY(!scaleRadius(current, r, m, radii).ok);
+    current.features.kind = vision::ExtractorKind::Sift;
+    // Fewer than three features matched on every radius: no estimate.
+    for (auto& mk : matches) mk.resize(2);
+    QVERIFY(!scaleRadius(current, r, m, radii).ok);
+  }
+
   void badInput() {
     std::vector<ReferenceView> two(2);
     for (auto& v : two) v.pose = at(0, 45, 0.2);
@@ -432,13 +484,16 @@ class TestLookThenMove : public QObject {
     const auto& fsi = errors_.at("fsi");
     QCOMPARE(sii.views, 48);
     QVERIFY(sii.interpolated >= 46);
-    // Issue 8's bar on azimuth and radius (measured 0.39 deg, 8.4 mm on these views); elevation
-    // is above the bar on this simulator (measured 0.315 deg here, 0.263 deg on all 672 views:
-    // the linear interpolation's bias near the pole, docs/look-then-move.md), so it is held at
-    // 0.45 deg.
+    // Issue 8's bar (measured 0.385 deg / 0.250 deg / 0.2 mm on these views, 0.369 / 0.214 deg /
+    // 0.32 mm on all 672); on 48 views the elevation is held at 0.30 deg.
     QVERIFY(sii.azimuthDeg <= 0.82);
     QVERIFY(sii.radiusMm <= 20.0);
-    QVERIFY(sii.elevationDeg <= 0.45);
+    QVERIFY(sii.elevationDeg <= 0.30);
+    // The radius from the features' scale against the angles alone (the thesis's; 0.308 deg and
+    // 5.7 mm here): the angles leave the radius loose where a face is nearly fronto-parallel.
+    const auto& angles = errors_.at("sii_angles_only");
+    QVERIFY(sii.radiusMm < 0.25 * angles.radiusMm);
+    QVERIFY(sii.elevationDeg < angles.elevationDeg - 0.03);
     // SII beats the nearest-neighbour methods and fixed-scale interpolation by a wide margin.
     QVERIFY(sii.greatCircleDeg < 0.25 * snn.greatCircleDeg);
     QVERIFY(sii.greatCircleDeg < 0.25 * wann.greatCircleDeg);
@@ -526,9 +581,15 @@ class TestLookThenMove : public QObject {
     bench::PoseBenchOptions o;
     o.viewsPerRadius = 1;
     o.lookThenMoveStarts = 1;
+    o.scaleNoiseSensitivity = {0.10};
     if (const char* full = std::getenv("VISNAV_POSE_BENCH_FULL"); full && *full == '1')
       o = bench::PoseBenchOptions{};  // the full experiment, by hand (docs/look-then-move.md)
     const auto pose = bench::runPoseEstimationBench(o);
+    QCOMPARE(int(pose["scale_noise"].size()), int(o.scaleNoiseSensitivity.size()));
+    for (const char* m : {"sii", "sii_angles_only"})
+      QVERIFY2(
+          pose["scale_noise"][0].contains(m) && pose["scale_noise"][0][m]["radius_mm"].is_number(),
+          m);
     for (const char* m : {"snn", "wann", "fsi", "sii", "sii_no_correction", "sii_no_m_estimator"})
       for (const char* k : {"azimuth_deg", "elevation_deg", "radius_mm", "great_circle_deg"})
         QVERIFY2(pose.contains(m) && pose[m].contains(k) && pose[m][k].is_number(), m);

@@ -254,8 +254,12 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
         matches.push_back(&m.matches[std::size_t(v)]);
       }
     const auto angles = triangleAngles(current, refs, matches, s.triangles);
-    const auto fit = method == PoseMethod::Fsi ? fixedScaleInterpolation(angles, s)
-                                               : scaleInvariantInterpolation(angles, levelRadii, s);
+    ScaleRadius scale;
+    if (method == PoseMethod::Sii && s.radiusFromFeatureScale)
+      scale = scaleRadius(current, refs, matches, levelRadii);
+    const auto fit = method == PoseMethod::Fsi
+                         ? fixedScaleInterpolation(angles, s)
+                         : scaleInvariantInterpolation(angles, levelRadii, s, &scale);
     if (!fit.ok) {
       if (attempt > 0) break;  // keep the last neighbours' estimate
       out.failure = fit.failure;

@@ -67,6 +67,10 @@ struct PoseEstimationSettings {
   /// nearest hemisphere (the reference radii's spacing / sqrt 12): else the angles barely change
   /// with the distance, and the fixed-scale fallback takes the view (false: the control).
   bool requireObservableRadius = true;
+  /// SII: take the radius from the features' scale (ScaleRadius) where its standard error is
+  /// below the angles' (false: the angles alone, the thesis's). Not for ORB features, whose
+  /// scale is their pyramid level's.
+  bool radiusFromFeatureScale = true;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
   /// SII: when its nine views share too few features for a fit, take FSI's estimate on the

@@ -49,12 +49,30 @@ class RadiusCurve {
   Eigen::MatrixXd solve_;  ///< (degree + 1) x radii: the least-squares solution's operator
 };
 
+/// The distance from the features' scale (sigma ~ 1 / depth, sec. 5.1). Per feature matched in
+/// the current view and in one direction's views on every radius, 1 / sigma is a line in the
+/// radius (exactly so for a point at depth r - z along the direction); the current sigma then
+/// gives the feature's radius. The estimate is the median over the features of every direction,
+/// its standard error 1.4826 MAD / sqrt(n). `refs[j * radii.size() + k]`: direction j, radius k.
+/// None for ORB features, whose scale is their pyramid level's.
+struct ScaleRadius {
+  bool ok = false;  ///< at least 3 features
+  double radius = 0.0;
+  double stdError = 0.0;  ///< m
+  int features = 0;
+};
+ScaleRadius scaleRadius(const ViewImage& current, const std::vector<const ViewImage*>& refs,
+                        const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
+                        const std::vector<double>& radii);
+
 struct InterpolationFit {
   bool ok = false;
   Eigen::Vector3d lambda = Eigen::Vector3d::Constant(1.0 / 3.0);  ///< barycentric, sums to 1
   double radius = 0.0;
-  /// SII: the radius's standard error from the fit's covariance, m.
+  /// SII: the radius's standard error from the fit's covariance, m (or the scale's, below).
   double radiusStdError = 0.0;
+  /// SII: the radius is the features' scale's (ScaleRadius), whose standard error was smaller.
+  bool radiusFromScale = false;
   int triangles = 0;
   std::string failure;
 };
@@ -66,8 +84,11 @@ InterpolationFit fixedScaleInterpolation(const TriangleAngles& a, const PoseEsti
 /// SII: `a.reference[j * radii.size() + k]` is neighbour j on radius k. Per triangle and
 /// neighbour each angle is fitted as m exp(b r); eq. 6.12 is minimised over (lambda, r), r within
 /// the reference radii, jointly over the triangles with the Geman-McClure weights.
+/// `scale`: the radius from the features' scale; it replaces the fit's radius (and lambda is
+/// solved again there) when its standard error is the smaller.
 InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
                                              const std::vector<double>& radii,
-                                             const PoseEstimationSettings& s);
+                                             const PoseEstimationSettings& s,
+                                             const ScaleRadius* scale = nullptr);
 
 }  // namespace visnav::viewgraph
