@@ -16,7 +16,7 @@ add_dependencies(test_viewgraph_cli visnav-cli)
 # Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
 # bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
 visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
-  LABELS viewgraph TIMEOUT 300 COST 8 SANITIZER_COST 77)  # 8 s; 77 s under ASan + UBSan
+  LABELS viewgraph TIMEOUT 300 COST 8 SANITIZER_COST 210)  # 8 s; 210 s under ASan + UBSan
 
 # Mobile manipulation's align step (item 7) on the projected-feature camera: the katana5 on the
 # docked robot, recognition of the stored objects, ORVS to the pre-grasp view from docking
