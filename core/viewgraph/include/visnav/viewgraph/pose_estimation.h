@@ -8,7 +8,8 @@
 // - FSI: interpolation between three neighbouring views on one hemisphere by the interior angles
 //   of feature triangles (eq. 6.9), aggregated by the M-estimator (eq. 6.10, 6.11);
 // - SII: the same over the reference hemispheres of every radius, each interior angle a function
-//   m exp(b r) of the radius, fitted jointly over all triangles (eq. 6.12 with eq. 6.10).
+//   of the radius (radius_curve.h), fitted jointly over all triangles (eq. 6.12 with eq. 6.10);
+//   the radius from the features' scale where that is the better determined (scale_radius.h).
 // The false-neighbour correction (table 6.3, experiment 3) moves to the triangle of reference
 // directions that encloses an estimate falling outside its neighbours' region.
 
@@ -18,6 +19,7 @@
 
 #include "visnav/viewgraph/interior_angles.h"
 #include "visnav/viewgraph/m_estimator.h"
+#include "visnav/viewgraph/radius_curve.h"
 #include "visnav/viewgraph/reference_view_graph.h"
 #include "visnav/viewgraph/view_image.h"
 #include "visnav/viewgraph/view_triangle.h"
@@ -26,12 +28,6 @@ namespace visnav::viewgraph {
 
 enum class PoseMethod { Snn, Wann, Fsi, Sii };
 
-/// SII's model of an interior angle over the radius, fitted per triangle, neighbour and angle
-/// through the reference radii by least squares: the thesis's two-parameter exponential
-/// m exp(b r); the first order of perspective, m + c / r (a planar triangle's angles depart from
-/// their affine values in proportion to its size over the distance); or the second order,
-/// m + c / r + d / r^2 (exact through three radii; first order with two).
-enum class RadiusModel { Exponential, InverseRadius, InverseQuadratic };
 std::string toString(PoseMethod method);  ///< "snn", "wann", "fsi", "sii"
 
 struct PoseEstimationSettings {

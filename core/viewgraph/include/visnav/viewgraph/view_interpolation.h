@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "visnav/viewgraph/pose_estimation.h"
+#include "visnav/viewgraph/radius_curve.h"
+#include "visnav/viewgraph/scale_radius.h"
 
 namespace visnav::viewgraph {
 
@@ -26,44 +28,6 @@ struct TriangleAngles {
 TriangleAngles triangleAngles(const ViewImage& current, const std::vector<const ViewImage*>& refs,
                               const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
                               const TriangleSettings& settings);
-
-/// One interior angle's three values over the radius (eq. 6.12's model, `RadiusModel`): a
-/// polynomial of degree 1 or 2 in x fitted by least squares through the reference radii, x = r
-/// on the angles' logarithms (the thesis's m exp(b r)) or x = 1 / r on the angles.
-class RadiusCurve {
- public:
-  /// ViewGraphError with fewer than two radii.
-  RadiusCurve(RadiusModel model, const std::vector<double>& radii);
-  /// The coefficients (row d: x^d's, a column per angle) from the angles on each radius.
-  Eigen::Matrix3d fit(const std::vector<Eigen::Vector3d>& anglesPerRadius) const;
-  /// 1, x(r), x(r)^2 (0 at degree 1): computed once per radius for many evaluations.
-  Eigen::RowVector3d powers(double r) const;
-  Eigen::Vector3d at(const Eigen::Matrix3d& coefficients, const Eigen::RowVector3d& powers) const;
-  Eigen::Vector3d at(const Eigen::Matrix3d& coefficients, double r) const {
-    return at(coefficients, powers(r));
-  }
-
- private:
-  bool exponential_;
-  int degree_;
-  Eigen::MatrixXd solve_;  ///< (degree + 1) x radii: the least-squares solution's operator
-};
-
-/// The distance from the features' scale (sigma ~ 1 / depth, sec. 5.1). Per feature matched in
-/// the current view and in one direction's views on every radius, 1 / sigma is a line in the
-/// radius (exactly so for a point at depth r - z along the direction); the current sigma then
-/// gives the feature's radius. The estimate is the median over the features of every direction,
-/// its standard error 1.4826 MAD / sqrt(n). `refs[j * radii.size() + k]`: direction j, radius k.
-/// None for ORB features, whose scale is their pyramid level's.
-struct ScaleRadius {
-  bool ok = false;  ///< at least 3 features
-  double radius = 0.0;
-  double stdError = 0.0;  ///< m
-  int features = 0;
-};
-ScaleRadius scaleRadius(const ViewImage& current, const std::vector<const ViewImage*>& refs,
-                        const std::vector<const std::vector<vision::FeatureMatch>*>& matches,
-                        const std::vector<double>& radii);
 
 struct InterpolationFit {
   bool ok = false;
