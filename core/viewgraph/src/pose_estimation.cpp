@@ -187,25 +187,27 @@ PoseEstimate PoseEstimator::estimate(const ViewImage& current, const CurrentMatc
   // that the angles determine no better than that is not observed.
   const double nearest = (radii_.back() - radii_.front()) /
                          double(std::max<std::size_t>(1, radii_.size() - 1)) / std::sqrt(12.0);
-  if (e.interpolated && s.requireObservableRadius && !(e.radiusStdError <= nearest)) {
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "the radius is not observed: standard error %.1f mm, the nearest "
-                  "hemisphere's %.1f mm",
-                  1000 * e.radiusStdError, 1000 * nearest);
-    e.interpolated = false;
-    e.failure = why;
-  }
-  if (e.interpolated) return e;
+  const bool unobserved =
+      e.interpolated && s.requireObservableRadius && !(e.radiusStdError <= nearest);
+  if (e.interpolated && !unobserved) return e;
   // Real features: the nine views of SII may share too few features for a triangle (the scale
   // changes by the hemispheres' ratio) while the most similar hemisphere's three share enough;
   // or they share triangles whose angles hardly change with the distance. FSI's estimate there
   // beats WANN's and SII's (docs/look-then-move.md "Rendered").
   PoseEstimate f = interpolate(current, m, PoseMethod::Fsi, s);
-  if (!f.interpolated) return e;
+  if (!f.interpolated) return e;  // SII's own fit, its radius loose, or WANN's estimate
   f.method = PoseMethod::Sii;
   f.fixedScale = true;
-  f.failure = "scale-invariant: " + e.failure;
+  if (unobserved) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "scale-invariant: the radius is not observed (standard error %.1f mm, the "
+                  "nearest hemisphere's %.1f mm)",
+                  1000 * e.radiusStdError, 1000 * nearest);
+    f.failure = why;
+  } else {
+    f.failure = "scale-invariant: " + e.failure;
+  }
   return f;
 }
 
