@@ -143,7 +143,7 @@ std::vector<PoseTestView> poseTestViews(const PoseScene& s, int perRadius, int r
 std::vector<PoseVariant> poseVariants() {
   using viewgraph::PoseMethod;
   viewgraph::PoseEstimationSettings plain, noCorrection, noM, siiAlone, fewTriangles, equal,
-      exponential, quadratic, anyRadius, anglesOnly;
+      exponential, quadratic, anyRadius, anglesOnly, noRotation, ownDirection;
   noCorrection.falseNeighbourCorrection = false;
   noM.robust = false;
   siiAlone.fixedScaleFallback = false;  // the thesis's SII alone: any fit from 3 triangles on
@@ -152,8 +152,10 @@ std::vector<PoseVariant> poseVariants() {
   equal.weightByAngleVariance = false;  // every triangle the same, the thesis's
   exponential.radiusModel = viewgraph::RadiusModel::Exponential;  // the thesis's m exp(b r)
   quadratic.radiusModel = viewgraph::RadiusModel::InverseQuadratic;
-  anyRadius.requireObservableRadius = false;  // SII's fit counts however loose its radius
-  anglesOnly.radiusFromFeatureScale = false;  // the radius from the angles alone, the thesis's
+  anyRadius.requireObservableRadius = false;   // SII's fit counts however loose its radius
+  anglesOnly.radiusFromFeatureScale = false;   // the radius from the angles alone, the thesis's
+  noRotation.rotationConsistency = false;      // the interior angles alone decide, the thesis's
+  ownDirection.blendDirectionWithFsi = false;  // SII's own fit's direction however loose
   return {{"snn", PoseMethod::Snn, plain},
           {"wann", PoseMethod::Wann, plain},
           {"fsi", PoseMethod::Fsi, plain},
@@ -166,7 +168,10 @@ std::vector<PoseVariant> poseVariants() {
           {"sii_exponential_radius", PoseMethod::Sii, exponential},
           {"sii_inverse_quadratic", PoseMethod::Sii, quadratic},
           {"sii_unobserved_radius", PoseMethod::Sii, anyRadius},
-          {"sii_angles_only", PoseMethod::Sii, anglesOnly}};
+          {"sii_angles_only", PoseMethod::Sii, anglesOnly},
+          {"fsi_no_rotation_check", PoseMethod::Fsi, noRotation},
+          {"sii_no_rotation_check", PoseMethod::Sii, noRotation},
+          {"sii_own_direction", PoseMethod::Sii, ownDirection}};
 }
 
 std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& estimator,
@@ -199,6 +204,8 @@ std::map<std::string, PoseErrors> evaluatePose(const viewgraph::PoseEstimator& e
       r.interpolated += e.interpolated ? 1 : 0;
       r.corrected += e.corrections > 0 ? 1 : 0;
       r.fixedScale += e.fixedScale ? 1 : 0;
+      r.rotationReseeded += e.rotationReseeded ? 1 : 0;
+      r.directionBlended += e.directionBlended ? 1 : 0;
     }
   }
   for (auto& [name, r] : out) {
@@ -229,6 +236,8 @@ nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
       t.greatCircleDeg += e.greatCircleDeg * e.views, t.msPerView += e.msPerView * e.views;
       t.views += e.views, t.azimuthViews += e.azimuthViews;
       t.interpolated += e.interpolated, t.corrected += e.corrected, t.fixedScale += e.fixedScale;
+      t.rotationReseeded += e.rotationReseeded;
+      t.directionBlended += e.directionBlended;
     }
   }
   for (auto& [name, t] : sum) {
@@ -245,6 +254,8 @@ nlohmann::json poseErrorsJson(const viewgraph::PoseEstimator& estimator,
                   {"interpolated", t.interpolated},
                   {"corrected", t.corrected},
                   {"fixed_scale", t.fixedScale},
+                  {"rotation_reseeded", t.rotationReseeded},
+                  {"direction_blended", t.directionBlended},
                   {"ms_per_view", t.msPerView}};
   }
   return pose;

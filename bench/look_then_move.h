@@ -80,9 +80,11 @@ struct PoseErrors {
   double radiusMm = 0.0;        ///< mean |radius error|, all views
   double greatCircleDeg = 0.0;  ///< mean angle between estimated and true direction
   int views = 0, azimuthViews = 0;
-  int interpolated = 0;  ///< views where FSI/SII interpolated (else WANN's estimate)
-  int corrected = 0;     ///< views with at least one false-neighbour correction
-  int fixedScale = 0;    ///< SII views that took FSI's estimate (too few features on 9 views)
+  int interpolated = 0;      ///< views where FSI/SII interpolated (else WANN's estimate)
+  int corrected = 0;         ///< views with at least one false-neighbour correction
+  int fixedScale = 0;        ///< SII views that took FSI's estimate (too few features on 9 views)
+  int rotationReseeded = 0;  ///< views started again by the image rotations
+  int directionBlended = 0;  ///< SII views whose direction was blended with FSI's
   double msPerView = 0.0;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <random>
 
@@ -14,6 +15,7 @@
 
 #include "look_then_move.h"
 #include "visnav/sim/view_hemisphere.h"
+#include "visnav/viewgraph/image_rotation.h"
 #include "visnav/viewgraph/view_interpolation.h"
 #include "visnav/viewgraph/viewgraph_error.h"
 
@@ -390,6 +392,109 @@ class TestLookThenMove : public QObject {
     QVERIFY(flatStdError > 3.0 * nearest);
   }
 
+  void interpolationReportsHowWellTheAnglesFixTheDirection() {
+    // FSI's and SII's covariance of the barycentric coordinates against their spread over noisy
+    // trials (0.2 deg of angle noise on 30 triangles), and the direction's standard error that
+    // follows from it against the directions' error on a triangle of reference directions 10 deg
+    // apart.
+    const Eigen::Vector3d truth(0.25, 0.45, 0.30);
+    const double rq = 0.21;
+    const int trials = 40, n = 30;
+    const ViewTriangle tri{viewDirection(0, 40), viewDirection(12, 40), viewDirection(6, 50)};
+    const Eigen::Vector3d truthDirection = interpolateDirection(tri, truth);
+    const auto arcDeg = [&](const Eigen::Vector3d& lambda) {
+      const double c = std::clamp(interpolateDirection(tri, lambda).dot(truthDirection), -1.0, 1.0);
+      return std::acos(c) * 180.0 / std::numbers::pi;
+    };
+    double fsiSquares = 0, fsiSe = 0, siiSquares = 0, siiSe = 0, dirSquares = 0, dirSe = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      auto a = syntheticAngles(n, truth, rq, 700 + std::uint64_t(trial));
+      std::mt19937_64 rng(800 + std::uint64_t(trial));
+      std::normal_distribution<double> noise(0.0, 0.2);
+      for (int t = 0; t < n; ++t) {
+        a.sii.current[std::size_t(t)] += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        a.fsi.current[std::size_t(t)] += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      }
+      PoseEstimationSettings s;
+      const auto f = fixedScaleInterpolation(a.fsi, s);
+      const auto g = scaleInvariantInterpolation(a.sii, a.radii, s);
+      QVERIFY(f.ok && g.ok);
+      fsiSquares += (f.lambda - truth).tail<2>().squaredNorm() / trials;
+      fsiSe += f.lambdaCovariance.trace() / trials;
+      siiSquares += (g.lambda - truth).tail<2>().squaredNorm() / trials;
+      siiSe += g.lambdaCovariance.trace() / trials;
+      dirSquares += std::pow(arcDeg(g.lambda), 2) / trials;
+      dirSe +=
+          std::pow(interpolatedDirectionStdErrorDeg(tri, g.lambda, g.lambdaCovariance), 2) / trials;
+    }
+    qInfo(
+        "lambda: FSI rms error %.4f, standard error %.4f; SII %.4f, %.4f; direction: rms %.3f "
+        "deg, standard error %.3f deg",
+        std::sqrt(fsiSquares), std::sqrt(fsiSe), std::sqrt(siiSquares), std::sqrt(siiSe),
+        std::sqrt(dirSquares), std::sqrt(dirSe));
+    const auto calibrated = [](double predicted, double actual) {
+      return predicted > 0.6 * actual && predicted < 1.7 * actual;
+    };
+    QVERIFY(calibrated(std::sqrt(fsiSe), std::sqrt(fsiSquares)));
+    QVERIFY(calibrated(std::sqrt(siiSe), std::sqrt(siiSquares)));
+    QVERIFY(calibrated(std::sqrt(dirSe), std::sqrt(dirSquares)));
+    QVERIFY(std::sqrt(dirSquares) > 0.01);  // the noise moves the direction at all
+  }
+
+  void imageRotationTellsOppositeAzimuthsApart() {
+    // The features' orientations measure the image's rotation between two views; the cameras'
+    // rotations predict it. On the projected box, for pairs of views 10-25 deg apart around
+    // the pole, the two agree to a few degrees. A view at azimuth 140, elevation 75 and the
+    // estimate the interior angles of the box's top give (it looks the same turned by half a
+    // turn, from azimuth -40 over the pole) are told apart by the rotation to the reference at
+    // azimuth -60: the control is that the wrong estimate's prediction is off by far more.
+    sim::ProjectedFeatureCamera camera(scene_->camera, scene_->scene, scene_->noise, 31);
+    const auto view = [&](double az, double el) {
+      const sim::HemispherePose p{az, el, 0.235};
+      return std::pair{bench::poseImage(*scene_, camera, sim::hemisphereCamera(p)),
+                       Eigen::Matrix3d(sim::hemisphereCamera(p).linear())};
+    };
+    const auto rotationOf = [&](const auto& current, const auto& reference) {
+      return measuredRotation(current.first, reference.first,
+                              scene_->matcher(current.first, reference.first));
+    };
+    double worst = 0.0;
+    for (const auto& [a, b] : std::vector<std::pair<std::array<double, 2>, std::array<double, 2>>>{
+             {{140, 75}, {120, 80.6}},
+             {{140, 75}, {180, 80.6}},
+             {{-20, 77}, {0, 90}},
+             {{30, 40}, {40, 50}},
+             {{-100, 60}, {-120, 71.2}}}) {
+      const auto current = view(a[0], a[1]), reference = view(b[0], b[1]);
+      const auto r = rotationOf(current, reference);
+      QVERIFY(r.matches >= 20 && r.coherence > 0.9);
+      worst = std::max(worst, std::abs(azimuthDifferenceDeg(
+                                  r.deg, predictedRotationDeg(current.second, reference.second))));
+    }
+    const auto current = view(140, 75), reference = view(-60, 80.6);
+    const auto r = rotationOf(current, reference);
+    const Eigen::Matrix3d wrong = sim::hemisphereCamera({-50, 87, 0.235}).linear();
+    const double right = std::abs(
+        azimuthDifferenceDeg(r.deg, predictedRotationDeg(current.second, reference.second)));
+    const double off =
+        std::abs(azimuthDifferenceDeg(r.deg, predictedRotationDeg(wrong, reference.second)));
+    // The estimator's camera at an estimate is upright, as the hemisphere's views are.
+    double uprightOff = 0.0;
+    for (const auto& [az, el] :
+         std::vector<std::pair<double, double>>{{-50, 87}, {140, 15}, {0, 60}})
+      uprightOff = std::max(uprightOff, (*uprightCameraRotation(viewDirection(az, el)) -
+                                         sim::hemisphereCamera({az, el, 0.2}).linear())
+                                            .norm());
+    QVERIFY(!uprightCameraRotation(viewDirection(0, 90)));
+    qInfo(
+        "measured less predicted rotation: at most %.2f deg over 5 pairs, %.2f deg across the "
+        "pole; the wrong estimate %.1f deg",
+        worst, right, off);
+    QVERIFY(worst < 4.0 && right < 4.0);
+    QVERIFY(off > 90.0);
+    QVERIFY(uprightOff < 1e-9);
+  }
+
   void radiusFromTheFeaturesScale() {
     // 200 features of one direction at depths r - z, up to 6 cm nearer than the centre (a
     // camera sees an object's near side), their scale sigma = f R / depth with 5 % noise, on
@@ -484,7 +589,7 @@ class TestLookThenMove : public QObject {
     const auto& fsi = errors_.at("fsi");
     QCOMPARE(sii.views, 48);
     QVERIFY(sii.interpolated >= 46);
-    // Issue 8's bar (measured 0.385 deg / 0.250 deg / 0.2 mm on these views, 0.369 / 0.214 deg /
+    // Issue 8's bar (measured 0.380 deg / 0.243 deg / 0.2 mm on these views, 0.363 / 0.221 deg /
     // 0.32 mm on all 672); on 48 views the elevation is held at 0.30 deg.
     QVERIFY(sii.azimuthDeg <= 0.82);
     QVERIFY(sii.radiusMm <= 20.0);
@@ -499,6 +604,9 @@ class TestLookThenMove : public QObject {
     QVERIFY(sii.greatCircleDeg < 0.25 * wann.greatCircleDeg);
     QVERIFY(sii.greatCircleDeg < fsi.greatCircleDeg);
     QVERIFY(sii.radiusMm < 0.5 * snn.radiusMm);
+    // SII's own direction where FSI's is the better determined (0.369 deg of great circle
+    // against 0.361 blended; rendered, seed 1: 1.38 deg of azimuth against 1.20).
+    QVERIFY(sii.greatCircleDeg < errors_.at("sii_own_direction").greatCircleDeg);
     // Negative control: without the false-neighbour correction SII stays inside the most
     // similar views' region, which often does not enclose the true view.
     const auto& plain = errors_.at("sii_no_correction");

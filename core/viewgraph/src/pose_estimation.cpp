@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
+#include "visnav/viewgraph/image_rotation.h"
 #include "visnav/viewgraph/view_interpolation.h"
 #include "visnav/viewgraph/viewgraph_error.h"
 
@@ -15,6 +17,7 @@ namespace {
 
 constexpr double kRadiusTolerance = 1e-3;           // m: views within 1 mm lie on one hemisphere
 const double kDirectionTolerance = std::cos(1e-4);  // 0.006 deg: one direction of the grid
+constexpr double kUprightTolerance = 0.02;          // about 1 deg of roll
 
 /// The same three directions, in any order.
 bool sameTriple(std::array<int, 3> a, std::array<int, 3> b) {
@@ -93,6 +96,15 @@ PoseEstimator::PoseEstimator(std::vector<ReferenceView> views, FeatureMatcher ma
     viewDirection_[i] = k;
     viewRadius_[i] = ri;
   }
+  // The image rotation check needs upright reference cameras (rotationConsistency).
+  uprightReferences_ = std::all_of(views_.begin(), views_.end(), [](const ReferenceView& v) {
+    const auto upright = uprightCameraRotation(v.pose->translation().normalized());
+    if (!upright) {  // straight above: any roll about the vertical is upright
+      const Eigen::Matrix3d r = v.pose->linear();
+      return r.col(2).z() < -1.0 + 1e-6;
+    }
+    return (*upright - v.pose->linear()).norm() < kUprightTolerance;
+  });
   if (directions_.size() < 3)
     throw ViewGraphError("pose estimation needs reference views in at least 3 directions, got " +
                          std::to_string(directions_.size()));
@@ -189,7 +201,25 @@ PoseEstimate PoseEstimator::estimate(const ViewImage& current, const CurrentMatc
                          double(std::max<std::size_t>(1, radii_.size() - 1)) / std::sqrt(12.0);
   const bool unobserved =
       e.interpolated && s.requireObservableRadius && !(e.radiusStdError <= nearest);
-  if (e.interpolated && !unobserved) return e;
+  if (e.interpolated && !unobserved) {
+    if (!s.blendDirectionWithFsi) return e;
+    // SII's three unknowns leave its direction looser than FSI's two where the angles barely
+    // change with the distance: there the two directions count by their inverse variances.
+    const PoseEstimate f = interpolate(current, m, PoseMethod::Fsi, s);
+    if (f.interpolated && f.directionStdErrorDeg < e.directionStdErrorDeg) {
+      const double ws = 1.0 / std::pow(std::max(e.directionStdErrorDeg, 1e-6), 2);
+      const double wf = 1.0 / std::pow(std::max(f.directionStdErrorDeg, 1e-6), 2);
+      const Eigen::Vector3d d =
+          ws * viewDirection(e.viewpoint.azimuthDeg, e.viewpoint.elevationDeg) +
+          wf * viewDirection(f.viewpoint.azimuthDeg, f.viewpoint.elevationDeg);
+      const Viewpoint v = viewpointOf(d);
+      e.viewpoint.azimuthDeg = v.azimuthDeg;
+      e.viewpoint.elevationDeg = v.elevationDeg;
+      e.directionStdErrorDeg = 1.0 / std::sqrt(ws + wf);
+      e.directionBlended = true;
+    }
+    return e;
+  }
   // Real features: the nine views of SII may share too few features for a triangle (the scale
   // changes by the hemispheres' ratio) while the most similar hemisphere's three share enough;
   // or they share triangles whose angles hardly change with the distance. FSI's estimate there
@@ -241,9 +271,66 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
     levels.resize(radii_.size());
     std::iota(levels.begin(), levels.end(), 0);
   }
+  PoseEstimate out = interpolateFrom(current, m, method, s, levels, start, fallback);
+  if (!s.rotationConsistency || !uprightReferences_ || !out.interpolated) return out;
+  const auto evidence = rotationEvidence(current, m, s);
+  const auto camera = [](const PoseEstimate& e) {
+    return uprightCameraRotation(viewDirection(e.viewpoint.azimuthDeg, e.viewpoint.elevationDeg));
+  };
+  const auto upright = camera(out);
+  if (evidence.empty() || !upright) return out;
+  out.rotationResidualDeg = rotationResidualDeg(evidence, *upright);
+  if (out.rotationResidualDeg <= s.maxRotationResidualDeg) return out;
+  // The estimate contradicts the image rotations (near the pole the interior angles of the
+  // object's top cannot tell opposite azimuths apart): start again from the similar direction
+  // whose own camera explains them best, among its nearest directions.
+  constexpr std::size_t kCandidates = 12, kNearest = 8;
+  int seed = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < std::min(kCandidates, ranked.size()); ++k) {
+    const int d = ranked[k];
+    const int v = directionViews_[std::size_t(d)][std::size_t(viewRadius_[std::size_t(snn)])];
+    const double r = rotationResidualDeg(evidence, views_[std::size_t(v)].pose->linear());
+    if (r < best) best = r, seed = d;
+  }
+  std::vector<std::pair<double, int>> near;
+  for (const int d : ranked)
+    if (d != seed)
+      near.emplace_back(-directions_[std::size_t(d)].dot(directions_[std::size_t(seed)]), d);
+  std::sort(near.begin(), near.end());
+  if (near.size() > kNearest) near.resize(kNearest);
+  std::array<int, 3> again{seed, -1, -1};
+  for (const int d : ranked) {  // by similarity, among the seed's nearest
+    if (std::none_of(near.begin(), near.end(), [d](const auto& x) { return x.second == d; }))
+      continue;
+    if (again[1] < 0) {
+      again[1] = d;
+    } else {
+      const ViewTriangle t{directions_[std::size_t(again[0])], directions_[std::size_t(again[1])],
+                           directions_[std::size_t(d)]};
+      if (smallestAngleDeg(t) >= s.minNeighbourAngleDeg) {
+        again[2] = d;
+        break;
+      }
+    }
+  }
+  if (again[2] < 0 || sameTriple(again, start)) return out;
+  PoseEstimate other = interpolateFrom(current, m, method, s, levels, again, fallback);
+  const auto otherUpright = camera(other);
+  if (!other.interpolated || !otherUpright) return out;
+  other.rotationResidualDeg = rotationResidualDeg(evidence, *otherUpright);
+  if (!(other.rotationResidualDeg < out.rotationResidualDeg)) return out;
+  other.rotationReseeded = true;
+  return other;
+}
+
+PoseEstimate PoseEstimator::interpolateFrom(const ViewImage& current, const CurrentMatches& m,
+                                            PoseMethod method, const PoseEstimationSettings& s,
+                                            const std::vector<int>& levels,
+                                            std::array<int, 3> start,
+                                            const PoseEstimate& fallback) const {
   std::vector<double> levelRadii;
   for (const int k : levels) levelRadii.push_back(radii_[std::size_t(k)]);
-
   PoseEstimate out = fallback;
   Neighbours n = neighboursOf(start);
   for (int attempt = 0;; ++attempt) {
@@ -279,6 +366,8 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
     out.failure.clear();
     out.triangles = fit.triangles;
     out.radiusStdError = fit.radiusStdError;
+    out.directionStdErrorDeg =
+        interpolatedDirectionStdErrorDeg(n.triangle, fit.lambda, fit.lambdaCovariance);
     out.corrections = attempt;
     for (int j = 0; j < 3; ++j)
       out.neighbours[std::size_t(j)] =
@@ -302,6 +391,38 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
     n = neighboursOf(*next);
   }
   return out;
+}
+
+std::vector<PoseEstimator::RotationEvidence> PoseEstimator::rotationEvidence(
+    const ViewImage& current, const CurrentMatches& m, const PoseEstimationSettings& s) const {
+  constexpr int kMinMatches = 5;
+  std::vector<int> order(views_.size());
+  std::iota(order.begin(), order.end(), 0);
+  const std::size_t k = std::min(order.size(), std::size_t(std::max(0, s.rotationViews)));
+  std::partial_sort(
+      order.begin(), order.begin() + std::ptrdiff_t(k), order.end(),
+      [&](int a, int b) { return m.similarity[std::size_t(a)] > m.similarity[std::size_t(b)]; });
+  std::vector<RotationEvidence> out;
+  for (std::size_t i = 0; i < k; ++i) {
+    const int v = order[i];
+    const auto r =
+        measuredRotation(current, views_[std::size_t(v)].image, m.matches[std::size_t(v)]);
+    if (r.matches >= kMinMatches && r.coherence >= s.minRotationCoherence)
+      out.push_back({v, r.deg});
+  }
+  return out;
+}
+
+double PoseEstimator::rotationResidualDeg(const std::vector<RotationEvidence>& evidence,
+                                          const Eigen::Matrix3d& r) const {
+  if (evidence.empty()) return 0.0;
+  double squares = 0.0;
+  for (const auto& e : evidence) {
+    const double d = azimuthDifferenceDeg(
+        e.deg, predictedRotationDeg(r, views_[std::size_t(e.view)].pose->linear()));
+    squares += d * d;
+  }
+  return std::sqrt(squares / double(evidence.size()));
 }
 
 }  // namespace visnav::viewgraph

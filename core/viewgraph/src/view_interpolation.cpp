@@ -38,16 +38,39 @@ std::pair<Eigen::Vector2d, double> solveLambda(const std::vector<Eigen::Vector3d
   return {x, x.allFinite() ? cost : std::numeric_limits<double>::infinity()};
 }
 
-/// The radius's standard error at the fit (x, r) of eq. 6.12: the weighted least-squares
-/// covariance sigma^2 (J^T W J)^-1 over (x_0, x_1, r), sigma^2 from the weighted residuals with
-/// two independent angles per triangle (they sum to 180 deg) less the three unknowns.
+/// The information of the fit (x, r) of eq. 6.12: the weighted least-squares normal matrix
+/// J^T W J over (x_0, x_1, r) and sigma^2 from the weighted residuals with two independent angles
+/// per triangle (they sum to 180 deg) less the three unknowns. Its covariance is
+/// sigma^2 (J^T W J)^-1.
+struct FitInformation {
+  Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
+  double sigma2 = std::numeric_limits<double>::infinity();
+  /// The radius's standard error, m (infinite when the fit has no spare degree of freedom).
+  double radiusStdError() const {
+    const double v = sigma2 * fisher.inverse()(2, 2);
+    return v > 0 && std::isfinite(v) ? std::sqrt(v) : std::numeric_limits<double>::infinity();
+  }
+  /// The covariance of (x_0, x_1): with the radius fitted too (its marginal), or with the
+  /// radius fixed from elsewhere with standard error `fixedRadiusStdError` (conditional on it,
+  /// plus the radius's error carried through dx/dr = -F_xx^-1 F_xr).
+  Eigen::Matrix2d lambdaCovariance(double fixedRadiusStdError = -1.0) const {
+    if (!std::isfinite(sigma2))
+      return Eigen::Matrix2d::Constant(std::numeric_limits<double>::infinity());
+    if (fixedRadiusStdError < 0) return sigma2 * fisher.inverse().topLeftCorner<2, 2>();
+    const Eigen::Matrix2d fxx = fisher.topLeftCorner<2, 2>();
+    const Eigen::Vector2d dxdr = -fxx.ldlt().solve(fisher.topRightCorner<2, 1>());
+    return sigma2 * fxx.inverse() +
+           dxdr * dxdr.transpose() * fixedRadiusStdError * fixedRadiusStdError;
+  }
+};
+
 template <class ModelAt>
-double radiusStandardError(const std::vector<Eigen::Vector3d>& current,
-                           const std::vector<double>& w, const ModelAt& modelAt,
-                           const Eigen::Vector2d& x, double r) {
+FitInformation fitInformation(const std::vector<Eigen::Vector3d>& current,
+                              const std::vector<double>& w, const ModelAt& modelAt,
+                              const Eigen::Vector2d& x, double r) {
   constexpr double h = 1e-4;  // m, central differences of the angle curves
   const auto at = modelAt(r), up = modelAt(r + h), down = modelAt(r - h);
-  Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
+  FitInformation out;
   double weighted = 0.0, squares = 0.0;
   for (std::size_t t = 0; t < current.size(); ++t) {
     const auto dr = [&](int j) -> Eigen::Vector3d { return (up(t, j) - down(t, j)) / (2 * h); };
@@ -55,14 +78,13 @@ double radiusStandardError(const std::vector<Eigen::Vector3d>& current,
     jac.col(0) = at(t, 1) - at(t, 0);
     jac.col(1) = at(t, 2) - at(t, 0);
     jac.col(2) = dr(0) + x(0) * (dr(1) - dr(0)) + x(1) * (dr(2) - dr(0));
-    fisher += w[t] * jac.transpose() * jac;
+    out.fisher += w[t] * jac.transpose() * jac;
     squares += w[t] * residual(current[t], at, t, x).squaredNorm();
     weighted += w[t];
   }
   const double dof = 2.0 * double(current.size()) - 3.0;
-  if (!(dof > 0) || !(weighted > 0)) return std::numeric_limits<double>::infinity();
-  const Eigen::Matrix3d cov = (squares / dof) * fisher.inverse();
-  return cov(2, 2) > 0 ? std::sqrt(cov(2, 2)) : std::numeric_limits<double>::infinity();
+  if (dof > 0 && weighted > 0) out.sigma2 = squares / dof;
+  return out;
 }
 
 Eigen::Vector3d lambdaOf(const Eigen::Vector2d& x) {
@@ -134,12 +156,27 @@ InterpolationFit fixedScaleInterpolation(const TriangleAngles& a, const PoseEsti
     return fit;
   }
   Eigen::Vector2d x = Eigen::Vector2d::Zero();
+  std::vector<double> weights(samples.size(), 1.0);
   if (s.robust) {
-    x = mEstimateLocation(samples, s.mEstimator).value;  // eq. 6.10, 6.11
+    auto m = mEstimateLocation(samples, s.mEstimator);  // eq. 6.10, 6.11
+    x = m.value;
+    weights = std::move(m.weights);
   } else {
     for (const auto& v : samples) x += v;
     x /= double(samples.size());
   }
+  // The location's covariance, sum w_i^2 (x_i - x)(x_i - x)^T / (sum w_i)^2 (the M-estimator's
+  // sandwich form; the sample mean's covariance when every weight is 1).
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  double total = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector2d d = samples[i] - x;
+    spread += weights[i] * weights[i] * d * d.transpose();
+    total += weights[i];
+  }
+  fit.lambdaCovariance = total > 0
+                             ? Eigen::Matrix2d(spread / (total * total))
+                             : Eigen::Matrix2d::Constant(std::numeric_limits<double>::infinity());
   fit.lambda = lambdaOf(x);
   fit.ok = true;
   return fit;
@@ -241,7 +278,9 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
       w[t] = precision[t] * gemanMcClureWeight(e[t], sigma);  // eq. 6.11
     if (it > 0 && step < s.mEstimator.tolerance) break;
   }
-  fit.radiusStdError = radiusStandardError(a.current, w, modelAt, x, r);
+  const FitInformation information = fitInformation(a.current, w, modelAt, x, r);
+  fit.radiusStdError = information.radiusStdError();
+  fit.lambdaCovariance = information.lambdaCovariance();
   if (scale && scale->ok && scale->stdError < fit.radiusStdError) {
     const double rs = std::clamp(scale->radius, r0, r1);
     const Eigen::Vector2d xs = solveLambda(a.current, w, modelAt(rs)).first;
@@ -249,6 +288,8 @@ InterpolationFit scaleInvariantInterpolation(const TriangleAngles& a,
       x = xs, r = rs;
       fit.radiusStdError = scale->stdError;
       fit.radiusFromScale = true;
+      fit.lambdaCovariance =
+          fitInformation(a.current, w, modelAt, x, r).lambdaCovariance(scale->stdError);
     }
   }
   fit.lambda = lambdaOf(x);

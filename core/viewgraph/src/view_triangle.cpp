@@ -54,6 +54,22 @@ Eigen::Vector3d interpolateDirection(const ViewTriangle& t, const Eigen::Vector3
   return (lambda(0) * t[0] + lambda(1) * t[1] + lambda(2) * t[2]).normalized();
 }
 
+double interpolatedDirectionStdErrorDeg(const ViewTriangle& t, const Eigen::Vector3d& lambda,
+                                        const Eigen::Matrix2d& covariance) {
+  const Eigen::Vector3d v = lambda(0) * t[0] + lambda(1) * t[1] + lambda(2) * t[2];
+  const double length = v.norm();
+  if (!(length > 0) || !covariance.allFinite()) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d u = v / length;
+  // d(v / |v|) = (I - u u^T) dv / |v|, dv = (t_2 - t_1) dlambda_2 + (t_3 - t_1) dlambda_3.
+  Eigen::Matrix<double, 3, 2> dv;
+  dv << t[1] - t[0], t[2] - t[0];
+  const Eigen::Matrix<double, 3, 2> j =
+      (Eigen::Matrix3d::Identity() - u * u.transpose()) * dv / length;
+  const double variance = (j * covariance * j.transpose()).trace();
+  return variance >= 0 ? std::sqrt(variance) * 180.0 / std::numbers::pi
+                       : std::numeric_limits<double>::infinity();
+}
+
 bool insideTriangle(const Eigen::Vector3d& lambda, double tolerance) {
   return lambda.minCoeff() >= -tolerance;
 }

@@ -69,6 +69,23 @@ struct PoseEstimationSettings {
   bool radiusFromFeatureScale = true;
   /// The three neighbours' smallest angle (a degenerate triple cannot span a region).
   double minNeighbourAngleDeg = 15.0;
+  /// FSI/SII: the estimate must agree with the image rotations that the matched features'
+  /// orientations measure against the `rotationViews` most similar reference views
+  /// (image_rotation.h; views whose differences cohere less than minRotationCoherence do not
+  /// count): RMS disagreement at most maxRotationResidualDeg. Otherwise the interpolation starts
+  /// again from the similar direction whose own camera explains the rotations best, and the more
+  /// consistent estimate counts. The current camera is taken to be upright like the reference
+  /// views (the check is off when they are not). false: the interior angles alone, the thesis's.
+  bool rotationConsistency = true;
+  int rotationViews = 6;
+  double maxRotationResidualDeg = 15.0;
+  double minRotationCoherence = 0.5;
+  /// SII: where its own fit's direction is less well determined than FSI's on the most similar
+  /// hemisphere (directionStdErrorDeg), the direction is the two's inverse-variance weighted
+  /// mean; the radius stays SII's. Where SII's is the better determined, FSI's (biased by the
+  /// hemisphere's radius, which its standard error does not count) is left out. false: SII's
+  /// own direction however loose.
+  bool blendDirectionWithFsi = true;
   /// SII: when its nine views share too few features for a fit, take FSI's estimate on the
   /// most similar hemisphere rather than WANN's (false: WANN's, the thesis's SII alone).
   bool fixedScaleFallback = true;
@@ -95,6 +112,18 @@ struct PoseEstimate {
   bool fixedScale = false;
   /// SII's own fit: its radius's standard error (m; 0 for the other methods).
   double radiusStdError = 0.0;
+  /// FSI/SII: the viewing direction's standard error, deg of arc, from the fit's covariance of
+  /// the barycentric coordinates (0 when not interpolated).
+  double directionStdErrorDeg = 0.0;
+  /// FSI/SII: the RMS disagreement (deg) of the estimate's camera with the measured image
+  /// rotations (0 without the check or without coherent views).
+  double rotationResidualDeg = 0.0;
+  /// The first neighbours' estimate contradicted the image rotations; this one started from the
+  /// direction that explains them.
+  bool rotationReseeded = false;
+  /// SII: the direction is blended with FSI's, better determined than SII's own
+  /// (blendDirectionWithFsi; the radius is SII's).
+  bool directionBlended = false;
   std::string failure;
 };
 
@@ -127,6 +156,20 @@ class PoseEstimator {
   PoseEstimate nearest(const CurrentMatches& m, PoseMethod method) const;
   PoseEstimate interpolate(const ViewImage& current, const CurrentMatches& m, PoseMethod method,
                            const PoseEstimationSettings& s) const;
+  /// The interpolation over the hemispheres `levels` from the neighbour directions `start`, with
+  /// the false-neighbour correction; `fallback` (WANN's) when no fit is possible.
+  PoseEstimate interpolateFrom(const ViewImage& current, const CurrentMatches& m, PoseMethod method,
+                               const PoseEstimationSettings& s, const std::vector<int>& levels,
+                               std::array<int, 3> start, const PoseEstimate& fallback) const;
+  struct RotationEvidence {
+    int view = -1;
+    double deg = 0.0;
+  };
+  std::vector<RotationEvidence> rotationEvidence(const ViewImage& current, const CurrentMatches& m,
+                                                 const PoseEstimationSettings& s) const;
+  /// The RMS of measured less predicted rotation for a camera of rotation `r` (0 without views).
+  double rotationResidualDeg(const std::vector<RotationEvidence>& evidence,
+                             const Eigen::Matrix3d& r) const;
 
   std::vector<ReferenceView> views_;
   std::vector<Viewpoint> viewpoints_;
@@ -136,6 +179,7 @@ class PoseEstimator {
   std::vector<Eigen::Vector3d> directions_;       ///< unit
   std::vector<std::vector<int>> directionViews_;  ///< [direction][radius] -> view
   std::vector<int> viewDirection_, viewRadius_;
+  bool uprightReferences_ = false;  ///< every reference camera upright (image_rotation.h)
 };
 
 }  // namespace visnav::viewgraph

@@ -37,6 +37,9 @@ struct InterpolationFit {
   double radiusStdError = 0.0;
   /// SII: the radius is the features' scale's (ScaleRadius), whose standard error was smaller.
   bool radiusFromScale = false;
+  /// The covariance of lambda_2, lambda_3 (the fit's unknowns; lambda_1 = 1 - both): FSI's
+  /// from the spread of the triangles' estimates, SII's from its least-squares fit.
+  Eigen::Matrix2d lambdaCovariance = Eigen::Matrix2d::Zero();
   int triangles = 0;
   std::string failure;
 };

@@ -31,6 +31,10 @@ using ViewTriangle = std::array<Eigen::Vector3d, 3>;
 std::optional<Eigen::Vector3d> barycentric(const ViewTriangle& t, const Eigen::Vector3d& direction);
 /// The unit direction of sum_j lambda_j t_j.
 Eigen::Vector3d interpolateDirection(const ViewTriangle& t, const Eigen::Vector3d& lambda);
+/// The standard error (deg of arc) of interpolateDirection(t, lambda) when (lambda_2, lambda_3)
+/// has `covariance` (lambda_1 = 1 - both): sqrt(trace(J C J^T)), J its derivative.
+double interpolatedDirectionStdErrorDeg(const ViewTriangle& t, const Eigen::Vector3d& lambda,
+                                        const Eigen::Matrix2d& covariance);
 /// Inside the spanned region: every lambda_j >= -tolerance.
 bool insideTriangle(const Eigen::Vector3d& lambda, double tolerance = 0.0);
 /// The nearest lambda inside the region (the closest point of the planar triangle, in lambda).
