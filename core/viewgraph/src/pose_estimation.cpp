@@ -282,40 +282,11 @@ PoseEstimate PoseEstimator::interpolate(const ViewImage& current, const CurrentM
   out.rotationResidualDeg = rotationResidualDeg(evidence, *upright);
   if (out.rotationResidualDeg <= s.maxRotationResidualDeg) return out;
   // The estimate contradicts the image rotations (near the pole the interior angles of the
-  // object's top cannot tell opposite azimuths apart): start again from the similar direction
-  // whose own camera explains them best, among its nearest directions.
-  constexpr std::size_t kCandidates = 12, kNearest = 8;
-  int seed = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < std::min(kCandidates, ranked.size()); ++k) {
-    const int d = ranked[k];
-    const int v = directionViews_[std::size_t(d)][std::size_t(viewRadius_[std::size_t(snn)])];
-    const double r = rotationResidualDeg(evidence, views_[std::size_t(v)].pose->linear());
-    if (r < best) best = r, seed = d;
-  }
-  std::vector<std::pair<double, int>> near;
-  for (const int d : ranked)
-    if (d != seed)
-      near.emplace_back(-directions_[std::size_t(d)].dot(directions_[std::size_t(seed)]), d);
-  std::sort(near.begin(), near.end());
-  if (near.size() > kNearest) near.resize(kNearest);
-  std::array<int, 3> again{seed, -1, -1};
-  for (const int d : ranked) {  // by similarity, among the seed's nearest
-    if (std::none_of(near.begin(), near.end(), [d](const auto& x) { return x.second == d; }))
-      continue;
-    if (again[1] < 0) {
-      again[1] = d;
-    } else {
-      const ViewTriangle t{directions_[std::size_t(again[0])], directions_[std::size_t(again[1])],
-                           directions_[std::size_t(d)]};
-      if (smallestAngleDeg(t) >= s.minNeighbourAngleDeg) {
-        again[2] = d;
-        break;
-      }
-    }
-  }
-  if (again[2] < 0 || sameTriple(again, start)) return out;
-  PoseEstimate other = interpolateFrom(current, m, method, s, levels, again, fallback);
+  // object's top cannot tell opposite azimuths apart): start again elsewhere.
+  const auto again =
+      rotationRestart(ranked, evidence, viewRadius_[std::size_t(snn)], s.minNeighbourAngleDeg);
+  if (!again || sameTriple(*again, start)) return out;
+  PoseEstimate other = interpolateFrom(current, m, method, s, levels, *again, fallback);
   const auto otherUpright = camera(other);
   if (!other.interpolated || !otherUpright) return out;
   other.rotationResidualDeg = rotationResidualDeg(evidence, *otherUpright);
@@ -391,38 +362,6 @@ PoseEstimate PoseEstimator::interpolateFrom(const ViewImage& current, const Curr
     n = neighboursOf(*next);
   }
   return out;
-}
-
-std::vector<PoseEstimator::RotationEvidence> PoseEstimator::rotationEvidence(
-    const ViewImage& current, const CurrentMatches& m, const PoseEstimationSettings& s) const {
-  constexpr int kMinMatches = 5;
-  std::vector<int> order(views_.size());
-  std::iota(order.begin(), order.end(), 0);
-  const std::size_t k = std::min(order.size(), std::size_t(std::max(0, s.rotationViews)));
-  std::partial_sort(
-      order.begin(), order.begin() + std::ptrdiff_t(k), order.end(),
-      [&](int a, int b) { return m.similarity[std::size_t(a)] > m.similarity[std::size_t(b)]; });
-  std::vector<RotationEvidence> out;
-  for (std::size_t i = 0; i < k; ++i) {
-    const int v = order[i];
-    const auto r =
-        measuredRotation(current, views_[std::size_t(v)].image, m.matches[std::size_t(v)]);
-    if (r.matches >= kMinMatches && r.coherence >= s.minRotationCoherence)
-      out.push_back({v, r.deg});
-  }
-  return out;
-}
-
-double PoseEstimator::rotationResidualDeg(const std::vector<RotationEvidence>& evidence,
-                                          const Eigen::Matrix3d& r) const {
-  if (evidence.empty()) return 0.0;
-  double squares = 0.0;
-  for (const auto& e : evidence) {
-    const double d = azimuthDifferenceDeg(
-        e.deg, predictedRotationDeg(r, views_[std::size_t(e.view)].pose->linear()));
-    squares += d * d;
-  }
-  return std::sqrt(squares / double(evidence.size()));
 }
 
 }  // namespace visnav::viewgraph

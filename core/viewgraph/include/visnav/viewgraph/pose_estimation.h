@@ -14,6 +14,7 @@
 // directions that encloses an estimate falling outside its neighbours' region.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -170,6 +171,11 @@ class PoseEstimator {
   /// The RMS of measured less predicted rotation for a camera of rotation `r` (0 without views).
   double rotationResidualDeg(const std::vector<RotationEvidence>& evidence,
                              const Eigen::Matrix3d& r) const;
+  /// Where the interpolation starts again when an estimate contradicts the rotations: nullopt
+  /// when no three of the `ranked` directions around the best explaining one span a region.
+  std::optional<std::array<int, 3>> rotationRestart(const std::vector<int>& ranked,
+                                                    const std::vector<RotationEvidence>& evidence,
+                                                    int level, double minNeighbourAngleDeg) const;
 
   std::vector<ReferenceView> views_;
   std::vector<Viewpoint> viewpoints_;
