@@ -174,6 +174,12 @@ class FeatureTests : public QObject {
     QVERIFY(std::abs(*vision::circularMedianDegrees(withOutliers) - 10.5) < 1e-9);
     QVERIFY(std::abs(*vision::circularMeanDegrees(withOutliers) - 10.0) > 5.0);
     QVERIFY(!vision::circularMeanDegrees({0.0, 180.0}));  // cancel: undefined, not NaN
+    // The resultant length: 1 for equal angles, cos(45 deg) for two a quarter turn apart, and
+    // across the wrap as for angles that do not wrap.
+    QCOMPARE(vision::circularMean({30.0, 30.0, 390.0})->resultantLength, 1.0);
+    const auto quarter = *vision::circularMean({170.0, -100.0});
+    QVERIFY(std::abs(quarter.resultantLength - std::sqrt(0.5)) < 1e-12);
+    QVERIFY(std::abs(quarter.deg - -145.0) < 1e-9);
   }
 
   void rotationFromOrientationChanges() {

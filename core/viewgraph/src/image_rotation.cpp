@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "visnav/vision/orientation_change.h"
+
 namespace visnav::viewgraph {
 
 namespace {
@@ -12,22 +14,23 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 ImageRotation measuredRotation(const ViewImage& current, const ViewImage& reference,
                                const std::vector<vision::FeatureMatch>& matches) {
-  ImageRotation out;
-  double c = 0.0, s = 0.0;
+  // Matches whose indices fall outside the feature sets are left out here, where
+  // vision::orientationChanges would throw: a stale match costs the check one vote, not the
+  // estimate.
   const auto& q = current.features.features;
   const auto& t = reference.features.features;
-  for (const auto& m : matches) {
-    if (m.query < 0 || m.train < 0 || std::size_t(m.query) >= q.size() ||
-        std::size_t(m.train) >= t.size())
-      continue;
-    const double d =
-        (double(q[std::size_t(m.query)].phi) - double(t[std::size_t(m.train)].phi)) * kDeg;
-    c += std::cos(d), s += std::sin(d);
-    ++out.matches;
+  std::vector<double> changes;
+  changes.reserve(matches.size());
+  for (const auto& m : matches)
+    if (m.query >= 0 && m.train >= 0 && std::size_t(m.query) < q.size() &&
+        std::size_t(m.train) < t.size())
+      changes.push_back(double(q[std::size_t(m.query)].phi) - double(t[std::size_t(m.train)].phi));
+  ImageRotation out;
+  out.matches = int(changes.size());
+  if (const auto mean = vision::circularMean(changes)) {
+    out.deg = mean->deg;
+    out.coherence = mean->resultantLength;
   }
-  if (out.matches == 0) return out;
-  out.deg = std::atan2(s, c) / kDeg;
-  out.coherence = std::hypot(c, s) / out.matches;
   return out;
 }
 

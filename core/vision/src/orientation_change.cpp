@@ -24,7 +24,7 @@ std::vector<double> orientationChanges(const FeatureSet& query, const FeatureSet
   return out;
 }
 
-std::optional<double> circularMeanDegrees(const std::vector<double>& deg) {
+std::optional<CircularMean> circularMean(const std::vector<double>& deg) {
   if (deg.empty()) return std::nullopt;
   constexpr double k = std::numbers::pi / 180.0;
   double s = 0, c = 0;
@@ -32,8 +32,15 @@ std::optional<double> circularMeanDegrees(const std::vector<double>& deg) {
     s += std::sin(a * k);
     c += std::cos(a * k);
   }
-  if (std::hypot(s, c) < 1e-9 * double(deg.size())) return std::nullopt;
-  return wrapDegrees(std::atan2(s, c) / k);
+  const double n = double(deg.size());
+  if (std::hypot(s, c) < 1e-9 * n) return std::nullopt;
+  return CircularMean{wrapDegrees(std::atan2(s, c) / k), std::hypot(s, c) / n};
+}
+
+std::optional<double> circularMeanDegrees(const std::vector<double>& deg) {
+  const auto m = circularMean(deg);
+  if (!m) return std::nullopt;
+  return m->deg;
 }
 
 std::optional<double> circularMedianDegrees(const std::vector<double>& deg) {

@@ -20,8 +20,17 @@ double wrapDegrees(double deg);
 std::vector<double> orientationChanges(const FeatureSet& query, const FeatureSet& train,
                                        const std::vector<FeatureMatch>& matches);
 
-/// Circular mean of angles in degrees, wrapped to (-180, 180]; nullopt for an empty input or
-/// when the angles cancel (resultant length below 1e-9): never NaN.
+/// The circular mean of a set of angles and how closely they gather round it.
+struct CircularMean {
+  double deg = 0.0;              ///< wrapped to (-180, 180]
+  double resultantLength = 0.0;  ///< the mean resultant length, 0 (spread evenly) .. 1 (all equal)
+};
+
+/// Circular mean of angles in degrees; nullopt for an empty input or when the angles cancel
+/// (resultant length below 1e-9): never NaN.
+std::optional<CircularMean> circularMean(const std::vector<double>& deg);
+
+/// circularMean's angle alone.
 std::optional<double> circularMeanDegrees(const std::vector<double>& deg);
 
 /// Circular median in degrees: the sample angle minimising the summed absolute wrapped
