@@ -13,8 +13,13 @@ visnav_qtest(test_viewgraph_cli SOURCES test_viewgraph_cli.cpp ../support/cli_ru
   LABELS viewgraph TIMEOUT 120)
 add_dependencies(test_viewgraph_cli visnav-cli)
 
-# Look-then-move pose estimation (sec. 6.5): the M-estimator, interior angles, interpolation,
-# bad input, and a reduced SNN/WANN/FSI/SII experiment on the projected-feature box.
+# Look-then-move's estimator without a scene (sec. 6.5): the M-estimator, interior angles,
+# interpolation on synthetic angles, the standard errors, the radius from scale, bad input.
+visnav_qtest(test_view_interpolation SOURCES test_view_interpolation.cpp LIBS visnav::viewgraph
+  visnav::sim
+  LABELS viewgraph TIMEOUT 120)
+# Look-then-move on the projected-feature box: the image rotation check, a reduced
+# SNN/WANN/FSI/SII experiment with its controls, look-then-move runs, the bench's JSON.
 visnav_qtest(test_look_then_move SOURCES test_look_then_move.cpp LIBS visnav_viewgraph_episode
   LABELS viewgraph TIMEOUT 300 COST 8 SANITIZER_COST 210)  # 8 s; 210 s under ASan + UBSan
 
